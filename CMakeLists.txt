@@ -1,0 +1,38 @@
+# arsurf: surface detection for augmented reality on 3-D point clouds. Options, packages, subdirectories; no sources.
+cmake_minimum_required(VERSION 3.25)
+project(arsurf VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ARSURF_BUILD_TESTS "Build the unit, data and render tests" ON)
+option(ARSURF_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
+set(ARSURF_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of third-party test clouds (MANIFEST.md); tests that need it skip when it is absent. ARSURF_DATA overrides it at run time.")
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
+include(ArsurfTarget)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
+pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
+# PCL: only the components the engine links; its headers stay in the .cpp files that need them (PRIVATE).
+find_package(PCL 1.13 REQUIRED COMPONENTS common io octree kdtree search features segmentation sample_consensus)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(ARSURF_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

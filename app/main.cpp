@@ -1,0 +1,2 @@
+// arsurf: entry point (placeholder until the command line lands).
+int main() { return 0; }

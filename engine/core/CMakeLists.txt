@@ -1,0 +1,4 @@
+# arsurf_core: plain values (Cloud, Surface, parameters, Result), seeded RNG and geometry. Eigen only.
+arsurf_module(core
+  SOURCES src/geometry.cpp src/params.cpp src/rng.cpp src/surface.cpp
+  PUBLIC Eigen3::Eigen)

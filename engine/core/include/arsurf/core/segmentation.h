@@ -1,0 +1,41 @@
+// Segmentation: the detector's answer for one cloud — a label and a curvature per point, and the surfaces.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "arsurf/core/surface.h"
+
+namespace arsurf::core {
+
+struct StageTiming {
+  std::string stage;  // "supervoxels", "growing", "refinement", "description"
+  double ms = 0.0;    // wall-clock milliseconds
+};
+
+struct SegmentationStats {
+  std::uint32_t supervoxels = 0;
+  std::uint32_t adjacencyEdges = 0;   // undirected
+  std::uint32_t seeds = 0;            // seeds drawn by the growing stage (= surface candidates)
+  std::uint32_t noiseCandidates = 0;  // candidates removed as noise
+  std::uint32_t recombined = 0;       // planes merged into another by planar recombination
+  std::uint64_t criterionTests = 0;   // evaluations of equation (1)/(2): bounded by 2·edges, whatever μ is
+};
+
+struct Segmentation {
+  std::vector<std::uint32_t> labels;  // one per cloud point; 0 = no surface (noise or missing), else Surface::id
+  std::vector<float> curvature;       // one per cloud point, 1/m, its supervoxel's curvature; NaN where missing
+  std::vector<Surface> surfaces;      // surfaces[i].id == i + 1
+  SegmentationStats stats;
+  std::vector<StageTiming> timings;
+  std::uint64_t seed = 0;             // the random seed used
+
+  double totalMs() const {
+    double t = 0.0;
+    for (const auto& s : timings) t += s.ms;
+    return t;
+  }
+};
+
+}  // namespace arsurf::core

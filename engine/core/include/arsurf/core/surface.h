@@ -1,0 +1,31 @@
+// Surface: one detected surface and what a user (or the AR and navigation modules) needs to know about it.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string_view>
+
+namespace arsurf::core {
+
+enum class SurfaceType { Plane, Curved };
+enum class Orientation { HorizontalUp, HorizontalDown, Vertical, Sloped };
+
+std::string_view toString(SurfaceType t);
+std::string_view toString(Orientation o);
+
+struct Surface {
+  std::uint32_t id = 0;  // the label of its points, 1..N (0 = no surface)
+  SurfaceType type = SurfaceType::Plane;
+  std::uint32_t pointCount = 0;
+  std::uint32_t supervoxelCount = 0;
+  Eigen::Vector3f centroid = Eigen::Vector3f::Zero();  // m, cloud frame
+  Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();   // unit, of the least-squares plane, toward the sensor
+  Eigen::Vector4f plane = Eigen::Vector4f::Zero();     // (a, b, c, d), a·x + b·y + c·z + d = 0; planes only
+  float rms = 0.0f;        // m, RMS distance of the points to the least-squares plane
+  float curvature = 0.0f;  // 1/m, mean angle(n_i, n_j) / |c_i − c_j| over adjacent supervoxels inside the surface
+  float area = 0.0f;       // m²
+  Eigen::Vector3f extent = Eigen::Vector3f::Zero();  // m, along the principal axes, largest first
+  Orientation orientation = Orientation::Sloped;     // relative to "up"
+};
+
+}  // namespace arsurf::core

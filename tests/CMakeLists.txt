@@ -1,0 +1,29 @@
+# Tests: unit/ (no GL, no files outside the repo), data/ (real clouds from ARSURF_DATA_DIR), bench/ (not tests).
+include(GoogleTest)
+
+add_library(arsurf_test_support INTERFACE)
+target_include_directories(arsurf_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(arsurf_test_support INTERFACE
+  ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}"
+  ARSURF_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  ARSURF_CLI_PATH="$<TARGET_FILE:arsurf>")
+target_link_libraries(arsurf_test_support INTERFACE GTest::gtest GTest::gtest_main arsurf::core)
+
+# arsurf_test(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s]): one gtest executable, its tests discovered.
+function(arsurf_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE arsurf_test_support ${T_LIBS})
+  arsurf_warnings(${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+foreach(dir unit data bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
