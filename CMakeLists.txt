@@ -1,6 +1,6 @@
 # arsurf: surface detection for augmented reality on 3-D point clouds. Options, packages, subdirectories; no sources.
 cmake_minimum_required(VERSION 3.25)
-project(arsurf VERSION 0.1.0 LANGUAGES CXX)
+project(arsurf VERSION 0.1.0 LANGUAGES C CXX)  # C: VTK (behind PCL) looks for MPI_C
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -2,3 +2,4 @@
 arsurf_module(core
   SOURCES src/geometry.cpp src/params.cpp src/rng.cpp src/surface.cpp
   PUBLIC Eigen3::Eigen)
+target_compile_definitions(arsurf_core PUBLIC ARSURF_VERSION="${PROJECT_VERSION}")

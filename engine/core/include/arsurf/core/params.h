@@ -38,7 +38,7 @@ struct RefineParams {
   float mergeDistance = 0.05f;     // ... and each centroid is closer than this to the other plane (m)
   // A surface is a plane when the RMS of its points' distances to their least-squares plane, each divided by the
   // sensor's σ at that point's depth, is at most planeRmsSigmas, and its supervoxel normals stay within
-  // planeNormalSpreadDeg of the plane normal (90th percentile).
+  // planeNormalSpreadDeg of the plane normal (90th percentile, weighted by points).
   float planeRmsSigmas = 3.0f;
   float planeNormalSpreadDeg = 12.0f;
   DepthNoise noise;                // σ(depth) for camera clouds

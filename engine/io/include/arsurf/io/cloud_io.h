@@ -25,7 +25,8 @@ struct RgbdOptions {
 // .tiff, .pgm) as an RGB-D frame. Fields: x y z, rgb/rgba (packed float or uint), normal_x/y/z, label.
 // Missing points (NaN) are kept in organized clouds and dropped from unorganized ones. Errors name the file and
 // what is wrong: missing file, truncated or lying header, no points, no valid point, non-finite or absurd (|x| >
-// 1e8 m) coordinates, a point with some but not all coordinates NaN.
+// 1e8 m) coordinates, a point with some but not all coordinates NaN (except (0, 0, NaN), which mOSD writes for a
+// missing pixel: it is read as a missing point).
 core::Result<core::Cloud> readCloud(const std::filesystem::path& path, const RgbdOptions& rgbd = {});
 
 // An RGB-D frame as an organized cloud: z = depth * scale, x = (u − cx) z / fx, y = (v − cy) z / fy; depth 0 is

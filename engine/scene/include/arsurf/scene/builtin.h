@@ -36,7 +36,16 @@ struct SceneInfo {
   std::string description;  // one line
 };
 
-// The scenes there are, for --help and the viewer's menu.
+// The scenes there are, for --help and the viewer's menu:
+//   room      floor, wall-left, wall-right, table-top, box-top, box-front, box-side, cylinder (side),
+//             cylinder-top, sphere — a room corner from eye height (1.5 m), camera pitched down ~27°.
+//   occluded  floor, wall-split, pillar-front, pillar-side — "wall-split" is ONE plane that a pillar in front of it
+//             cuts into a left and a right part, disjoint in the image and in 3-D.
+//   sphere    wall, sphere (radius key, default 0.25 m, 1.7 m ahead, 0.8 m before the wall).
+//   cylinder  wall, cylinder (radius key, default 0.15 m; upright, spanning the image's height; same layout).
+// Every frame has Kinect noise (Nguyen et al. 2012, core::DepthNoise, along each ray, truncated at 3 sigma) and
+// sparse dropouts; noise=0 gives an ideal sensor (exact depth, no dropouts). Always missing: depth outside
+// [0.5, 5] m and incidence beyond 80°. Surfaces with no valid point are left out and the labels renumbered.
 std::vector<SceneInfo> builtinScenes();
 
 // Makes a scene from a spec "NAME[?key=value&...]" (without the "builtin:" prefix), e.g. "room", "room?seed=3",

@@ -1,0 +1,95 @@
+// `arsurf detect`: load, detect, summarize, export.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "arsurf/io/cloud_io.h"
+#include "arsurf/io/surfaces_json.h"
+#include "arsurf/segment/pipeline.h"
+#include "commands.h"
+#include "input.h"
+
+namespace arsurf::app {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+}  // namespace
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "arsurf: error: %s\n", message.c_str());
+  return 1;
+}
+
+int runDetect(const DetectOptions& o) {
+  // Refuse an output we cannot write before spending time on detection.
+  if (!o.out.empty() && lowerExtension(o.out) != ".ply" && lowerExtension(o.out) != ".pcd")
+    return fail(o.out + ": unknown output format '" + lowerExtension(o.out) + "' (use .ply or .pcd)");
+
+  auto t0 = std::chrono::steady_clock::now();
+  auto cloud = loadInput(o.input, o.rgbd);
+  if (!cloud) return fail(cloud.error().message);
+  const double loadMs = msSince(t0);
+  const core::Cloud& c = cloud.value();
+
+  segment::Pipeline pipeline;
+  pipeline.setCloud(std::shared_ptr<const core::Cloud>(std::shared_ptr<const core::Cloud>(), &c));
+  pipeline.setParams(o.params);
+  if (auto s = pipeline.update(); !s) return fail(o.input + ": " + s.error().message);
+  const core::Segmentation& seg = *pipeline.result();
+
+  std::map<core::SurfaceType, int> byType;
+  std::size_t labelled = 0;
+  for (const auto& s : seg.surfaces) {
+    ++byType[s.type];
+    labelled += s.pointCount;
+  }
+  const std::size_t valid = c.validCount();
+  std::printf("%s: %zu points (%zu valid%s), %u supervoxels, %u seeds\n", o.input.c_str(), c.size(), valid,
+              c.organized() ? (", " + std::to_string(c.width) + "x" + std::to_string(c.height)).c_str() : "",
+              seg.stats.supervoxels, seg.stats.seeds);
+  std::printf("%zu surfaces: %d planes, %d curved; %.1f %% of valid points labelled (%u noise candidates, %u planes "
+              "recombined)\n",
+              seg.surfaces.size(), byType[core::SurfaceType::Plane], byType[core::SurfaceType::Curved],
+              valid ? 100.0 * static_cast<double>(labelled) / static_cast<double>(valid) : 0.0,
+              seg.stats.noiseCandidates, seg.stats.recombined);
+  std::printf("mu %.2f, angle %.1f deg, seed %llu\n", static_cast<double>(o.params.growing.mu),
+              static_cast<double>(o.params.growing.angleDeg), static_cast<unsigned long long>(seg.seed));
+  std::printf("time (ms):");
+  for (const auto& t : seg.timings) std::printf(" %s %.1f,", t.stage.c_str(), t.ms);
+  std::printf(" total %.1f\n", seg.totalMs());
+
+  double writeMs = 0.0;
+  if (!o.out.empty()) {
+    t0 = std::chrono::steady_clock::now();
+    if (auto s = io::writeLabelled(o.out, c, seg); !s) return fail(s.error().message);
+    writeMs += msSince(t0);
+    std::printf("wrote %s\n", o.out.c_str());
+  }
+  if (!o.json.empty()) {
+    t0 = std::chrono::steady_clock::now();
+    io::DetectionInfo info{o.input, "vccs", c.size(), valid};
+    if (auto s = io::writeSurfacesJson(o.json, info, o.params, seg); !s) return fail(s.error().message);
+    writeMs += msSince(t0);
+    std::printf("wrote %s\n", o.json.c_str());
+  }
+  if (o.timings) {
+    std::printf("%-12s %10s\n", "stage", "ms");
+    std::printf("%-12s %10.2f\n", "load", loadMs);
+    for (const auto& t : seg.timings) std::printf("%-12s %10.2f\n", t.stage.c_str(), t.ms);
+    std::printf("%-12s %10.2f\n", "detect", seg.totalMs());
+    if (writeMs > 0.0) std::printf("%-12s %10.2f\n", "write", writeMs);
+  }
+  return 0;
+}
+
+}  // namespace arsurf::app

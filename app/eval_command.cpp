@@ -1,0 +1,66 @@
+// `arsurf eval`: align a prediction with its ground truth point by point and print the scores.
+#include <cmath>
+#include <cstdio>
+
+#include "arsurf/eval/metrics.h"
+#include "arsurf/eval/report_json.h"
+#include "commands.h"
+#include "input.h"
+
+namespace arsurf::app {
+namespace {
+
+// Outputs keep the input's order: the same points (PCD), or the valid points only (PLY). Finds which one `pred` is
+// and returns the ground-truth labels of the points `pred` holds, checking that the coordinates agree.
+core::Result<std::vector<std::uint32_t>> alignedGroundTruth(const core::Cloud& gt, const core::Cloud& pred) {
+  std::vector<std::size_t> index;  // pred point k is gt point index[k]
+  if (pred.size() == gt.size()) {
+    index.resize(gt.size());
+    for (std::size_t i = 0; i < gt.size(); ++i) index[i] = i;
+  } else if (pred.size() == gt.validCount()) {
+    for (std::size_t i = 0; i < gt.size(); ++i)
+      if (gt.isValid(i)) index.push_back(i);
+  } else {
+    return core::makeError("the prediction has " + std::to_string(pred.size()) + " points, the ground truth " +
+                           std::to_string(gt.size()) + " (" + std::to_string(gt.validCount()) +
+                           " valid): they are not the same points");
+  }
+  std::vector<std::uint32_t> labels(pred.size(), 0);
+  for (std::size_t k = 0; k < pred.size(); ++k) {
+    const std::size_t i = index[k];
+    if (gt.isValid(i) != pred.isValid(k) ||
+        (gt.isValid(i) && (gt.positions[i] - pred.positions[k]).norm() > 1e-3f))
+      return core::makeError("point " + std::to_string(k) + " of the prediction is not at point " +
+                             std::to_string(i) + " of the ground truth: they are not the same points");
+    labels[k] = gt.isValid(i) ? gt.labels[i] : 0;
+  }
+  return labels;
+}
+
+}  // namespace
+
+int runEval(const EvalOptions& o) {
+  auto gt = loadInput(o.groundTruth);
+  if (!gt) return fail(gt.error().message);
+  if (!gt->hasLabels()) return fail(o.groundTruth + ": no label field: not a ground truth");
+  auto pred = loadInput(o.prediction);
+  if (!pred) return fail(pred.error().message);
+  if (!pred->hasLabels()) return fail(o.prediction + ": no label field: not a labelled prediction");
+
+  auto gtLabels = alignedGroundTruth(gt.value(), pred.value());
+  if (!gtLabels) return fail(o.prediction + " vs " + o.groundTruth + ": " + gtLabels.error().message);
+  std::vector<std::uint32_t> truth = std::move(gtLabels).value();
+  if (o.mergeParts) truth = eval::mergeMosdParts(truth);
+
+  eval::EvalOptions opt;
+  opt.tolerance = o.tolerance;
+  opt.iouThreshold = o.iou;
+  opt.minRegionPoints = o.minRegionPoints;
+  const eval::EvalReport report = eval::evaluate(truth, pred->labels, opt);
+  const std::string text = o.json ? eval::toJsonString(report) : eval::toText(report);
+  std::fputs(text.c_str(), stdout);
+  if (!text.empty() && text.back() != '\n') std::fputc('\n', stdout);
+  return 0;
+}
+
+}  // namespace arsurf::app

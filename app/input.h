@@ -1,0 +1,17 @@
+// Opening what the user named: a built-in scene ("builtin:room?seed=3") or a file (PCD, PLY, RGB-D depth image).
+#pragma once
+
+#include <string>
+
+#include "arsurf/core/cloud.h"
+#include "arsurf/core/result.h"
+#include "arsurf/io/cloud_io.h"
+
+namespace arsurf::app {
+
+// The default input when none is given: the product's own scene.
+inline constexpr const char* kDefaultInput = "builtin:room";
+
+core::Result<core::Cloud> loadInput(const std::string& input, const io::RgbdOptions& rgbd = {});
+
+}  // namespace arsurf::app

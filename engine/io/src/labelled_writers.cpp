@@ -1,0 +1,126 @@
+// writeLabelledPly / writeLabelledPcd: a cloud with the detector's label and curvature per point.
+#include <bit>
+#include <cstring>
+#include <locale>
+#include <sstream>
+#include <string>
+
+#include "arsurf/io/cloud_io.h"
+#include "file_access.h"
+
+// Both formats are written by hand rather than through PCL's writers: each is a short text header and a packed
+// array, and PCL's writers open files by name themselves, which would bypass writeAtomically's temporary file and
+// rename (the guarantee that a failed write leaves the previous file intact).
+namespace arsurf::io {
+
+namespace {
+
+// Grey for points without colour in the PLY output (which always has red/green/blue).
+constexpr std::uint8_t kNoColorGrey = 128;
+
+// Appends `v` little-endian (both formats are written little-endian, PCD by PCL's convention on x86 and ARM).
+template <class T>
+void putLe(std::string& out, T v) {
+  unsigned char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  if constexpr (std::endian::native == std::endian::big)
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+  out.append(reinterpret_cast<const char*>(b), sizeof(T));
+}
+
+core::Status checkSizes(const std::string& name, const core::Cloud& cloud, const core::Segmentation& seg) {
+  const std::string n = std::to_string(cloud.size());
+  if (seg.labels.size() != cloud.size())
+    return core::makeError(name + ": the segmentation has " + std::to_string(seg.labels.size()) +
+                           " labels but the cloud has " + n + " points");
+  if (seg.curvature.size() != cloud.size())
+    return core::makeError(name + ": the segmentation has " + std::to_string(seg.curvature.size()) +
+                           " curvatures but the cloud has " + n + " points");
+  if (cloud.hasColors() && cloud.colors.size() != cloud.size())
+    return core::makeError(name + ": the cloud has " + std::to_string(cloud.colors.size()) + " colours for " + n +
+                           " points");
+  return {};
+}
+
+core::Status writeAll(std::ostream& os, const std::string& bytes, const std::string& name) {
+  os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!os) return core::makeError(name + ": writing failed (disk full?)");
+  return {};
+}
+
+}  // namespace
+
+core::Status writeLabelledPly(const std::filesystem::path& path, const core::Cloud& cloud,
+                              const core::Segmentation& seg) {
+  const std::string name = detail::displayName(path);
+  if (auto s = checkSizes(name, cloud, seg); !s) return s;
+  const std::size_t valid = cloud.validCount();
+
+  std::string out =
+      "ply\nformat binary_little_endian 1.0\ncomment written by arsurf: label 0 = no surface\n"
+      "element vertex " +
+      std::to_string(valid) +
+      "\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+      "property uint label\nproperty float curvature\nend_header\n";
+  out.reserve(out.size() + valid * 23);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.isValid(i)) continue;
+    const Eigen::Vector3f& p = cloud.positions[i];
+    putLe(out, p.x());
+    putLe(out, p.y());
+    putLe(out, p.z());
+    const core::Rgb c = cloud.hasColors() ? cloud.colors[i] : core::Rgb{kNoColorGrey, kNoColorGrey, kNoColorGrey};
+    out.push_back(static_cast<char>(c.r));
+    out.push_back(static_cast<char>(c.g));
+    out.push_back(static_cast<char>(c.b));
+    putLe(out, seg.labels[i]);
+    putLe(out, seg.curvature[i]);
+  }
+  return writeAtomically(path, [&](std::ostream& os) { return writeAll(os, out, name); });
+}
+
+core::Status writeLabelledPcd(const std::filesystem::path& path, const core::Cloud& cloud,
+                              const core::Segmentation& seg) {
+  const std::string name = detail::displayName(path);
+  if (auto s = checkSizes(name, cloud, seg); !s) return s;
+  std::uint64_t width = cloud.width, height = cloud.height;
+  if (!cloud.organized()) {
+    width = cloud.size();
+    height = 1;
+  } else if (width * height != cloud.size()) {
+    return core::makeError(name + ": the cloud is " + std::to_string(width) + "x" + std::to_string(height) +
+                           " but holds " + std::to_string(cloud.size()) + " points");
+  }
+  const bool rgb = cloud.hasColors();
+  const Eigen::Vector3f vp = cloud.viewpoint.value_or(Eigen::Vector3f::Zero());
+
+  std::ostringstream header;
+  header.imbue(std::locale::classic());
+  header.precision(9);
+  header << "# .PCD v0.7 - Point Cloud Data file format (written by arsurf: label 0 = no surface)\n"
+         << "VERSION 0.7\n"
+         << (rgb ? "FIELDS x y z rgb label curvature\nSIZE 4 4 4 4 4 4\nTYPE F F F U U F\nCOUNT 1 1 1 1 1 1\n"
+                 : "FIELDS x y z label curvature\nSIZE 4 4 4 4 4\nTYPE F F F U F\nCOUNT 1 1 1 1 1\n")
+         << "WIDTH " << width << "\nHEIGHT " << height << "\nVIEWPOINT " << vp.x() << ' ' << vp.y() << ' ' << vp.z()
+         << " 1 0 0 0\nPOINTS " << cloud.size() << "\nDATA binary\n";
+  std::string out = header.str();
+  out.reserve(out.size() + cloud.size() * (rgb ? 24 : 20));
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const bool valid = cloud.isValid(i);
+    // A missing point stays missing in every coordinate, whatever partial values it held.
+    const Eigen::Vector3f p = valid ? cloud.positions[i] : core::missingPoint();
+    putLe(out, p.x());
+    putLe(out, p.y());
+    putLe(out, p.z());
+    if (rgb) {
+      const core::Rgb& c = cloud.colors[i];
+      putLe(out, static_cast<std::uint32_t>((std::uint32_t{c.r} << 16) | (std::uint32_t{c.g} << 8) | c.b));
+    }
+    putLe(out, valid ? seg.labels[i] : 0u);
+    putLe(out, valid ? seg.curvature[i] : std::numeric_limits<float>::quiet_NaN());
+  }
+  return writeAtomically(path, [&](std::ostream& os) { return writeAll(os, out, name); });
+}
+
+}  // namespace arsurf::io

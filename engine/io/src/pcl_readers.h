@@ -1,0 +1,17 @@
+// The PCD and PLY readers: our own header and size checks, then PCL's reader, then conversion to core::Cloud.
+#pragma once
+
+#include <filesystem>
+
+#include "arsurf/core/cloud.h"
+#include "arsurf/core/result.h"
+
+namespace arsurf::io::detail {
+
+// A PCD file (ascii, binary or binary_compressed). Viewpoint set from VIEWPOINT unless it is the identity at 0.
+core::Result<core::Cloud> readPcdFile(const std::filesystem::path& path);
+
+// A PLY file (ascii or binary; a point cloud or a mesh, whose vertices are read and faces ignored).
+core::Result<core::Cloud> readPlyFile(const std::filesystem::path& path);
+
+}  // namespace arsurf::io::detail

@@ -1,0 +1,34 @@
+// Refinement: noise removal, plane/curved classification and planar recombination (METHOD.md §4).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "arsurf/core/cloud.h"
+#include "arsurf/core/geometry.h"
+#include "arsurf/core/params.h"
+#include "arsurf/core/surface.h"
+#include "arsurf/segment/growing.h"
+#include "arsurf/segment/supervoxel_graph.h"
+
+namespace arsurf::segment {
+
+struct RefinedSurface {
+  core::SurfaceType type = core::SurfaceType::Plane;
+  core::PcaFit fit;                      // least-squares plane of the surface's points
+  float normalizedRms = 0.0f;            // RMS of (distance to the plane / σ at the point's depth)
+  float normalSpreadDeg = 0.0f;          // point-weighted 90th percentile angle, supervoxel normals to the plane normal
+  std::vector<std::uint32_t> supervoxels;
+};
+
+struct RefinementResult {
+  std::vector<std::uint32_t> labelOf;     // per supervoxel: 0 = noise, else 1 + index into surfaces
+  std::vector<RefinedSurface> surfaces;   // largest (most points) first
+  std::uint32_t noiseCandidates = 0;
+  std::uint32_t recombined = 0;           // planes merged into another plane
+};
+
+RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const GrowingResult& grown,
+                                const core::RefineParams& params);
+
+}  // namespace arsurf::segment

@@ -1,0 +1,46 @@
+// SupervoxelGraph: the over-segmentation every later stage works on — supervoxels, their points and adjacency.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "arsurf/core/cloud.h"
+#include "arsurf/core/geometry.h"
+
+namespace arsurf::segment {
+
+// Supervoxel i has a centroid, a unit normal (PCA of its own points), its points (indices into the cloud) and its
+// neighbours, both stored as compressed rows (offsets into one flat array) so that the graph is three allocations
+// however many supervoxels there are.
+struct SupervoxelGraph {
+  std::vector<Eigen::Vector3f> centroids;  // m, cloud frame
+  std::vector<Eigen::Vector3f> normals;    // unit; toward the sensor when `orientedNormals`
+  std::vector<core::Moments> moments;      // first and second moments of each supervoxel's points
+  std::vector<std::uint32_t> pointOffsets{0}, pointIndices;  // points of i: [pointOffsets[i], pointOffsets[i+1])
+  std::vector<std::uint32_t> adjOffsets{0}, adjIndices;      // neighbours of i, sorted, symmetric, no self loops
+  std::vector<std::int32_t> pointToSupervoxel;               // per cloud point; -1 = in no supervoxel
+  bool orientedNormals = false;  // false: normals are lines; compare them by |n_i · n_j|
+
+  std::size_t size() const { return centroids.size(); }
+  std::uint32_t pointCount(std::size_t i) const { return pointOffsets[i + 1] - pointOffsets[i]; }
+  std::span<const std::uint32_t> points(std::size_t i) const {
+    return {pointIndices.data() + pointOffsets[i], pointIndices.data() + pointOffsets[i + 1]};
+  }
+  std::span<const std::uint32_t> neighbours(std::size_t i) const {
+    return {adjIndices.data() + adjOffsets[i], adjIndices.data() + adjOffsets[i + 1]};
+  }
+  std::size_t edgeCount() const { return adjIndices.size() / 2; }  // undirected edges
+};
+
+// Builds the graph from a per-point assignment (supervoxel index or -1, one entry per cloud point) and an edge
+// list (any order, duplicates and both directions allowed). Supervoxels with fewer than `minPoints` points have no
+// defined normal and are dropped (their points get -1); the rest are renumbered densely in order of first index.
+// Normals are oriented toward the cloud's sensor origin when it has one.
+SupervoxelGraph buildSupervoxelGraph(const core::Cloud& cloud, std::vector<std::int32_t> assignment,
+                                     std::span<const std::pair<std::uint32_t, std::uint32_t>> edges,
+                                     std::uint32_t minPoints = 3);
+
+}  // namespace arsurf::segment

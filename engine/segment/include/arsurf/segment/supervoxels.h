@@ -1,0 +1,28 @@
+// The supervoxel stage behind an interface, so that VCCS (the paper's choice) and faster builders are swappable.
+#pragma once
+
+#include <memory>
+#include <string_view>
+
+#include "arsurf/core/cloud.h"
+#include "arsurf/core/params.h"
+#include "arsurf/core/progress.h"
+#include "arsurf/core/result.h"
+#include "arsurf/segment/supervoxel_graph.h"
+
+namespace arsurf::segment {
+
+class SupervoxelBuilder {
+ public:
+  virtual ~SupervoxelBuilder() = default;
+  virtual std::string_view name() const = 0;
+  // Over-segments the valid points of `cloud`. Fails (with a message) on a cloud with no valid points or when
+  // cancelled.
+  virtual core::Result<SupervoxelGraph> build(const core::Cloud& cloud, const core::SupervoxelParams& params,
+                                              const core::Progress& progress) const = 0;
+};
+
+// VCCS (Papon et al. 2013) through pcl::SupervoxelClustering — the paper's supervoxels.
+std::unique_ptr<SupervoxelBuilder> makeVccsBuilder();
+
+}  // namespace arsurf::segment

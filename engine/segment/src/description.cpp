@@ -1,0 +1,184 @@
+// Curvature, area, extent and orientation of every surface, and the per-point labels.
+#include "arsurf/segment/description.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <limits>
+#include <unordered_set>
+
+#include "arsurf/core/geometry.h"
+
+namespace arsurf::segment {
+namespace {
+
+using core::Orientation;
+
+Orientation orientationOf(const Eigen::Vector3f& normal, const Eigen::Vector3f& up, double toleranceDeg) {
+  const double a = core::radToDeg(core::angleBetween(normal, up));  // 0 = faces up
+  if (a <= toleranceDeg) return Orientation::HorizontalUp;
+  if (a >= 180.0 - toleranceDeg) return Orientation::HorizontalDown;
+  if (std::abs(a - 90.0) <= toleranceDeg) return Orientation::Vertical;
+  return Orientation::Sloped;
+}
+
+// Area of an organized surface: the sum of the triangles of its grid cells (pixel quads whose four corners all
+// belong to the surface), so it is exact for a noise-free plane and needs no intrinsics.
+void organizedArea(const core::Cloud& cloud, const std::vector<std::uint32_t>& labels, std::vector<double>& area) {
+  const std::uint32_t w = cloud.width, h = cloud.height;
+  for (std::uint32_t v = 0; v + 1 < h; ++v) {
+    for (std::uint32_t u = 0; u + 1 < w; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      const std::uint32_t l = labels[i];
+      if (l == 0 || labels[i + 1] != l || labels[i + w] != l || labels[i + w + 1] != l) continue;
+      const Eigen::Vector3f& p00 = cloud.positions[i];
+      const Eigen::Vector3f& p10 = cloud.positions[i + 1];
+      const Eigen::Vector3f& p01 = cloud.positions[i + w];
+      const Eigen::Vector3f& p11 = cloud.positions[i + w + 1];
+      area[l] += 0.5 * static_cast<double>((p10 - p00).cross(p01 - p00).norm() + (p10 - p11).cross(p01 - p11).norm());
+    }
+  }
+}
+
+// Area of an unorganized surface: each supervoxel's points projected on its own tangent plane, counted in square
+// cells of `cell` metres (a cell is covered when a point falls in it).
+double scatteredArea(const core::Cloud& cloud, const SupervoxelGraph& graph, std::uint32_t sv, float cell) {
+  const Eigen::Vector3f n = graph.normals[sv];
+  const Eigen::Vector3f a = n.unitOrthogonal();
+  const Eigen::Vector3f b = n.cross(a);
+  const Eigen::Vector3f c = graph.centroids[sv];
+  std::unordered_set<std::uint64_t> cells;
+  for (std::uint32_t p : graph.points(sv)) {
+    const Eigen::Vector3f d = cloud.positions[p] - c;
+    const auto x = static_cast<std::int64_t>(std::floor(a.dot(d) / cell));
+    const auto y = static_cast<std::int64_t>(std::floor(b.dot(d) / cell));
+    cells.insert((static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(y & 0xFFFFFFFF));
+  }
+  const double c2 = static_cast<double>(cell) * static_cast<double>(cell);
+  return static_cast<double>(cells.size()) * c2;
+}
+
+}  // namespace
+
+std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::vector<std::uint32_t>& labelOf) {
+  std::vector<float> k(graph.size(), 0.0f);
+  for (std::size_t i = 0; i < graph.size(); ++i) {
+    double inside = 0.0, all = 0.0;
+    int nInside = 0, nAll = 0;
+    for (std::uint32_t j : graph.neighbours(i)) {
+      const double dist = (graph.centroids[i] - graph.centroids[j]).norm();
+      if (dist <= 0.0) continue;
+      const double angle = graph.orientedNormals ? core::angleBetween(graph.normals[i], graph.normals[j])
+                                                 : core::axisAngle(graph.normals[i], graph.normals[j]);
+      const double kij = angle / dist;
+      all += kij;
+      ++nAll;
+      if (labelOf[i] != 0 && labelOf[j] == labelOf[i]) {
+        inside += kij;
+        ++nInside;
+      }
+    }
+    k[i] = static_cast<float>(nInside ? inside / nInside : (nAll ? all / nAll : 0.0));
+  }
+  return k;
+}
+
+Eigen::Vector3f upDirection(const core::Cloud& cloud, const core::DescribeParams& params) {
+  if (params.up) return params.up->normalized();
+  if (cloud.up) return cloud.up->normalized();
+  if (cloud.sensorOrigin()) return -Eigen::Vector3f::UnitY();
+  return Eigen::Vector3f::UnitZ();
+}
+
+void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const RefinementResult& refined,
+                      const core::DescribeParams& params, core::Segmentation& out) {
+  const std::size_t n = cloud.size();
+  const std::size_t m = refined.surfaces.size();
+  const std::vector<float> svCurv = supervoxelCurvature(graph, refined.labelOf);
+
+  out.labels.assign(n, 0);
+  out.curvature.assign(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cloud.isValid(i)) {
+      out.curvature[i] = std::numeric_limits<float>::quiet_NaN();
+      continue;
+    }
+    const std::int32_t sv = graph.pointToSupervoxel[i];
+    if (sv < 0) continue;
+    out.labels[i] = refined.labelOf[static_cast<std::size_t>(sv)];
+    out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
+  }
+
+  // Surface curvature: the mean over adjacency edges inside the surface (each edge once).
+  std::vector<double> curvSum(m + 1, 0.0);
+  std::vector<std::uint32_t> curvCount(m + 1, 0);
+  for (std::size_t i = 0; i < graph.size(); ++i) {
+    const std::uint32_t l = refined.labelOf[i];
+    if (l == 0) continue;
+    for (std::uint32_t j : graph.neighbours(i)) {
+      if (j <= i || refined.labelOf[j] != l) continue;
+      const double dist = (graph.centroids[i] - graph.centroids[j]).norm();
+      if (dist <= 0.0) continue;
+      const double angle = graph.orientedNormals ? core::angleBetween(graph.normals[i], graph.normals[j])
+                                                 : core::axisAngle(graph.normals[i], graph.normals[j]);
+      curvSum[l] += angle / dist;
+      ++curvCount[l];
+    }
+  }
+
+  std::vector<double> area(m + 1, 0.0);
+  if (cloud.organized()) {
+    organizedArea(cloud, out.labels, area);
+  } else {
+    // 1 cm cells: finer than any surface an AR user places things on, coarser than a dense scan's spacing.
+    const float cell = 0.01f;
+    for (std::size_t sv = 0; sv < graph.size(); ++sv)
+      if (refined.labelOf[sv] != 0) area[refined.labelOf[sv]] += scatteredArea(cloud, graph, static_cast<std::uint32_t>(sv), cell);
+  }
+
+  const Eigen::Vector3f up = upDirection(cloud, params);
+  const auto origin = cloud.sensorOrigin();
+  Eigen::Vector3f cloudCentroid = Eigen::Vector3f::Zero();
+  if (!origin) {
+    core::Moments all;
+    for (std::size_t sv = 0; sv < graph.size(); ++sv) all.merge(graph.moments[sv]);
+    cloudCentroid = all.mean();
+  }
+
+  out.surfaces.clear();
+  out.surfaces.reserve(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const RefinedSurface& r = refined.surfaces[k];
+    core::Surface s;
+    s.id = static_cast<std::uint32_t>(k + 1);
+    s.type = r.type;
+    s.pointCount = static_cast<std::uint32_t>(r.fit.count);
+    s.supervoxelCount = static_cast<std::uint32_t>(r.supervoxels.size());
+    s.centroid = r.fit.centroid;
+    // Toward the sensor; without one, toward the middle of the cloud (the inside of a scanned room).
+    s.normal = core::orientToward(r.fit.normal, r.fit.centroid, origin ? *origin : cloudCentroid);
+    if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
+    s.rms = r.fit.rms();
+    s.curvature = curvCount[k + 1] ? static_cast<float>(curvSum[k + 1] / curvCount[k + 1])
+                                   : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
+    s.area = static_cast<float>(area[k + 1]);
+    s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
+    out.surfaces.push_back(s);
+  }
+
+  // Extent along the principal axes: one pass over the labelled points.
+  std::vector<Eigen::Vector3f> lo(m, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
+  std::vector<Eigen::Vector3f> hi(m, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t l = out.labels[i];
+    if (l == 0) continue;
+    const core::PcaFit& f = refined.surfaces[l - 1].fit;
+    const Eigen::Vector3f q = f.axes.transpose() * (cloud.positions[i] - f.centroid);
+    lo[l - 1] = lo[l - 1].cwiseMin(q);
+    hi[l - 1] = hi[l - 1].cwiseMax(q);
+  }
+  for (std::size_t k = 0; k < m; ++k)
+    if (out.surfaces[k].pointCount > 0) out.surfaces[k].extent = hi[k] - lo[k];
+}
+
+}  // namespace arsurf::segment

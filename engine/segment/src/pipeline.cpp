@@ -1,0 +1,104 @@
+// The staged pipeline: version bookkeeping, timing, and the one-shot detect.
+#include "arsurf/segment/pipeline.h"
+
+#include <chrono>
+
+#include "arsurf/segment/description.h"
+
+namespace arsurf::segment {
+namespace {
+
+template <class F>
+double timed(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Pipeline::Pipeline(std::unique_ptr<SupervoxelBuilder> builder) : builder_(std::move(builder)) {}
+
+void Pipeline::setCloud(std::shared_ptr<const core::Cloud> cloud) {
+  cloud_ = std::move(cloud);
+  ++cloudVersion_;
+}
+
+core::Status Pipeline::update(const core::Progress& progress) {
+  if (!cloud_) return core::makeError("no cloud to detect surfaces in");
+  if (auto bad = core::validate(params_)) return core::makeError(*bad);
+  const core::Cloud& cloud = *cloud_;
+  const core::Error cancelled{"cancelled"};
+  if (progress.cancelled()) return cancelled;
+
+  if (graph_.stale(params_.supervoxels, cloudVersion_)) {
+    core::Result<SupervoxelGraph> g = core::makeError("");
+    const double ms = timed([&] { g = builder_->build(cloud, params_.supervoxels, progress); });
+    if (!g) return g.error();
+    if (g->size() == 0) return core::makeError("supervoxels: no supervoxel could be formed from the valid points");
+    graph_.out = std::make_shared<const SupervoxelGraph>(std::move(g).value());
+    graph_.params = params_.supervoxels;
+    graph_.inputVersion = cloudVersion_;
+    graph_.ms = ms;
+    ++graph_.version;
+    ++runs_.supervoxels;
+  }
+  if (progress.cancelled()) return cancelled;
+
+  if (grow_.stale(params_.growing, graph_.version)) {
+    std::shared_ptr<const GrowingResult> out;
+    grow_.ms = timed([&] { out = std::make_shared<const GrowingResult>(growSurfaces(*graph_.out, params_.growing)); });
+    grow_.out = std::move(out);
+    grow_.params = params_.growing;
+    grow_.inputVersion = graph_.version;
+    ++grow_.version;
+    ++runs_.growing;
+  }
+  if (progress.cancelled()) return cancelled;
+
+  if (refine_.stale(params_.refine, grow_.version)) {
+    std::shared_ptr<const RefinementResult> out;
+    refine_.ms = timed([&] {
+      out = std::make_shared<const RefinementResult>(refineSurfaces(cloud, *graph_.out, *grow_.out, params_.refine));
+    });
+    refine_.out = std::move(out);
+    refine_.params = params_.refine;
+    refine_.inputVersion = grow_.version;
+    ++refine_.version;
+    ++runs_.refinement;
+  }
+  if (progress.cancelled()) return cancelled;
+
+  if (describe_.stale(params_.describe, refine_.version)) {
+    auto seg = std::make_shared<core::Segmentation>();
+    describe_.ms = timed([&] { describeSurfaces(cloud, *graph_.out, *refine_.out, params_.describe, *seg); });
+    seg->stats.supervoxels = static_cast<std::uint32_t>(graph_.out->size());
+    seg->stats.adjacencyEdges = static_cast<std::uint32_t>(graph_.out->edgeCount());
+    seg->stats.seeds = static_cast<std::uint32_t>(grow_.out->seeds.size());
+    seg->stats.criterionTests = grow_.out->criterionTests;
+    seg->stats.noiseCandidates = refine_.out->noiseCandidates;
+    seg->stats.recombined = refine_.out->recombined;
+    seg->seed = grow_.params.seed;
+    seg->timings = {{"supervoxels", graph_.ms}, {"growing", grow_.ms}, {"refinement", refine_.ms},
+                    {"description", describe_.ms}};
+    describe_.out = std::move(seg);
+    describe_.params = params_.describe;
+    describe_.inputVersion = refine_.version;
+    ++describe_.version;
+    ++runs_.description;
+  }
+  published_ = {cloud_, graph_.out, grow_.out, refine_.out, describe_.out};
+  return {};
+}
+
+core::Result<core::Segmentation> detectSurfaces(const core::Cloud& cloud, const core::DetectParams& params,
+                                                const core::Progress& progress) {
+  Pipeline p;
+  // The pipeline wants shared ownership; the caller keeps the cloud alive for this call, so alias it.
+  p.setCloud(std::shared_ptr<const core::Cloud>(std::shared_ptr<const core::Cloud>(), &cloud));
+  p.setParams(params);
+  if (auto s = p.update(progress); !s) return s.error();
+  return *p.result();
+}
+
+}  // namespace arsurf::segment

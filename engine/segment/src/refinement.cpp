@@ -1,0 +1,157 @@
+// Noise removal, plane/curved classification against the sensor's noise, and greedy planar recombination.
+#include "arsurf/segment/refinement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace arsurf::segment {
+namespace {
+
+// A surface under construction: its supervoxels and the merged moments of their points.
+struct Group {
+  std::vector<std::uint32_t> supervoxels;
+  core::Moments moments;
+  std::uint32_t points = 0;
+};
+
+// σ of a point's position along the plane normal: the sensor's depth noise at the point's range for clouds from a
+// sensor, a fixed σ for prebuilt models.
+class NoiseAt {
+ public:
+  NoiseAt(const core::Cloud& cloud, const core::RefineParams& p) : p_(p), origin_(cloud.sensorOrigin()) {}
+  double operator()(const Eigen::Vector3f& x) const {
+    if (!origin_) return p_.noiseSigma;
+    return p_.noise.sigma((x - *origin_).norm());
+  }
+
+ private:
+  const core::RefineParams& p_;
+  std::optional<Eigen::Vector3f> origin_;
+};
+
+void classify(const core::Cloud& cloud, const SupervoxelGraph& graph, const core::RefineParams& params,
+              const NoiseAt& sigmaAt, RefinedSurface& s) {
+  const core::Plane plane = s.fit.plane();
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::uint32_t sv : s.supervoxels) {
+    for (std::uint32_t p : graph.points(sv)) {
+      const Eigen::Vector3f& x = cloud.positions[p];
+      const double r = static_cast<double>(plane.signedDistance(x)) / sigmaAt(x);
+      sum += r * r;
+      ++count;
+    }
+  }
+  s.normalizedRms = count ? static_cast<float>(std::sqrt(sum / static_cast<double>(count))) : 0.0f;
+
+  // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
+  // slivers at depth edges have few points and noisy normals, and must not make a wall "curved".
+  std::vector<std::pair<float, std::uint32_t>> angles;  // (degrees, points)
+  angles.reserve(s.supervoxels.size());
+  std::uint64_t total = 0;
+  for (std::uint32_t sv : s.supervoxels) {
+    const auto deg = static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal)));
+    angles.emplace_back(deg, graph.pointCount(sv));
+    total += graph.pointCount(sv);
+  }
+  std::sort(angles.begin(), angles.end());
+  std::uint64_t acc = 0;
+  s.normalSpreadDeg = angles.empty() ? 0.0f : angles.back().first;
+  for (const auto& [deg, points] : angles) {
+    acc += points;
+    if (acc * 10 >= total * 9) {
+      s.normalSpreadDeg = deg;
+      break;
+    }
+  }
+
+  const bool flat = s.normalizedRms <= params.planeRmsSigmas && s.normalSpreadDeg <= params.planeNormalSpreadDeg;
+  s.type = flat ? core::SurfaceType::Plane : core::SurfaceType::Curved;
+}
+
+}  // namespace
+
+RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const GrowingResult& grown,
+                                const core::RefineParams& params) {
+  RefinementResult out;
+  const std::size_t nCand = grown.seeds.size();
+  std::vector<Group> groups(nCand);
+  for (std::size_t sv = 0; sv < graph.size(); ++sv) {
+    Group& g = groups[grown.candidateOf[sv]];
+    g.supervoxels.push_back(static_cast<std::uint32_t>(sv));
+    g.moments.merge(graph.moments[sv]);
+    g.points += graph.pointCount(sv);
+  }
+
+  // 1. Noise: candidates with fewer than minSupervoxels supervoxels.
+  std::vector<RefinedSurface> surfaces;
+  std::vector<core::Moments> moments;
+  for (Group& g : groups) {
+    if (g.supervoxels.size() < static_cast<std::size_t>(params.minSupervoxels)) {
+      ++out.noiseCandidates;
+      continue;
+    }
+    RefinedSurface s;
+    s.fit = g.moments.pca();
+    s.supervoxels = std::move(g.supervoxels);
+    surfaces.push_back(std::move(s));
+    moments.push_back(g.moments);
+  }
+
+  // 2. Plane or curved.
+  const NoiseAt sigmaAt(cloud, params);
+  for (RefinedSurface& s : surfaces) classify(cloud, graph, params, sigmaAt, s);
+
+  // 3. Planar recombination, largest first: each plane joins the first (largest) plane group whose current
+  // least-squares plane it matches — normals within mergeAngle, and each centroid within mergeDistance of the
+  // other's plane. Comparing against the group's refitted plane, not against any member, keeps a chain of
+  // slightly tilted planes from drifting into one.
+  std::vector<std::size_t> order(surfaces.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return surfaces[a].fit.count > surfaces[b].fit.count; });
+  const double maxAngle = core::degToRad(params.mergeAngleDeg);
+  std::vector<std::size_t> planeGroups;  // indices into `merged`
+  std::vector<RefinedSurface> merged;
+  std::vector<core::Moments> mergedMoments;
+  for (std::size_t i : order) {
+    RefinedSurface& s = surfaces[i];
+    if (s.type == core::SurfaceType::Plane) {
+      bool joined = false;
+      for (std::size_t gi : planeGroups) {
+        RefinedSurface& g = merged[gi];
+        const core::Plane gp = g.fit.plane(), sp = s.fit.plane();
+        if (core::axisAngle(gp.normal, sp.normal) > maxAngle) continue;
+        if (std::abs(gp.signedDistance(s.fit.centroid)) > params.mergeDistance) continue;
+        if (std::abs(sp.signedDistance(g.fit.centroid)) > params.mergeDistance) continue;
+        g.supervoxels.insert(g.supervoxels.end(), s.supervoxels.begin(), s.supervoxels.end());
+        mergedMoments[gi].merge(moments[i]);
+        g.fit = mergedMoments[gi].pca();
+        ++out.recombined;
+        joined = true;
+        break;
+      }
+      if (joined) continue;
+      planeGroups.push_back(merged.size());
+    }
+    merged.push_back(std::move(s));
+    mergedMoments.push_back(moments[i]);
+  }
+  // Recombined planes: measure again (the type stays plane: only planes were joined, on their planes' terms).
+  for (std::size_t gi : planeGroups) {
+    classify(cloud, graph, params, sigmaAt, merged[gi]);
+    merged[gi].type = core::SurfaceType::Plane;
+  }
+
+  // Largest first, so that surface 1 is the biggest.
+  std::stable_sort(merged.begin(), merged.end(),
+                   [](const RefinedSurface& a, const RefinedSurface& b) { return a.fit.count > b.fit.count; });
+  out.labelOf.assign(graph.size(), 0);
+  for (std::size_t k = 0; k < merged.size(); ++k)
+    for (std::uint32_t sv : merged[k].supervoxels) out.labelOf[sv] = static_cast<std::uint32_t>(k + 1);
+  out.surfaces = std::move(merged);
+  return out;
+}
+
+}  // namespace arsurf::segment

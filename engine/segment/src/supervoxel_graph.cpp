@@ -1,0 +1,79 @@
+// Building a SupervoxelGraph from any builder's per-point assignment and edges: renumbering, moments, normals.
+#include "arsurf/segment/supervoxel_graph.h"
+
+#include <algorithm>
+
+namespace arsurf::segment {
+
+SupervoxelGraph buildSupervoxelGraph(const core::Cloud& cloud, std::vector<std::int32_t> assignment,
+                                     std::span<const std::pair<std::uint32_t, std::uint32_t>> edges,
+                                     std::uint32_t minPoints) {
+  SupervoxelGraph g;
+  const std::size_t n = cloud.size();
+  // Count points per raw id; ids may be sparse, so find the largest first.
+  std::int32_t maxId = -1;
+  for (std::int32_t a : assignment) maxId = std::max(maxId, a);
+  std::vector<std::uint32_t> counts(static_cast<std::size_t>(maxId + 1), 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (assignment[i] >= 0 && cloud.isValid(i)) ++counts[static_cast<std::size_t>(assignment[i])];
+    else assignment[i] = -1;
+
+  // Dense renumbering in order of first point, dropping supervoxels too small for a normal.
+  std::vector<std::int32_t> remap(counts.size(), -1);
+  std::int32_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t a = assignment[i];
+    if (a < 0) continue;
+    if (remap[static_cast<std::size_t>(a)] == -1)
+      remap[static_cast<std::size_t>(a)] = counts[static_cast<std::size_t>(a)] >= minPoints ? next++ : -2;
+    assignment[i] = std::max<std::int32_t>(remap[static_cast<std::size_t>(a)], -1);
+  }
+  const auto m = static_cast<std::size_t>(next);
+
+  // Points as compressed rows (counting sort keeps each supervoxel's points in cloud order).
+  g.pointOffsets.assign(m + 1, 0);
+  for (std::int32_t a : assignment)
+    if (a >= 0) ++g.pointOffsets[static_cast<std::size_t>(a) + 1];
+  for (std::size_t i = 0; i < m; ++i) g.pointOffsets[i + 1] += g.pointOffsets[i];
+  g.pointIndices.resize(g.pointOffsets[m]);
+  std::vector<std::uint32_t> fill(g.pointOffsets.begin(), g.pointOffsets.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (assignment[i] >= 0) g.pointIndices[fill[static_cast<std::size_t>(assignment[i])]++] = static_cast<std::uint32_t>(i);
+
+  // Moments, centroid and PCA normal of each supervoxel's own points.
+  g.moments.resize(m);
+  g.centroids.resize(m);
+  g.normals.resize(m);
+  const auto origin = cloud.sensorOrigin();
+  g.orientedNormals = origin.has_value();
+  for (std::size_t s = 0; s < m; ++s) {
+    core::Moments& mo = g.moments[s];
+    for (std::uint32_t p : g.points(s)) mo.add(cloud.positions[p]);
+    const core::PcaFit fit = mo.pca();
+    g.centroids[s] = fit.centroid;
+    g.normals[s] = origin ? core::orientToward(fit.normal, fit.centroid, *origin) : fit.normal;
+  }
+
+  // Adjacency: remap, drop self loops and dropped supervoxels, symmetrize, sort, deduplicate.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> e;
+  e.reserve(edges.size() * 2);
+  for (auto [a, b] : edges) {
+    if (a >= remap.size() || b >= remap.size()) continue;
+    const std::int32_t ra = remap[a], rb = remap[b];
+    if (ra < 0 || rb < 0 || ra == rb) continue;
+    e.emplace_back(static_cast<std::uint32_t>(ra), static_cast<std::uint32_t>(rb));
+    e.emplace_back(static_cast<std::uint32_t>(rb), static_cast<std::uint32_t>(ra));
+  }
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end()), e.end());
+  g.adjOffsets.assign(m + 1, 0);
+  for (auto [a, b] : e) ++g.adjOffsets[a + 1];
+  for (std::size_t i = 0; i < m; ++i) g.adjOffsets[i + 1] += g.adjOffsets[i];
+  g.adjIndices.resize(e.size());
+  for (std::size_t i = 0; i < e.size(); ++i) g.adjIndices[i] = e[i].second;  // e is sorted by first, then second
+
+  g.pointToSupervoxel = std::move(assignment);
+  return g;
+}
+
+}  // namespace arsurf::segment

@@ -1,0 +1,74 @@
+// VCCS supervoxels through pcl::SupervoxelClustering, adapted to the SupervoxelBuilder interface.
+#include <pcl/point_types.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
+
+#include <map>
+
+#include "arsurf/segment/supervoxels.h"
+
+namespace arsurf::segment {
+namespace {
+
+class VccsBuilder final : public SupervoxelBuilder {
+ public:
+  std::string_view name() const override { return "vccs"; }
+
+  core::Result<SupervoxelGraph> build(const core::Cloud& cloud, const core::SupervoxelParams& params,
+                                      const core::Progress& progress) const override {
+    // VCCS gets the valid points only (it has no notion of NaN placeholders); `index` maps back to the cloud.
+    auto input = pcl::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
+    std::vector<std::uint32_t> index;
+    input->reserve(cloud.size());
+    index.reserve(cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (!cloud.isValid(i)) continue;
+      pcl::PointXYZRGBA p;
+      p.getVector3fMap() = cloud.positions[i];
+      if (cloud.hasColors()) {
+        p.r = cloud.colors[i].r;
+        p.g = cloud.colors[i].g;
+        p.b = cloud.colors[i].b;
+      }
+      p.a = 255;
+      input->push_back(p);
+      index.push_back(static_cast<std::uint32_t>(i));
+    }
+    if (input->empty()) return core::makeError("supervoxels: the cloud has no valid points");
+    if (progress.cancelled()) return core::makeError("cancelled");
+    progress.report("supervoxels", 0.0f);
+
+    pcl::SupervoxelClustering<pcl::PointXYZRGBA> vccs(params.voxelResolution, params.seedResolution);
+    using CT = core::SupervoxelParams::CameraTransform;
+    const bool camera = params.cameraTransform == CT::On ||
+                        (params.cameraTransform == CT::Auto && (cloud.organized() || cloud.intrinsics.has_value()));
+    vccs.setUseSingleCameraTransform(camera);
+    vccs.setInputCloud(input);
+    vccs.setColorImportance(params.colorWeight);
+    vccs.setSpatialImportance(params.spatialWeight);
+    vccs.setNormalImportance(params.normalWeight);
+    std::map<std::uint32_t, pcl::Supervoxel<pcl::PointXYZRGBA>::Ptr> clusters;
+    vccs.extract(clusters);
+    if (progress.cancelled()) return core::makeError("cancelled");
+
+    // Per-point supervoxel label (0 = unlabelled in PCL), mapped back to the cloud's indices.
+    const auto labelled = vccs.getLabeledCloud();
+    std::vector<std::int32_t> assignment(cloud.size(), -1);
+    if (labelled && labelled->size() == input->size()) {
+      for (std::size_t k = 0; k < labelled->size(); ++k) {
+        const std::uint32_t l = (*labelled)[k].label;
+        if (l != 0) assignment[index[k]] = static_cast<std::int32_t>(l);
+      }
+    }
+    std::multimap<std::uint32_t, std::uint32_t> adjacency;
+    vccs.getSupervoxelAdjacency(adjacency);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges(adjacency.begin(), adjacency.end());
+    progress.report("supervoxels", 1.0f);
+    return buildSupervoxelGraph(cloud, std::move(assignment), edges);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<SupervoxelBuilder> makeVccsBuilder() { return std::make_unique<VccsBuilder>(); }
+
+}  // namespace arsurf::segment

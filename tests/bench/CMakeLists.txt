@@ -1,0 +1,15 @@
+# arsurf_bench: the README's speed table (ours vs PCL's VCCS+LCCP, OrganizedMultiPlane, RegionGrowing). Not a test.
+if(NOT ARSURF_BUILD_BENCH)
+  return()
+endif()
+
+# PCL is included by pcl_methods.cpp alone; the rest compiles without PCL's include paths' weight.
+add_executable(arsurf_bench bench_main.cpp bench_method.cpp bench_clouds.cpp isolated_run.cpp bench_report.cpp
+                            pcl_methods.cpp)
+target_link_libraries(arsurf_bench PRIVATE arsurf::core arsurf::segment arsurf::io arsurf::scene arsurf::eval
+                                           CLI11::CLI11)
+target_compile_definitions(arsurf_bench PRIVATE
+  ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}"
+  ARSURF_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+arsurf_use_pcl(arsurf_bench)
+arsurf_warnings(arsurf_bench)

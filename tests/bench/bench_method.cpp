@@ -1,0 +1,68 @@
+// The method catalogue and the arsurf pipeline as a benchmarked method (no PCL here: see pcl_methods.cpp).
+#include "bench_method.h"
+
+#include <chrono>
+
+#include "arsurf/segment/pipeline.h"
+
+namespace arsurf::bench {
+namespace {
+
+class Ours final : public Method {
+ public:
+  core::Status prepare(const core::Cloud& cloud) override {
+    cloud_ = &cloud;
+    return {};
+  }
+
+  core::Result<MethodRun> run() override {
+    // detectSurfaces builds a fresh Pipeline, so nothing is cached from an earlier repeat.
+    auto seg = segment::detectSurfaces(*cloud_, core::DetectParams{});
+    if (!seg) return seg.error();
+    MethodRun out;
+    for (const auto& t : seg->timings) out.stages.push_back({t.stage, t.ms});
+    out.segments = static_cast<std::uint32_t>(seg->surfaces.size());
+    std::size_t planes = 0;
+    for (const auto& s : seg->surfaces) planes += s.type == core::SurfaceType::Plane ? 1 : 0;
+    out.note = std::to_string(seg->stats.supervoxels) + " supervoxels, " + std::to_string(seg->stats.seeds) +
+               " seeds, " + std::to_string(planes) + " planes + " + std::to_string(seg->surfaces.size() - planes) +
+               " curved";
+    out.labels = std::move(seg->labels);
+    return out;
+  }
+
+ private:
+  const core::Cloud* cloud_ = nullptr;
+};
+
+}  // namespace
+
+const std::vector<MethodInfo>& methodCatalogue() {
+  static const std::vector<MethodInfo> kMethods = {
+      {"ours", "ours", false},
+      {"lccp", "VCCS+LCCP", false},
+      {"omps", "OrganizedMultiPlane", true},
+      {"rg", "RegionGrowing", false},
+  };
+  return kMethods;
+}
+
+const MethodInfo* findMethod(std::string_view key) {
+  for (const auto& m : methodCatalogue())
+    if (m.key == key) return &m;
+  return nullptr;
+}
+
+std::unique_ptr<Method> makeOurs() {
+  return std::make_unique<Ours>();
+}
+
+std::unique_ptr<Method> makeMethod(std::string_view key) {
+  if (key == "ours") return makeOurs();
+  if (key == "lccp") return makeVccsLccp(core::DetectParams{}.supervoxels);
+  if (key == "omps") return makeOrganizedMultiPlane();
+  if (key == "rg") return makeRegionGrowing();
+  return nullptr;
+}
+
+}  // namespace arsurf::bench

@@ -1,0 +1,6 @@
+# Unit tests, one folder per engine module (no GL; no files outside the repository).
+foreach(module core io segment scene eval app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

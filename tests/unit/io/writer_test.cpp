@@ -1,0 +1,213 @@
+// Labelled PLY / PCD writers (read back through readCloud) and writeAtomically's all-or-nothing guarantee.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "arsurf/io/cloud_io.h"
+#include "arsurf_test/data.h"
+#include "io_fixtures.h"
+
+namespace arsurf::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+const float kNan = std::numeric_limits<float>::quiet_NaN();
+
+// A 3x2 organized cloud with one missing point (index 2) and colours; labels and curvatures made up per point.
+core::Cloud organizedCloud() {
+  core::Cloud c;
+  c.width = 3;
+  c.height = 2;
+  c.positions = {{0, 0, 1}, {0.5f, 0, 1}, core::missingPoint(), {0, 0.5f, 1.5f}, {0.5f, 0.5f, 2}, {1, 1, 3}};
+  c.colors = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, {10, 11, 12}, {13, 14, 15}, {200, 100, 50}};
+  return c;
+}
+
+core::Segmentation segmentationFor(const core::Cloud& c) {
+  core::Segmentation s;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    s.labels.push_back(c.isValid(i) ? static_cast<std::uint32_t>(i % 2 + 1) : 0u);
+    s.curvature.push_back(c.isValid(i) ? 0.25f * static_cast<float>(i) : kNan);
+  }
+  return s;
+}
+
+std::vector<std::string> folderEntries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// PLY keeps valid points only, in input order, so point j of the file is the j-th valid input point.
+TEST(LabelledWriters, PlyRoundTripValidPointsInOrder) {
+  const auto dir = test::scratchDir("io_write_ply");
+  const core::Cloud c = organizedCloud();
+  const core::Segmentation s = segmentationFor(c);
+  ASSERT_TRUE(writeLabelled(dir / "out.ply", c, s).ok());
+  auto r = readCloud(dir / "out.ply");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r->size(), 5u);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c.isValid(i)) continue;
+    EXPECT_EQ(r->positions[j], c.positions[i]) << i;
+    EXPECT_EQ(r->colors.at(j), c.colors[i]) << i;
+    EXPECT_EQ(r->labels.at(j), s.labels[i]) << i;
+    ++j;
+  }
+  // The header is the documented one: binary little-endian, x y z red green blue label curvature.
+  const std::string bytes = test::readFile(dir / "out.ply");
+  EXPECT_EQ(bytes.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  EXPECT_NE(bytes.find("element vertex 5\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+                       "property uchar green\nproperty uchar blue\nproperty uint label\nproperty float curvature\n"
+                       "end_header\n"),
+            std::string::npos);
+  EXPECT_EQ(bytes.size(), bytes.find("end_header\n") + 11 + 5 * 23);  // 3 floats + 3 bytes + uint + float
+}
+
+TEST(LabelledWriters, PlyWithoutColoursIsGrey) {
+  const auto dir = test::scratchDir("io_write_ply_grey");
+  core::Cloud c = organizedCloud();
+  c.colors.clear();
+  ASSERT_TRUE(writeLabelledPly(dir / "out.ply", c, segmentationFor(c)).ok());
+  auto r = readCloud(dir / "out.ply");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  for (const auto& col : r->colors) EXPECT_EQ(col, (core::Rgb{128, 128, 128}));  // the documented grey
+}
+
+// PCD keeps the grid: 3x2, the missing point still missing, with label 0.
+TEST(LabelledWriters, PcdRoundTripKeepsGridAndNan) {
+  const auto dir = test::scratchDir("io_write_pcd");
+  const core::Cloud c = organizedCloud();
+  core::Segmentation s = segmentationFor(c);
+  s.labels[2] = 99;  // whatever the segmentation says, a missing point is written with label 0
+  ASSERT_TRUE(writeLabelled(dir / "out.pcd", c, s).ok());
+  auto r = readCloud(dir / "out.pcd");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->width, 3u);
+  EXPECT_EQ(r->height, 2u);
+  ASSERT_EQ(r->size(), 6u);
+  EXPECT_FALSE(r->isValid(2));
+  EXPECT_EQ(r->labels.at(2), 0u);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c.isValid(i)) continue;
+    EXPECT_EQ(r->positions[i], c.positions[i]) << i;
+    EXPECT_EQ(r->colors.at(i), c.colors[i]) << i;
+    EXPECT_EQ(r->labels.at(i), s.labels[i]) << i;
+  }
+  const std::string bytes = test::readFile(dir / "out.pcd");
+  EXPECT_NE(bytes.find("FIELDS x y z rgb label curvature\nSIZE 4 4 4 4 4 4\nTYPE F F F U U F\n"), std::string::npos);
+  EXPECT_NE(bytes.find("DATA binary\n"), std::string::npos);
+}
+
+TEST(LabelledWriters, PcdWithoutColoursHasNoRgbField) {
+  const auto dir = test::scratchDir("io_write_pcd_nocolour");
+  core::Cloud c = organizedCloud();
+  c.colors.clear();
+  ASSERT_TRUE(writeLabelledPcd(dir / "out.pcd", c, segmentationFor(c)).ok());
+  EXPECT_NE(test::readFile(dir / "out.pcd").find("FIELDS x y z label curvature\n"), std::string::npos);
+  auto r = readCloud(dir / "out.pcd");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_FALSE(r->hasColors());
+  EXPECT_EQ(r->labels, segmentationFor(c).labels);
+}
+
+TEST(LabelledWriters, PcdViewpointRoundTrips) {
+  const auto dir = test::scratchDir("io_write_pcd_viewpoint");
+  core::Cloud c = organizedCloud();
+  c.viewpoint = Eigen::Vector3f(0.5f, 1.25f, -2.0f);
+  ASSERT_TRUE(writeLabelledPcd(dir / "out.pcd", c, segmentationFor(c)).ok());
+  auto r = readCloud(dir / "out.pcd");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_TRUE(r->viewpoint.has_value());
+  EXPECT_EQ(*r->viewpoint, *c.viewpoint);
+}
+
+TEST(LabelledWritersErrors, SegmentationSizeMismatch) {
+  const auto dir = test::scratchDir("io_write_mismatch");
+  const core::Cloud c = organizedCloud();
+  core::Segmentation s = segmentationFor(c);
+  s.labels.pop_back();
+  for (const char* file : {"out.ply", "out.pcd"}) {
+    auto st = writeLabelled(dir / file, c, s);
+    ASSERT_FALSE(st.ok()) << file;
+    EXPECT_NE(st.error().message.find("5 labels but the cloud has 6 points"), std::string::npos) << st.error().message;
+  }
+  s = segmentationFor(c);
+  s.curvature.clear();
+  auto st = writeLabelledPcd(dir / "out.pcd", c, s);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("0 curvatures"), std::string::npos) << st.error().message;
+  EXPECT_TRUE(folderEntries(dir).empty());
+}
+
+TEST(LabelledWritersErrors, UnknownExtension) {
+  const auto dir = test::scratchDir("io_write_ext");
+  const core::Cloud c = organizedCloud();
+  auto st = writeLabelled(dir / "out.obj", c, segmentationFor(c));
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("'.obj'"), std::string::npos) << st.error().message;
+}
+
+TEST(WriteAtomically, ReplacesTheFileAndLeavesNoTemporary) {
+  const auto dir = test::scratchDir("io_atomic_ok");
+  test::writeFile(dir / "f.txt", "old");
+  auto st = writeAtomically(dir / "f.txt", [](std::ostream& os) {
+    os << "new contents";
+    return core::Status{};
+  });
+  ASSERT_TRUE(st.ok()) << st.error().message;
+  EXPECT_EQ(test::readFile(dir / "f.txt"), "new contents");
+  EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"f.txt"});
+}
+
+TEST(WriteAtomically, FailingWriteLeavesTheOldFileAndNoTemporary) {
+  const auto dir = test::scratchDir("io_atomic_fail");
+  const std::string old = std::string("old\0bytes\n", 10);
+  test::writeFile(dir / "f.pcd", old);
+  auto st = writeAtomically(dir / "f.pcd", [](std::ostream& os) -> core::Status {
+    os << "half a file";
+    return core::makeError("f.pcd: made-up failure half way");
+  });
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.error().message, "f.pcd: made-up failure half way");
+  EXPECT_EQ(test::readFile(dir / "f.pcd"), old);
+  EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"f.pcd"});
+}
+
+TEST(WriteAtomically, ThrowingWriteIsAnErrorNotAnException) {
+  const auto dir = test::scratchDir("io_atomic_throw");
+  test::writeFile(dir / "f.pcd", "old");
+  auto st = writeAtomically(dir / "f.pcd", [](std::ostream&) -> core::Status { throw std::runtime_error("boom"); });
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("boom"), std::string::npos) << st.error().message;
+  EXPECT_EQ(test::readFile(dir / "f.pcd"), "old");
+  EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"f.pcd"});
+}
+
+TEST(WriteAtomically, MissingFolderIsAnError) {
+  const auto dir = test::scratchDir("io_atomic_nofolder");
+  const core::Cloud c = organizedCloud();
+  auto st = writeLabelledPcd(dir / "absent" / "out.pcd", c, segmentationFor(c));
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("does not exist"), std::string::npos) << st.error().message;
+  EXPECT_TRUE(folderEntries(dir).empty());
+}
+
+// Renaming a file over a directory fails: the directory and its contents stay, and the temporary is removed.
+TEST(WriteAtomically, TargetIsADirectory) {
+  const auto dir = test::scratchDir("io_atomic_dir");
+  fs::create_directory(dir / "out.ply");
+  test::writeFile(dir / "out.ply" / "keep.txt", "keep");
+  const core::Cloud c = organizedCloud();
+  auto st = writeLabelledPly(dir / "out.ply", c, segmentationFor(c));
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(test::readFile(dir / "out.ply" / "keep.txt"), "keep");
+  EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"out.ply"});
+}
+
+}  // namespace
+}  // namespace arsurf::io

@@ -1,0 +1,172 @@
+// The detector on the built-in scenes, whose ground truth is exact: what issue "surface detector" promises a user.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "arsurf/eval/metrics.h"
+#include "arsurf/scene/builtin.h"
+#include "arsurf/segment/pipeline.h"
+
+namespace arsurf::segment {
+namespace {
+
+struct DetectRun {
+  scene::BuiltinScene scene;
+  core::Segmentation seg;
+  eval::EvalReport report;
+};
+
+DetectRun detect(const std::string& spec, const core::DetectParams& params = {}) {
+  DetectRun r;
+  auto s = scene::makeBuiltin(spec);
+  EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
+  if (!s.ok()) return r;
+  r.scene = std::move(s).value();
+  auto seg = detectSurfaces(r.scene.cloud, params);
+  EXPECT_TRUE(seg.ok()) << (seg.ok() ? "" : seg.error().message);
+  if (!seg.ok()) return r;
+  r.seg = std::move(seg).value();
+  r.report = eval::evaluate(r.scene.cloud.labels, r.seg.labels);
+  return r;
+}
+
+const scene::GroundTruthSurface* find(const scene::BuiltinScene& s, const std::string& name) {
+  for (const auto& g : s.surfaces)
+    if (g.name == name) return &g;
+  return nullptr;
+}
+
+const eval::RegionScore* regionOf(const eval::EvalReport& r, std::uint32_t label) {
+  for (const auto& g : r.regions)
+    if (g.label == label) return &g;
+  return nullptr;
+}
+
+// The ground-truth regions holding at least 1 % of the valid points: the surfaces a user would call "the surfaces".
+std::vector<std::uint32_t> mainRegions(const DetectRun& r) {
+  std::vector<std::uint32_t> out;
+  const double valid = static_cast<double>(r.scene.cloud.validCount());
+  for (const auto& g : r.report.regions)
+    if (g.points >= 0.01 * valid) out.push_back(g.label);
+  return out;
+}
+
+TEST(DetectBuiltin, MainSurfacesAreCorrectDetectionsOnMostRooms) {
+  // Issue: at default parameters every ground-truth surface of at least ~1 % of the valid points is a Hoover
+  // correct detection at T = 0.8 on most scenes. "Most" = at least 4 of 5 seeds; every scene must get at least
+  // all but one of them.
+  int perfect = 0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const DetectRun r = detect("room?seed=" + std::to_string(seed));
+    int missed = 0;
+    std::string which;
+    for (std::uint32_t l : mainRegions(r)) {
+      const auto* g = regionOf(r.report, l);
+      if (!g->correct) {
+        ++missed;
+        for (const auto& s : r.scene.surfaces)
+          if (s.label == l) which += " " + s.name + "(best IoU " + std::to_string(g->bestIou) + ")";
+      }
+    }
+    EXPECT_LE(missed, 1) << "room seed " << seed << " missed:" << which;
+    perfect += missed == 0;
+    if (missed) std::cout << "room seed " << seed << " missed:" << which << "\n";
+  }
+  EXPECT_GE(perfect, 4);
+}
+
+TEST(DetectBuiltin, SphereAndCylinderAreOneCurvedSurfaceAtMu02) {
+  core::DetectParams p;
+  p.growing.mu = 0.2f;
+  for (int seed = 1; seed <= 3; ++seed) {
+    const DetectRun r = detect("room?seed=" + std::to_string(seed), p);
+    for (const char* name : {"sphere", "cylinder"}) {
+      const auto* gt = find(r.scene, name);
+      ASSERT_NE(gt, nullptr) << name;
+      const auto* g = regionOf(r.report, gt->label);
+      ASSERT_NE(g, nullptr);
+      EXPECT_TRUE(g->correct) << name << " seed " << seed << ": best IoU " << g->bestIou;
+      ASSERT_GT(g->bestMachine, 0u);
+      EXPECT_EQ(r.seg.surfaces[g->bestMachine - 1].type, core::SurfaceType::Curved) << name << " seed " << seed;
+    }
+  }
+}
+
+TEST(DetectBuiltin, AtMuZeroTheSphereSplitsIntoPieces) {
+  // μ = 0 is planar detection: no piece may hold 80 % of the sphere, and it takes several pieces to cover it.
+  core::DetectParams p;
+  p.growing.mu = 0.0f;
+  const DetectRun r = detect("room?seed=1", p);
+  const auto* gt = find(r.scene, "sphere");
+  ASSERT_NE(gt, nullptr);
+  std::map<std::uint32_t, int> pieces;
+  int total = 0;
+  for (std::size_t i = 0; i < r.seg.labels.size(); ++i)
+    if (r.scene.cloud.labels[i] == gt->label) {
+      ++total;
+      if (r.seg.labels[i] != 0) ++pieces[r.seg.labels[i]];
+    }
+  int big = 0;
+  for (auto [label, n] : pieces) {
+    EXPECT_LT(n, 0.8 * total) << "one piece holds most of the sphere at mu = 0";
+    big += n >= 0.05 * total;
+  }
+  EXPECT_GE(big, 2);
+}
+
+TEST(DetectBuiltin, AnOccludedPlaneIsRecombinedIntoOne) {
+  // The split wall is seen as disjoint parts; planar recombination joins them into one plane.
+  const DetectRun r = detect("occluded");
+  const auto* gt = find(r.scene, "wall-split");
+  ASSERT_NE(gt, nullptr);
+  const auto* g = regionOf(r.report, gt->label);
+  ASSERT_NE(g, nullptr);
+  EXPECT_TRUE(g->correct) << "best IoU " << g->bestIou;
+  EXPECT_GE(r.seg.stats.recombined, 1u);
+  ASSERT_GT(g->bestMachine, 0u);
+  EXPECT_EQ(r.seg.surfaces[g->bestMachine - 1].type, core::SurfaceType::Plane);
+}
+
+TEST(DetectBuiltin, SphereCurvatureIsOneOverRadius) {
+  // METHOD.md §5: a sphere of radius r reads ≈ 1/r. Issue: within 25 %.
+  for (const char* spec : {"sphere", "sphere?radius=0.35"}) {
+    const DetectRun r = detect(spec);
+    const auto* gt = find(r.scene, "sphere");
+    ASSERT_NE(gt, nullptr);
+    const auto* g = regionOf(r.report, gt->label);
+    ASSERT_NE(g, nullptr);
+    ASSERT_GT(g->bestMachine, 0u);
+    const float k = r.seg.surfaces[g->bestMachine - 1].curvature;
+    EXPECT_NEAR(k, 1.0f / gt->radius, 0.25f / gt->radius) << spec;
+  }
+}
+
+TEST(DetectBuiltin, PlanesReadNearZeroCurvatureAndFitTheirGroundTruth) {
+  const DetectRun r = detect("room?seed=2");
+  for (const char* name : {"floor", "wall-left", "wall-right", "table-top"}) {
+    const auto* gt = find(r.scene, name);
+    ASSERT_NE(gt, nullptr) << name;
+    const auto* g = regionOf(r.report, gt->label);
+    ASSERT_TRUE(g && g->bestMachine > 0) << name;
+    const core::Surface& s = r.seg.surfaces[g->bestMachine - 1];
+    EXPECT_EQ(s.type, core::SurfaceType::Plane) << name;
+    // The normal of a least-squares fit to thousands of points: within 2° of the exact plane.
+    EXPECT_GT(s.normal.dot(gt->normal), std::cos(2.0 * 3.14159265 / 180.0)) << name;
+    // Far below the sphere's 1/r (≈ 5 /m): only the supervoxel normals' noise.
+    EXPECT_LT(s.curvature, 0.6f) << name;
+  }
+  // The floor faces up.
+  const auto* floor = find(r.scene, "floor");
+  const auto* g = regionOf(r.report, floor->label);
+  EXPECT_EQ(r.seg.surfaces[g->bestMachine - 1].orientation, core::Orientation::HorizontalUp);
+}
+
+TEST(DetectBuiltin, SameSeedSameLabels) {
+  const DetectRun a = detect("room?seed=4");
+  const DetectRun b = detect("room?seed=4");
+  EXPECT_EQ(a.seg.labels, b.seg.labels);
+  EXPECT_EQ(a.seg.surfaces.size(), b.seg.surfaces.size());
+}
+
+}  // namespace
+}  // namespace arsurf::segment
