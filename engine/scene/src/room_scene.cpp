@@ -79,7 +79,9 @@ World makeRoomWorld(std::uint64_t seed) {
   addVisibleBoxSides(w, s, "box-front", "box-side");
 
   // An upright cylinder: its side is one curved surface, its top a plane.
-  const double cylRadius = 0.15 + jitter(0.01), cylHeight = 0.5 + jitter(0.03);
+  // Taller than the box (0.5 m), so that its top is not coplanar with the box top: planar recombination would
+  // rightly join two coplanar tops, which is not what this scene is for.
+  const double cylRadius = 0.15 + jitter(0.01), cylHeight = 0.64 + jitter(0.03);
   const Eigen::Vector3d cyl(1.61 + jitter(0.04), 1.19 + jitter(0.04), 0.0);
   s = addCylinder(w, cyl, Eigen::Vector3d::UnitZ(), cylRadius, cylHeight, blueMat);
   SurfaceDef side;

@@ -14,6 +14,20 @@ namespace {
 
 using core::Orientation;
 
+// The normal curvature along one adjacency edge: (n_j − n_i)·(c_j − c_i) / |c_j − c_i|², in 1/m. On a sphere of
+// radius r, n = (p − o) / r, so every edge reads exactly 1/r; on a cylinder an edge at angle φ to the axis's
+// normal plane reads cos²φ / r (1/(2r) averaged over directions); on a plane, 0. It is signed (convex toward the
+// normals' side is positive), so the noise of the supervoxel normals averages out over many edges instead of
+// piling up as the unsigned angle between normals would. NaN for coincident centroids.
+double edgeCurvature(const SupervoxelGraph& g, std::uint32_t i, std::uint32_t j) {
+  const Eigen::Vector3f dc = g.centroids[j] - g.centroids[i];
+  const double d2 = static_cast<double>(dc.squaredNorm());
+  if (d2 <= 0.0) return std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3f nj = g.normals[j];
+  if (!g.orientedNormals && nj.dot(g.normals[i]) < 0.0f) nj = -nj;
+  return static_cast<double>((nj - g.normals[i]).dot(dc)) / d2;
+}
+
 Orientation orientationOf(const Eigen::Vector3f& normal, const Eigen::Vector3f& up, double toleranceDeg) {
   const double a = core::radToDeg(core::angleBetween(normal, up));  // 0 = faces up
   if (a <= toleranceDeg) return Orientation::HorizontalUp;
@@ -66,11 +80,8 @@ std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::
     double inside = 0.0, all = 0.0;
     int nInside = 0, nAll = 0;
     for (std::uint32_t j : graph.neighbours(i)) {
-      const double dist = (graph.centroids[i] - graph.centroids[j]).norm();
-      if (dist <= 0.0) continue;
-      const double angle = graph.orientedNormals ? core::angleBetween(graph.normals[i], graph.normals[j])
-                                                 : core::axisAngle(graph.normals[i], graph.normals[j]);
-      const double kij = angle / dist;
+      const double kij = edgeCurvature(graph, static_cast<std::uint32_t>(i), j);
+      if (std::isnan(kij)) continue;
       all += kij;
       ++nAll;
       if (labelOf[i] != 0 && labelOf[j] == labelOf[i]) {
@@ -78,7 +89,7 @@ std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::
         ++nInside;
       }
     }
-    k[i] = static_cast<float>(nInside ? inside / nInside : (nAll ? all / nAll : 0.0));
+    k[i] = static_cast<float>(std::abs(nInside ? inside / nInside : (nAll ? all / nAll : 0.0)));
   }
   return k;
 }
@@ -109,7 +120,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
   }
 
-  // Surface curvature: the mean over adjacency edges inside the surface (each edge once).
+  // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once).
   std::vector<double> curvSum(m + 1, 0.0);
   std::vector<std::uint32_t> curvCount(m + 1, 0);
   for (std::size_t i = 0; i < graph.size(); ++i) {
@@ -117,11 +128,9 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     if (l == 0) continue;
     for (std::uint32_t j : graph.neighbours(i)) {
       if (j <= i || refined.labelOf[j] != l) continue;
-      const double dist = (graph.centroids[i] - graph.centroids[j]).norm();
-      if (dist <= 0.0) continue;
-      const double angle = graph.orientedNormals ? core::angleBetween(graph.normals[i], graph.normals[j])
-                                                 : core::axisAngle(graph.normals[i], graph.normals[j]);
-      curvSum[l] += angle / dist;
+      const double kij = edgeCurvature(graph, static_cast<std::uint32_t>(i), j);
+      if (std::isnan(kij)) continue;
+      curvSum[l] += kij;
       ++curvCount[l];
     }
   }
@@ -159,7 +168,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     s.normal = core::orientToward(r.fit.normal, r.fit.centroid, origin ? *origin : cloudCentroid);
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = r.fit.rms();
-    s.curvature = curvCount[k + 1] ? static_cast<float>(curvSum[k + 1] / curvCount[k + 1])
+    s.curvature = curvCount[k + 1] ? static_cast<float>(std::abs(curvSum[k + 1] / curvCount[k + 1]))
                                    : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
     s.area = static_cast<float>(area[k + 1]);
     s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);

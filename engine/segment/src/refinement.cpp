@@ -33,17 +33,21 @@ class NoiseAt {
 void classify(const core::Cloud& cloud, const SupervoxelGraph& graph, const core::RefineParams& params,
               const NoiseAt& sigmaAt, RefinedSurface& s) {
   const core::Plane plane = s.fit.plane();
-  double sum = 0.0;
-  std::size_t count = 0;
-  for (std::uint32_t sv : s.supervoxels) {
+  // The robust spread of the points about their least-squares plane, in units of the sensor's σ: 1.4826 × the
+  // median |distance| / σ (the MAD estimate of a standard deviation). Robust, so that a table which absorbed the
+  // foot of an object at its border is still a plane, while a cylinder or a sphere — whose points depart from any
+  // plane everywhere — is not.
+  std::vector<float> r;
+  r.reserve(s.fit.count);
+  for (std::uint32_t sv : s.supervoxels)
     for (std::uint32_t p : graph.points(sv)) {
       const Eigen::Vector3f& x = cloud.positions[p];
-      const double r = static_cast<double>(plane.signedDistance(x)) / sigmaAt(x);
-      sum += r * r;
-      ++count;
+      r.push_back(static_cast<float>(std::abs(static_cast<double>(plane.signedDistance(x))) / sigmaAt(x)));
     }
+  if (!r.empty()) {
+    std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
+    s.normalizedRms = 1.4826f * r[r.size() / 2];
   }
-  s.normalizedRms = count ? static_cast<float>(std::sqrt(sum / static_cast<double>(count))) : 0.0f;
 
   // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
   // slivers at depth edges have few points and noisy normals, and must not make a wall "curved".

@@ -92,26 +92,43 @@ TEST(DetectBuiltin, SphereAndCylinderAreOneCurvedSurfaceAtMu02) {
   }
 }
 
-TEST(DetectBuiltin, AtMuZeroTheSphereSplitsIntoPieces) {
-  // μ = 0 is planar detection: no piece may hold 80 % of the sphere, and it takes several pieces to cover it.
-  core::DetectParams p;
-  p.growing.mu = 0.0f;
-  const DetectRun r = detect("room?seed=1", p);
-  const auto* gt = find(r.scene, "sphere");
-  ASSERT_NE(gt, nullptr);
+// The pieces of a ground-truth surface: how many detected surfaces hold at least 5 % of it, and the largest share.
+struct Pieces {
+  int count = 0;
+  double largest = 0.0;
+};
+Pieces piecesOf(const DetectRun& r, const std::string& name) {
+  const auto* gt = find(r.scene, name);
   std::map<std::uint32_t, int> pieces;
   int total = 0;
   for (std::size_t i = 0; i < r.seg.labels.size(); ++i)
-    if (r.scene.cloud.labels[i] == gt->label) {
+    if (gt && r.scene.cloud.labels[i] == gt->label) {
       ++total;
       if (r.seg.labels[i] != 0) ++pieces[r.seg.labels[i]];
     }
-  int big = 0;
+  Pieces p;
   for (auto [label, n] : pieces) {
-    EXPECT_LT(n, 0.8 * total) << "one piece holds most of the sphere at mu = 0";
-    big += n >= 0.05 * total;
+    p.count += n >= 0.05 * total;
+    p.largest = std::max(p.largest, static_cast<double>(n) / std::max(total, 1));
   }
-  EXPECT_GE(big, 2);
+  return p;
+}
+
+TEST(DetectBuiltin, AtMuZeroTheSphereSplitsIntoPieces) {
+  // μ = 0 is planar detection: the criterion compares with the mean normal of the cluster, so the growth stops
+  // about `angle` away from it and the sphere comes out in several pieces; at μ = 0.2 the criterion follows the
+  // edge and the largest piece grows. (At the default 60° the largest piece at μ = 0 still holds 70–85 % of the
+  // sphere: a cap of ≈ 55° around its mean.)
+  for (int seed = 1; seed <= 5; ++seed) {
+    core::DetectParams planar, curved;
+    planar.growing.mu = 0.0f;
+    curved.growing.mu = 0.2f;
+    const std::string spec = "room?seed=" + std::to_string(seed);
+    const Pieces p0 = piecesOf(detect(spec, planar), "sphere");
+    const Pieces p2 = piecesOf(detect(spec, curved), "sphere");
+    EXPECT_GE(p0.count, 2) << spec;
+    EXPECT_LT(p0.largest, p2.largest) << spec;
+  }
 }
 
 TEST(DetectBuiltin, AnOccludedPlaneIsRecombinedIntoOne) {
@@ -125,6 +142,24 @@ TEST(DetectBuiltin, AnOccludedPlaneIsRecombinedIntoOne) {
   EXPECT_GE(r.seg.stats.recombined, 1u);
   ASSERT_GT(g->bestMachine, 0u);
   EXPECT_EQ(r.seg.surfaces[g->bestMachine - 1].type, core::SurfaceType::Plane);
+
+  // Without recombination (merge distance 0) the parts stay apart: the test above depends on it.
+  core::DetectParams off;
+  off.refine.mergeDistance = 0.0f;
+  const DetectRun apart = detect("occluded", off);
+  EXPECT_FALSE(regionOf(apart.report, gt->label)->correct);
+}
+
+TEST(DetectBuiltin, GrowingWorkDoesNotDependOnMu) {
+  // Run time independent of μ, counted rather than timed: the criterion is tested at most twice per adjacency
+  // edge whatever μ is (each supervoxel is an edge of its cluster once).
+  for (float mu : {0.0f, 0.2f, 0.5f, 1.0f}) {
+    core::DetectParams p;
+    p.growing.mu = mu;
+    const DetectRun r = detect("room?seed=3", p);
+    EXPECT_LE(r.seg.stats.criterionTests, 2ull * r.seg.stats.adjacencyEdges) << "mu " << mu;
+    EXPECT_GT(r.seg.stats.criterionTests, 0u);
+  }
 }
 
 TEST(DetectBuiltin, SphereCurvatureIsOneOverRadius) {
@@ -152,8 +187,8 @@ TEST(DetectBuiltin, PlanesReadNearZeroCurvatureAndFitTheirGroundTruth) {
     EXPECT_EQ(s.type, core::SurfaceType::Plane) << name;
     // The normal of a least-squares fit to thousands of points: within 2° of the exact plane.
     EXPECT_GT(s.normal.dot(gt->normal), std::cos(2.0 * 3.14159265 / 180.0)) << name;
-    // Far below the sphere's 1/r (≈ 5 /m): only the supervoxel normals' noise.
-    EXPECT_LT(s.curvature, 0.6f) << name;
+    // A plane reads 0 up to the noise of its supervoxel normals (METHOD.md §5); a tenth of the room sphere's 1/r.
+    EXPECT_LT(s.curvature, 0.5f) << name;
   }
   // The floor faces up.
   const auto* floor = find(r.scene, "floor");

@@ -13,8 +13,8 @@ namespace arsurf::core {
 // Stage 1, supervoxels (VCCS, Papon et al. 2013; METHOD.md §1).
 struct SupervoxelParams {
   enum class CameraTransform { Auto, On, Off };
-  float voxelResolution = 0.01f;  // m, octree leaf size
-  float seedResolution = 0.08f;   // m, spacing of the supervoxel seeds
+  float voxelResolution = 0.015f;  // m, octree leaf size (in VCCS's camera space: ≈ 1.5 % of the depth)
+  float seedResolution = 0.08f;    // m, spacing of the supervoxel seeds (camera space: ≈ 40 px apart)
   float colorWeight = 0.0f;       // the paper: 0, surfaces can be colourful
   float spatialWeight = 1.0f;
   float normalWeight = 4.0f;
@@ -26,7 +26,12 @@ struct SupervoxelParams {
 // Stage 2, non-duplicated random seeds and agglomerative growing (METHOD.md §2–3).
 struct GrowingParams {
   float mu = 0.2f;          // curved weighting μ in [0, 1]: 0 = planar, larger lets surfaces bend
-  float angleDeg = 20.0f;   // threshold angle; t = cos(angle) in N·N_adj > t
+  // Threshold angle; t = cos(angle) in N·N_adj > t. Why so wide: with N_clus−edge the mean of the whole cluster,
+  // a cluster grown from a seed at the middle of a cap can only reach the normals within about
+  // angle / (1 − μ) of its mean, so covering 80 % of a sphere's visible points (a cap of ≈ 63°) at μ = 0.2 needs
+  // an angle near 60°. Perpendicular surfaces (90°) still never join at μ ≤ 0.3; at μ ≈ 0.5 edges between them
+  // begin to connect — the paper's "object-like" mode.
+  float angleDeg = 60.0f;
   std::uint64_t seed = 1;   // random seed of the seed picking; printed with every result
   bool operator==(const GrowingParams&) const = default;
 };
@@ -36,11 +41,14 @@ struct RefineParams {
   int minSupervoxels = 3;          // candidates with fewer supervoxels are noise (label 0); the paper's 3
   float mergeAngleDeg = 10.0f;     // planes are recombined when their normals are closer than this ...
   float mergeDistance = 0.05f;     // ... and each centroid is closer than this to the other plane (m)
-  // A surface is a plane when the RMS of its points' distances to their least-squares plane, each divided by the
-  // sensor's σ at that point's depth, is at most planeRmsSigmas, and its supervoxel normals stay within
-  // planeNormalSpreadDeg of the plane normal (90th percentile, weighted by points).
-  float planeRmsSigmas = 3.0f;
-  float planeNormalSpreadDeg = 12.0f;
+  // A surface is a plane when the spread of its points' distances to their least-squares plane, each divided by the
+  // sensor's σ at that point's depth, is at most planeRmsSigmas (a robust spread: 1.4826 × the median), and its supervoxel normals stay within
+  // planeNormalSpreadDeg of the plane normal (90th percentile, weighted by points). On a plane the RMS is about
+  // 0.5–0.8 σ (the noise is along the ray, the distance along the normal); the visible half of a cylinder of
+  // radius r departs from its plane by ≈ 0.3 r, which is > 2 σ for r = 0.15 m up to ≈ 3.5 m away. Supervoxel
+  // normals at 3–4 m are noisy (10–25° spread on a plane), so the spread test only catches gross cases.
+  float planeRmsSigmas = 2.0f;
+  float planeNormalSpreadDeg = 35.0f;
   DepthNoise noise;                // σ(depth) for camera clouds
   float noiseSigma = 0.005f;       // σ in m for clouds without a sensor (prebuilt models)
   bool operator==(const RefineParams&) const = default;

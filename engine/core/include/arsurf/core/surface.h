@@ -22,7 +22,7 @@ struct Surface {
   Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();   // unit, of the least-squares plane, toward the sensor
   Eigen::Vector4f plane = Eigen::Vector4f::Zero();     // (a, b, c, d), a·x + b·y + c·z + d = 0; planes only
   float rms = 0.0f;        // m, RMS distance of the points to the least-squares plane
-  float curvature = 0.0f;  // 1/m, mean angle(n_i, n_j) / |c_i − c_j| over adjacent supervoxels inside the surface
+  float curvature = 0.0f;  // 1/m, |mean of (n_j − n_i)·(c_j − c_i)/|c_j − c_i|²| over its supervoxel adjacencies
   float area = 0.0f;       // m²
   Eigen::Vector3f extent = Eigen::Vector3f::Zero();  // m, along the principal axes, largest first
   Orientation orientation = Orientation::Sloped;     // relative to "up"

@@ -9,9 +9,9 @@
 
 namespace arsurf::segment {
 
-// Curvature of supervoxel i: the mean of angle(n_i, n_j) / |c_i − c_j| over its neighbours j in the same surface
-// (over all its neighbours when it is in none or has none there) — radians per metre, so a sphere of radius r reads
-// about 1/r and a plane about 0 plus the noise of the normals.
+// Curvature of supervoxel i in 1/m: |mean over its neighbours j in the same surface (all its neighbours when it is
+// in none or has none there) of (n_j − n_i)·(c_j − c_i) / |c_j − c_i|²| — the normal curvature along each
+// adjacency edge. A sphere of radius r reads 1/r, a cylinder 1/(2r) on average, a plane 0 (METHOD.md §5).
 std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::vector<std::uint32_t>& labelOf);
 
 // "Up" for orientations: the parameter, else the cloud's own, else the sensor's −y for camera clouds, else +z
