@@ -1,0 +1,523 @@
+// End-to-end tests of the `arsurf` command line: the built executable, run as a user runs it, in scratch folders.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arsurf/io/cloud_io.h"
+#include "arsurf/scene/builtin.h"
+#include "arsurf/segment/pipeline.h"
+#include "arsurf_test/data.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The scene every detect/eval test uses: the product's default room, small enough to detect in well under a second.
+constexpr const char* kRoomSpec = "room?width=160&height=120";
+const std::string kRoomInput = std::string("builtin:") + kRoomSpec;
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void writeFile(const fs::path& path, const std::string& bytes) {
+  std::ofstream os(path, std::ios::binary | std::ios::trunc);
+  os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Single-quotes an argument for /bin/sh (the built-in specs hold '?' and '&').
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs the arsurf executable with `args`; stdout and stderr go to files in `logDir`, which must not be a folder
+// whose contents a test inspects.
+CliRun runArsurf(const std::vector<std::string>& args, const fs::path& logDir) {
+  static int counter = 0;
+  fs::create_directories(logDir);
+  const fs::path outFile = logDir / ("run" + std::to_string(counter) + ".out");
+  const fs::path errFile = logDir / ("run" + std::to_string(counter) + ".err");
+  ++counter;
+  std::string cmd = shellQuote(ARSURF_CLI_PATH);
+  // Appended piece by piece: `const char* + std::string&&` trips GCC 12's false -Wrestrict (GCC bug 105329).
+  for (const auto& a : args) cmd.append(" ").append(shellQuote(a));
+  cmd.append(" >").append(shellQuote(outFile.string()));
+  cmd.append(" 2>").append(shellQuote(errFile.string()));
+  cmd.append(" </dev/null");
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.exitCode = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+  r.out = readFile(outFile);
+  r.err = readFile(errFile);
+  return r;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Every entry of a folder, hidden ones included (a left-over temporary file is ".NAME.tmp-…").
+std::set<std::string> listFolder(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+// The header of a PLY or PCD file: its text up to and including the line that ends it.
+std::string headerText(const std::string& bytes, const std::string& lastLine) {
+  const std::size_t at = bytes.find(lastLine);
+  if (at == std::string::npos) return {};
+  return bytes.substr(0, at + lastLine.size());
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) out.push_back(line);
+  return out;
+}
+
+// A PCD header with the given field lines and sizes (each test controls WIDTH, HEIGHT, POINTS and DATA).
+std::string pcdHeader(const std::string& fields, const std::string& size, const std::string& type,
+                      const std::string& count, std::uint64_t width, std::uint64_t height, std::uint64_t points,
+                      const std::string& data) {
+  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + size + "\nTYPE " +
+         type + "\nCOUNT " + count + "\nWIDTH " + std::to_string(width) + "\nHEIGHT " + std::to_string(height) +
+         "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(points) + "\nDATA " + data + "\n";
+}
+
+// A 4 x 3 organized patch of the plane z = 1.5 m, 1 cm apart: a small cloud any reader must accept.
+constexpr std::uint32_t kPatchWidth = 4, kPatchHeight = 3;
+Eigen::Vector3f patchPoint(std::uint32_t u, std::uint32_t v) {
+  return {0.01f * float(u), 0.01f * float(v), 1.5f};
+}
+
+std::string validBinaryPcd() {
+  std::string body;
+  for (std::uint32_t v = 0; v < kPatchHeight; ++v)
+    for (std::uint32_t u = 0; u < kPatchWidth; ++u) {
+      const Eigen::Vector3f p = patchPoint(u, v);
+      for (int k = 0; k < 3; ++k) {
+        char b[4];
+        const float f = p[k];
+        std::memcpy(b, &f, 4);
+        body.append(b, 4);
+      }
+    }
+  return pcdHeader("x y z", "4 4 4", "F F F", "1 1 1", kPatchWidth, kPatchHeight, kPatchWidth * kPatchHeight,
+                   "binary") +
+         body;
+}
+
+// ASCII rows "x y z", one per point of the patch; `row(u, v)` may replace a row's text.
+template <class RowFn>
+std::string asciiRows(RowFn row) {
+  std::string body;
+  for (std::uint32_t v = 0; v < kPatchHeight; ++v)
+    for (std::uint32_t u = 0; u < kPatchWidth; ++u) body += row(u, v) + "\n";
+  return body;
+}
+
+std::string patchRow(std::uint32_t u, std::uint32_t v) {
+  const Eigen::Vector3f p = patchPoint(u, v);
+  std::ostringstream ss;
+  ss << p.x() << " " << p.y() << " " << p.z();
+  return ss.str();
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    root_ = arsurf::test::scratchDir(std::string("cli_") + info->name());
+    in_ = root_ / "in";
+    out_ = root_ / "out";
+    log_ = root_ / "log";
+    fs::create_directories(in_);
+    fs::create_directories(out_);
+    fs::create_directories(log_);
+  }
+
+  CliRun run(const std::vector<std::string>& args) { return runArsurf(args, log_); }
+
+  // The contract for a bad input file: exit 1, "arsurf: error: …" naming the file on stderr, and no output created
+  // (nor a temporary left behind) in the output folder. `reason` is a word of what readCloud's contract says is
+  // wrong with the file (io/cloud_io.h), so that the test also fails when the file is refused for another reason.
+  void expectRejected(const fs::path& input, const std::string& reason) {
+    SCOPED_TRACE("input " + input.string());
+    const fs::path ply = out_ / "out.ply", json = out_ / "out.json";
+    const std::set<std::string> before = listFolder(out_);
+    const CliRun r = run({"detect", input.string(), "-o", ply.string(), "--json", json.string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+    EXPECT_TRUE(contains(r.err, input.string())) << "the message should name the file: " << r.err;
+    EXPECT_TRUE(contains(lower(r.err), reason)) << "the message should say \"" << reason << "\": " << r.err;
+    EXPECT_FALSE(fs::exists(ply));
+    EXPECT_FALSE(fs::exists(json));
+    EXPECT_EQ(listFolder(out_), before);
+  }
+
+  fs::path root_, in_, out_, log_;
+};
+
+// ---------------------------------------------------------------------------------------------------------------
+// Help and usage errors. Expected: the issue's contract — help exits 0 and lists every detect option; a usage error
+// exits 2 with "arsurf: error:" on stderr; μ's range is [0, 1] (core::GrowingParams).
+
+TEST_F(CliTest, HelpExitsZeroAndListsTheOptions) {
+  const CliRun top = run({"--help"});
+  EXPECT_EQ(top.exitCode, 0) << top.err;
+  EXPECT_TRUE(contains(top.out, "detect")) << top.out;
+  EXPECT_TRUE(contains(top.out, "eval")) << top.out;
+
+  const CliRun detect = run({"detect", "--help"});
+  EXPECT_EQ(detect.exitCode, 0) << detect.err;
+  for (const char* opt :
+       {"--mu", "--angle", "--seed", "--voxel", "--seed-resolution", "--min-supervoxels", "--merge-angle",
+        "--merge-distance", "--timings", "-o,", "--json"})  // "-o,": "--out" alone holds "-o"
+    EXPECT_TRUE(contains(detect.out, opt)) << "detect --help does not mention " << opt << ":\n" << detect.out;
+}
+
+TEST_F(CliTest, NoSubcommandIsAUsageError) {
+  const CliRun r = run({});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+}
+
+TEST_F(CliTest, UnknownOptionIsAUsageError) {
+  const CliRun r = run({"detect", "--no-such-option"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "--no-such-option")) << r.err;
+}
+
+TEST_F(CliTest, MuOutOfRangeIsAUsageErrorNamingMuAndItsRange) {
+  const CliRun r = run({"detect", "--mu", "1.5", "-o", (out_ / "out.ply").string()});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "mu")) << r.err;
+  EXPECT_TRUE(contains(r.err, "[0, 1]")) << r.err;
+  EXPECT_TRUE(listFolder(out_).empty()) << "a usage error must not write anything";
+}
+
+TEST_F(CliTest, NonNumericAngleIsAUsageError) {
+  const CliRun r = run({"detect", "--angle", "abc"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "angle")) << r.err;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// detect on the built-in room. Expected values come from the same engine called in-process: the scene from
+// scene::makeBuiltin (same spec) and the labels from segment::detectSurfaces with default DetectParams, which the
+// command line uses when no option is given (core/params.h defaults, seed 1); same seed -> same labels.
+
+TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
+  auto scene = arsurf::scene::makeBuiltin(kRoomSpec);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const arsurf::core::Cloud& cloud = scene->cloud;
+  auto seg = arsurf::segment::detectSurfaces(cloud, arsurf::core::DetectParams{});
+  ASSERT_TRUE(seg.ok()) << seg.error().message;
+
+  const fs::path ply = out_ / "X.ply", json = out_ / "X.json";
+  const CliRun r = run({"detect", kRoomInput, "-o", ply.string(), "--json", json.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+
+  // The summary: surface counts by type and the time of each stage (the stage names of core::StageTiming).
+  std::smatch m;
+  const std::regex countsRe(R"((\d+) planes, (\d+) curved)");
+  ASSERT_TRUE(std::regex_search(r.out, m, countsRe)) << r.out;
+  const int planesPrinted = std::stoi(m[1]), curvedPrinted = std::stoi(m[2]);
+  for (const char* stage : {"supervoxels", "growing", "refinement", "description", "total"})
+    EXPECT_TRUE(contains(r.out, stage)) << "summary lacks the time of " << stage << ":\n" << r.out;
+
+  // The PLY header: binary, one vertex per valid point, exactly the documented properties in order
+  // (io/cloud_io.h: "x y z red green blue label curvature").
+  const std::string plyBytes = readFile(ply);
+  const std::string header = headerText(plyBytes, "end_header\n");
+  ASSERT_FALSE(header.empty()) << "no end_header in " << ply;
+  std::vector<std::string> props;
+  bool binaryLe = false;
+  std::size_t vertexCount = 0;
+  for (const auto& line : lines(header)) {
+    std::istringstream ls(line);
+    std::string word;
+    ls >> word;
+    if (word == "format") {
+      std::string fmt;
+      ls >> fmt;
+      binaryLe = fmt == "binary_little_endian";
+    } else if (word == "element") {
+      std::string name;
+      ls >> name >> vertexCount;
+    } else if (word == "property") {
+      std::string type, name;
+      ls >> type >> name;
+      props.push_back(name);
+    }
+  }
+  EXPECT_TRUE(binaryLe) << header;
+  EXPECT_EQ(props, (std::vector<std::string>{"x", "y", "z", "red", "green", "blue", "label", "curvature"})) << header;
+  EXPECT_EQ(vertexCount, cloud.validCount());
+
+  // Read back: the scene's valid points in their order, with the engine's labels.
+  auto back = arsurf::io::readCloud(ply);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  ASSERT_EQ(back->size(), cloud.validCount());
+  ASSERT_TRUE(back->hasLabels());
+  std::size_t k = 0, labelMismatches = 0, firstMismatch = 0;
+  std::map<std::uint32_t, std::uint32_t> pointsPerLabel;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.isValid(i)) continue;
+    ASSERT_LE((back->positions[k] - cloud.positions[i]).cwiseAbs().maxCoeff(), 1e-6f)
+        << "PLY point " << k << " is not scene point " << i;
+    if (back->labels[k] != seg->labels[i] && labelMismatches++ == 0) firstMismatch = k;
+    ++pointsPerLabel[back->labels[k]];
+    ++k;
+  }
+  EXPECT_EQ(labelMismatches, 0u) << "first at PLY point " << firstMismatch;
+
+  // The JSON record (io/surfaces_json.h schema).
+  nlohmann::json j;
+  ASSERT_NO_THROW(j = nlohmann::json::parse(readFile(json))) << readFile(json);
+  ASSERT_TRUE(j.contains("surfaces") && j["surfaces"].is_array());
+  EXPECT_EQ(j["surfaces"].size(), seg->surfaces.size());
+  int planes = 0, curved = 0;
+  for (const auto& s : j["surfaces"]) {
+    for (const char* key : {"id", "type", "points", "supervoxels", "centroid", "normal", "plane", "rms", "curvature",
+                            "area", "extent", "orientation"})
+      EXPECT_TRUE(s.contains(key)) << "surface record lacks \"" << key << "\": " << s.dump();
+    if (!s.contains("id") || !s.contains("points") || !s.contains("type")) continue;
+    // A record's point count is the number of points carrying its id as label (core/surface.h).
+    EXPECT_EQ(s["points"].get<std::uint32_t>(), pointsPerLabel[s["id"].get<std::uint32_t>()]) << s.dump();
+    planes += s["type"] == "plane";
+    curved += s["type"] == "curved";
+  }
+  EXPECT_EQ(planes, planesPrinted);
+  EXPECT_EQ(curved, curvedPrinted);
+  EXPECT_TRUE(j.contains("parameters") && j["parameters"].is_object());
+  ASSERT_TRUE(j.contains("timings_ms") && j["timings_ms"].is_object());
+  for (const char* stage : {"supervoxels", "growing", "refinement", "description", "total"})
+    EXPECT_TRUE(j["timings_ms"].contains(stage)) << "timings_ms lacks " << stage << ": " << j["timings_ms"].dump();
+  ASSERT_TRUE(j.contains("seed"));
+  EXPECT_EQ(j["seed"].get<std::uint64_t>(), arsurf::core::GrowingParams{}.seed);
+
+  // Written through a temporary file and a rename (io::writeAtomically): nothing else is left in the folder.
+  EXPECT_EQ(listFolder(out_), (std::set<std::string>{"X.ply", "X.json"}));
+}
+
+// Expected: io/cloud_io.h — the PCD output keeps the input's points, organized structure and NaNs, with label and
+// curvature fields; the grid is the spec's width x height.
+TEST_F(CliTest, DetectPcdKeepsTheGridAndMissingPoints) {
+  auto scene = arsurf::scene::makeBuiltin(kRoomSpec);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const arsurf::core::Cloud& cloud = scene->cloud;
+  ASSERT_LT(cloud.validCount(), cloud.size()) << "the room must have missing points for this test to mean anything";
+  auto seg = arsurf::segment::detectSurfaces(cloud, arsurf::core::DetectParams{});
+  ASSERT_TRUE(seg.ok()) << seg.error().message;
+
+  const fs::path pcd = out_ / "X.pcd";
+  const CliRun r = run({"detect", kRoomInput, "-o", pcd.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+
+  const std::string header = headerText(readFile(pcd), "\nDATA ");
+  ASSERT_FALSE(header.empty());
+  std::vector<std::string> fields;
+  for (const auto& line : lines(header))
+    if (line.rfind("FIELDS ", 0) == 0) {
+      std::istringstream ls(line.substr(7));
+      for (std::string f; ls >> f;) fields.push_back(f);
+    }
+  EXPECT_NE(std::find(fields.begin(), fields.end(), "label"), fields.end()) << header;
+  EXPECT_NE(std::find(fields.begin(), fields.end(), "curvature"), fields.end()) << header;
+  EXPECT_TRUE(contains(header, "\nWIDTH 160\n")) << header;
+  EXPECT_TRUE(contains(header, "\nHEIGHT 120\n")) << header;
+
+  auto back = arsurf::io::readCloud(pcd);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->width, 160u);
+  EXPECT_EQ(back->height, 120u);
+  ASSERT_EQ(back->size(), cloud.size());
+  ASSERT_TRUE(back->hasLabels());
+  std::size_t validityMismatches = 0, positionMismatches = 0, labelMismatches = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (back->isValid(i) != cloud.isValid(i)) {
+      ++validityMismatches;
+      continue;
+    }
+    if (cloud.isValid(i) && (back->positions[i] - cloud.positions[i]).cwiseAbs().maxCoeff() > 1e-6f)
+      ++positionMismatches;
+    if (back->labels[i] != seg->labels[i]) ++labelMismatches;
+  }
+  EXPECT_EQ(validityMismatches, 0u) << "missing points must stay missing, at the same pixels";
+  EXPECT_EQ(positionMismatches, 0u);
+  EXPECT_EQ(labelMismatches, 0u);
+  EXPECT_EQ(listFolder(out_), (std::set<std::string>{"X.pcd"}));
+}
+
+// Expected: GrowingParams::seed — "deterministic for a given seed": the same --seed twice gives the same bytes, and
+// the seed used is the one given (JSON "seed").
+TEST_F(CliTest, SameSeedGivesByteIdenticalPly) {
+  const fs::path a = out_ / "a.ply", b = out_ / "b.ply", json = out_ / "a.json";
+  const CliRun ra = run({"detect", kRoomInput, "--seed", "7", "-o", a.string(), "--json", json.string()});
+  ASSERT_EQ(ra.exitCode, 0) << ra.err;
+  const CliRun rb = run({"detect", kRoomInput, "--seed", "7", "-o", b.string()});
+  ASSERT_EQ(rb.exitCode, 0) << rb.err;
+  const std::string bytesA = readFile(a), bytesB = readFile(b);
+  ASSERT_FALSE(bytesA.empty());
+  EXPECT_TRUE(bytesA == bytesB) << "two runs with --seed 7 wrote different PLY files";
+  nlohmann::json j = nlohmann::json::parse(readFile(json), nullptr, false);
+  ASSERT_FALSE(j.is_discarded());
+  EXPECT_EQ(j.value("seed", std::uint64_t{0}), 7u);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// eval. Expected: app/eval_command.cpp's contract — a prediction written by detect from the same scene aligns with
+// its ground truth (exit 0, Hoover and F1 scores); a prediction of other points is refused with exit 1.
+
+TEST_F(CliTest, EvalScoresADetectOutputAgainstItsScene) {
+  const fs::path ply = out_ / "X.ply";
+  ASSERT_EQ(run({"detect", kRoomInput, "-o", ply.string()}).exitCode, 0);
+
+  const CliRun text = run({"eval", "--gt", kRoomInput, ply.string()});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_TRUE(contains(text.out, "Hoover")) << text.out;
+  EXPECT_TRUE(contains(text.out, "F1")) << text.out;
+
+  const CliRun json = run({"eval", "--gt", kRoomInput, ply.string(), "--json"});
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  nlohmann::json j = nlohmann::json::parse(json.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << json.out;
+  EXPECT_TRUE(j.is_object()) << json.out;
+}
+
+TEST_F(CliTest, EvalRefusesAPredictionOfOtherPoints) {
+  // The 160 x 120 room's valid points are not the 80 x 60 room's (nor as many): they cannot be aligned.
+  const fs::path ply = out_ / "X.ply";
+  ASSERT_EQ(run({"detect", kRoomInput, "-o", ply.string()}).exitCode, 0);
+  const CliRun r = run({"eval", "--gt", "builtin:room?width=80&height=60", ply.string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "not the same points")) << r.err;
+  EXPECT_TRUE(contains(r.err, ply.string())) << r.err;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Malformed inputs. Expected: io/cloud_io.h's readCloud contract and STYLE.md — a bad file is an expected failure
+// naming the file, the command line prints "arsurf: error: …" and exits 1, and nothing is written.
+
+TEST_F(CliTest, RejectsAMissingFile) {
+  expectRejected(in_ / "no-such-cloud.pcd", "no such file");
+}
+
+TEST_F(CliTest, RejectsADirectory) {
+  const fs::path dir = in_ / "folder.pcd";  // named like a cloud, so only the "is a regular file" check stops it
+  fs::create_directories(dir);
+  expectRejected(dir, "directory");
+}
+
+TEST_F(CliTest, RejectsAnEmptyPcd) {
+  const fs::path f = in_ / "empty.pcd";
+  writeFile(f, "");
+  expectRejected(f, "empty");
+}
+
+TEST_F(CliTest, RejectsATruncatedBinaryPcd) {
+  const fs::path good = in_ / "good.pcd", cut = in_ / "cut.pcd";
+  const std::string bytes = validBinaryPcd();
+  writeFile(good, bytes);
+  // The uncut file is valid: the failure below is the truncation's.
+  auto ok = arsurf::io::readCloud(good);
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  ASSERT_EQ(ok->size(), std::size_t{kPatchWidth * kPatchHeight});
+  writeFile(cut, bytes.substr(0, bytes.size() - 18));  // 12-byte points: ends inside the second-to-last point
+  expectRejected(cut, "points 12");                    // the header's count, which the data does not hold
+}
+
+TEST_F(CliTest, RejectsAPcdWhoseHeaderLiesAboutPoints) {
+  // POINTS 20 with WIDTH x HEIGHT = 12 and 12 rows of data.
+  const fs::path f = in_ / "lying.pcd";
+  writeFile(
+      f, pcdHeader("x y z", "4 4 4", "F F F", "1 1 1", kPatchWidth, kPatchHeight, 20, "ascii") + asciiRows(patchRow));
+  expectRejected(f, "points 20");
+}
+
+TEST_F(CliTest, RejectsAnAsciiPcdWithNoPoints) {
+  const fs::path f = in_ / "zero.pcd";
+  writeFile(f, pcdHeader("x y z", "4 4 4", "F F F", "1 1 1", 0, 1, 0, "ascii"));
+  expectRejected(f, "no points");
+}
+
+TEST_F(CliTest, RejectsAnAllNanOrganizedPcd) {
+  const fs::path f = in_ / "all-nan.pcd";
+  writeFile(
+      f, pcdHeader("x y z", "4 4 4", "F F F", "1 1 1", kPatchWidth, kPatchHeight, kPatchWidth * kPatchHeight, "ascii") +
+             asciiRows([](std::uint32_t, std::uint32_t) { return std::string("nan nan nan"); }));
+  expectRejected(f, "no valid point");
+}
+
+TEST_F(CliTest, RejectsAPcdWithAnInfiniteCoordinate) {
+  const fs::path f = in_ / "inf.pcd";
+  writeFile(
+      f, pcdHeader("x y z", "4 4 4", "F F F", "1 1 1", kPatchWidth, kPatchHeight, kPatchWidth * kPatchHeight, "ascii") +
+             asciiRows([](std::uint32_t u, std::uint32_t v) {
+               return (u == 1 && v == 1) ? std::string("0.01 0.01 inf") : patchRow(u, v);
+             }));
+  expectRejected(f, "inf");
+}
+
+TEST_F(CliTest, RejectsAnUnknownExtension) {
+  const fs::path f = in_ / "cloud.xyz";
+  writeFile(f, "0 0 1.5\n0.01 0 1.5\n0 0.01 1.5\n");
+  expectRejected(f, ".xyz");
+}
+
+// Expected: io::writeAtomically — "a previous file at `path` stays as it was" when the run fails.
+TEST_F(CliTest, AFailedRunLeavesAnExistingOutputUntouched) {
+  const fs::path ply = out_ / "out.ply";
+  const std::string previous = "previous contents, not a PLY\n";
+  writeFile(ply, previous);
+  const fs::path cut = in_ / "cut.pcd";
+  const std::string bytes = validBinaryPcd();
+  writeFile(cut, bytes.substr(0, bytes.size() - 18));
+  for (const fs::path& input : {in_ / "no-such-cloud.pcd", cut}) {
+    SCOPED_TRACE("input " + input.string());
+    const CliRun r = run({"detect", input.string(), "-o", ply.string(), "--json", (out_ / "out.json").string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(readFile(ply) == previous) << "out.ply changed after a failed run";
+    EXPECT_EQ(listFolder(out_), (std::set<std::string>{"out.ply"}));
+  }
+}
+
+}  // namespace
