@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "file_access.h"
+#include "header_text.h"
 
 // Why: PCL's reader maps a binary file for as many bytes as POINTS says, zero-fills an ascii line it cannot read
 // and goes on, throws out of its API on "DATA" without a value, and returns an empty cloud for a header with a
@@ -21,37 +22,6 @@ namespace {
 
 // A header longer than this is not a PCD header (real ones are a few hundred bytes).
 constexpr std::uint64_t kMaxHeaderBytes = 1u << 20;
-
-bool isSpace(char c) {
-  return c == ' ' || c == '\t' || c == '\r';
-}
-
-std::vector<std::string_view> splitTokens(std::string_view line) {
-  std::vector<std::string_view> tokens;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && isSpace(line[i])) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && !isSpace(line[i])) ++i;
-    if (i > start) tokens.push_back(line.substr(start, i - start));
-  }
-  return tokens;
-}
-
-std::optional<std::uint64_t> parseUnsigned(std::string_view s) {
-  std::uint64_t v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
-
-std::optional<double> parseDouble(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -330,9 +300,9 @@ core::Status checkAsciiBody(const std::filesystem::path& path, const PcdHeader& 
 
     std::size_t i = 0, col = 0;
     while (i < line.size()) {
-      while (i < line.size() && isSpace(line[i])) ++i;
+      while (i < line.size() && isHeaderSpace(line[i])) ++i;
       const std::size_t start = i;
-      while (i < line.size() && !isSpace(line[i])) ++i;
+      while (i < line.size() && !isHeaderSpace(line[i])) ++i;
       if (i == start) break;
       const std::string_view tok = line.substr(start, i - start);
       if (col < columnField.size() && !equalsIgnoreCase(tok, "nan")) {

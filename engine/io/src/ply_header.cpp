@@ -8,28 +8,13 @@
 #include <string_view>
 
 #include "file_access.h"
+#include "header_text.h"
 
 namespace arsurf::io::detail {
 
 namespace {
 
 constexpr std::uint64_t kMaxHeaderBytes = 1u << 20;
-
-bool isSpace(char c) {
-  return c == ' ' || c == '\t' || c == '\r';
-}
-
-std::vector<std::string_view> splitTokens(std::string_view line) {
-  std::vector<std::string_view> tokens;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && isSpace(line[i])) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && !isSpace(line[i])) ++i;
-    if (i > start) tokens.push_back(line.substr(start, i - start));
-  }
-  return tokens;
-}
 
 // Bytes of a PLY scalar type (both the 1.0 names and the sized aliases), 0 when unknown.
 std::uint32_t typeBytes(std::string_view t) {
@@ -42,14 +27,6 @@ std::uint32_t typeBytes(std::string_view t) {
 
 bool isFloatType(std::string_view t) {
   return t == "float" || t == "float32" || t == "double" || t == "float64";
-}
-
-std::optional<double> parseDouble(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
 }
 
 }  // namespace

@@ -50,15 +50,21 @@ World makeOccludedWorld(std::uint64_t seed) {
   return w;
 }
 
-World makeSphereWorld(std::uint64_t seed, double radius) {
-  core::Rng rng(streamSeed(seed, 1));
-  const auto jitter = [&rng](double a) { return rng.uniform(-a, a); };
+// The set-up the single-object fixtures share: a camera 2.5 m before a painted back wall, lit from above left.
+static World singleObjectWorld(core::Rng& rng) {
   World w;
   placeFacingCamera(w, rng, 2.5, 1.2, 0.0);
   w.lightPosition = {-0.7, 3.0, 2.4};
   const int wallMat = w.addMaterial({Pattern::WallPaint, {230, 226, 218}, 0.0f});
-  const int ballMat = w.addMaterial({Pattern::Plain, {246, 172, 38}, 0.35f});
   addBackWall(w, "wall", 5.0, 3.0, wallMat);
+  return w;
+}
+
+World makeSphereWorld(std::uint64_t seed, double radius) {
+  core::Rng rng(streamSeed(seed, 1));
+  const auto jitter = [&rng](double a) { return rng.uniform(-a, a); };
+  World w = singleObjectWorld(rng);
+  const int ballMat = w.addMaterial({Pattern::Plain, {246, 172, 38}, 0.35f});
   // 1.7 m from the camera, 0.8 m before the wall: radius up to 0.7 m leaves a gap of at least 7 cm.
   SurfaceDef ball;
   ball.name = "sphere";
@@ -73,12 +79,8 @@ World makeSphereWorld(std::uint64_t seed, double radius) {
 World makeCylinderWorld(std::uint64_t seed, double radius) {
   core::Rng rng(streamSeed(seed, 1));
   const auto jitter = [&rng](double a) { return rng.uniform(-a, a); };
-  World w;
-  placeFacingCamera(w, rng, 2.5, 1.2, 0.0);
-  w.lightPosition = {-0.7, 3.0, 2.4};
-  const int wallMat = w.addMaterial({Pattern::WallPaint, {230, 226, 218}, 0.0f});
+  World w = singleObjectWorld(rng);
   const int tubeMat = w.addMaterial({Pattern::Plain, {46, 100, 198}, 0.25f});
-  addBackWall(w, "wall", 5.0, 3.0, wallMat);
   // Upright, from below the image's bottom edge to above its top edge: only the side is seen.
   SurfaceDef tube;
   tube.name = "cylinder";
