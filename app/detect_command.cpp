@@ -35,6 +35,15 @@ int runDetect(const DetectOptions& o) {
   if (!o.out.empty() && lowerExtension(o.out) != ".ply" && lowerExtension(o.out) != ".pcd")
     return fail(o.out + ": unknown output format '" + lowerExtension(o.out) + "' (use .ply or .pcd)");
 
+  // Both outputs' folders must exist before anything is written, so that a run never leaves one output of the
+  // pair behind because the other could not be written (each file itself is written atomically).
+  for (const std::string& out : {o.out, o.json}) {
+    if (out.empty()) continue;
+    const std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) return fail(out + ": the folder " + dir.string() + " does not exist");
+  }
+
   auto t0 = std::chrono::steady_clock::now();
   auto cloud = loadInput(o.input, o.rgbd);
   if (!cloud) return fail(cloud.error().message);

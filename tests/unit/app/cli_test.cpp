@@ -520,4 +520,16 @@ TEST_F(CliTest, AFailedRunLeavesAnExistingOutputUntouched) {
   }
 }
 
+// Expected: detect writes either every output it was asked for or none — a JSON path in a missing folder is refused
+// before the PLY is written.
+TEST_F(CliTest, AnUnwritableSecondOutputWritesNeither) {
+  const fs::path ply = out_ / "out.ply";
+  const fs::path json = root_ / "no-such-folder" / "out.json";
+  const CliRun r = run({"detect", "builtin:room?width=80&height=60", "-o", ply.string(), "--json", json.string()});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "does not exist")) << r.err;
+  EXPECT_FALSE(fs::exists(ply));
+  EXPECT_TRUE(listFolder(out_).empty());
+}
+
 }  // namespace
