@@ -78,6 +78,46 @@ EvalOptions clampOptions(const EvalOptions& in) {
   return out;
 }
 
+struct SplitCount {
+  int wholes = 0;  // regions split
+  int parts = 0;   // regions of the other labelling that are their parts
+};
+
+// Hoover's one-to-many classification: a "whole" region of one labelling covered by x >= 2 "part" regions of the
+// other, each part lying at least T inside the whole (O >= T|part|) and the parts together covering at least T of it
+// (sum O >= T|whole|). Over-segmentation when the whole is ground truth, under-segmentation when it is the
+// machine's. Only regions without a role yet take part. Taking every unclassified part that passes the per-part
+// test gives the largest sum, so if any set of parts qualifies, this one does.
+template <class WholeOf, class PartOf>
+SplitCount classifySplits(const std::vector<Overlap>& overlaps, std::vector<Role>& wholeRole,
+                          const std::vector<std::uint64_t>& wholeSize, WholeOf wholeOf, std::vector<Role>& partRole,
+                          const std::vector<std::uint64_t>& partSize, PartOf partOf, Role role, double tol) {
+  SplitCount out;
+  std::vector<std::uint32_t> parts(wholeSize.size(), 0);
+  std::vector<std::uint64_t> sum(wholeSize.size(), 0);
+  auto isPart = [&](const Overlap& o) {
+    return partRole[partOf(o)] == Role::kNone && atLeast(o.count, partSize[partOf(o)], tol);
+  };
+  for (const Overlap& o : overlaps) {
+    if (wholeRole[wholeOf(o)] != Role::kNone || !isPart(o)) continue;
+    ++parts[wholeOf(o)];
+    sum[wholeOf(o)] += o.count;
+  }
+  for (std::size_t w = 0; w < wholeSize.size(); ++w) {
+    if (wholeRole[w] == Role::kNone && parts[w] >= 2 && atLeast(sum[w], wholeSize[w], tol)) {
+      wholeRole[w] = role;
+      ++out.wholes;
+    }
+  }
+  for (const Overlap& o : overlaps) {
+    if (wholeRole[wholeOf(o)] == role && isPart(o)) {
+      partRole[partOf(o)] = role;
+      ++out.parts;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 core::Status checkOptions(const EvalOptions& options) {
@@ -186,58 +226,18 @@ EvalReport evaluate(std::span<const std::uint32_t> groundTruth, std::span<const 
     }
   }
 
-  // Over-segmentation of m into n_1..n_x (x >= 2): every O_{m,n_i} >= T|n_i| and sum_i O_{m,n_i} >= T|m|. Taking
-  // every unclassified n that passes the per-part test gives the largest sum, so if any set qualifies, this does.
-  {
-    std::vector<std::uint32_t> parts(truthCount, 0);
-    std::vector<std::uint64_t> sum(truthCount, 0);
-    auto isPart = [&](const Overlap& o) {
-      return machineRole[o.machine] == Role::kNone && atLeast(o.count, machineSize[o.machine], tol);
-    };
-    for (const Overlap& o : overlaps) {
-      if (truthRole[o.truth] != Role::kNone || !isPart(o)) continue;
-      ++parts[o.truth];
-      sum[o.truth] += o.count;
-    }
-    for (std::size_t t = 0; t < truthCount; ++t) {
-      if (truthRole[t] == Role::kNone && parts[t] >= 2 && atLeast(sum[t], truthSize[t], tol)) {
-        truthRole[t] = Role::kOver;
-        ++report.hoover.overSegmented;
-      }
-    }
-    for (const Overlap& o : overlaps) {
-      if (truthRole[o.truth] == Role::kOver && isPart(o)) {
-        machineRole[o.machine] = Role::kOver;
-        ++report.hoover.machineInOver;
-      }
-    }
-  }
-
-  // Under-segmentation of m_1..m_x (x >= 2) by n: every O_{m_i,n} >= T|m_i| and sum_i O_{m_i,n} >= T|n|.
-  {
-    std::vector<std::uint32_t> parts(machineCount, 0);
-    std::vector<std::uint64_t> sum(machineCount, 0);
-    auto isPart = [&](const Overlap& o) {
-      return truthRole[o.truth] == Role::kNone && atLeast(o.count, truthSize[o.truth], tol);
-    };
-    for (const Overlap& o : overlaps) {
-      if (machineRole[o.machine] != Role::kNone || !isPart(o)) continue;
-      ++parts[o.machine];
-      sum[o.machine] += o.count;
-    }
-    for (std::size_t m = 0; m < machineCount; ++m) {
-      if (machineRole[m] == Role::kNone && parts[m] >= 2 && atLeast(sum[m], machineSize[m], tol)) {
-        machineRole[m] = Role::kUnder;
-        ++report.hoover.underSegmented;
-      }
-    }
-    for (const Overlap& o : overlaps) {
-      if (machineRole[o.machine] == Role::kUnder && isPart(o)) {
-        truthRole[o.truth] = Role::kUnder;
-        ++report.hoover.truthInUnder;
-      }
-    }
-  }
+  // Over-segmentation of m into n_1..n_x (x >= 2): every O_{m,n_i} >= T|n_i| and sum_i O_{m,n_i} >= T|m|.
+  // Under-segmentation is the same test with the two labellings' roles swapped.
+  const auto truthOf = [](const Overlap& o) { return o.truth; };
+  const auto machineOf = [](const Overlap& o) { return o.machine; };
+  const SplitCount over = classifySplits(overlaps, truthRole, truthSize, truthOf, machineRole, machineSize, machineOf,
+                                         Role::kOver, tol);
+  report.hoover.overSegmented = over.wholes;
+  report.hoover.machineInOver = over.parts;
+  const SplitCount under = classifySplits(overlaps, machineRole, machineSize, machineOf, truthRole, truthSize,
+                                          truthOf, Role::kUnder, tol);
+  report.hoover.underSegmented = under.wholes;
+  report.hoover.truthInUnder = under.parts;
   report.hoover.missed = static_cast<int>(std::count(truthRole.begin(), truthRole.end(), Role::kNone));
   report.hoover.noise = static_cast<int>(std::count(machineRole.begin(), machineRole.end(), Role::kNone));
 
