@@ -64,9 +64,9 @@ TEST_F(DescriptionTest, PlanesFaceTheSensor) {
 }
 
 TEST_F(DescriptionTest, AreaIsTheCoveredPartOfThePlane) {
-  // Wall: 199 × 79 pixel quads, each (2/200 m)² — 1.5721 m². Floor: the pixel-centre rays of rows 80 and 99 meet
+  // Wall: 199 × 79 pixel quads, each (2/200 m)² — 1.5721 m². Floor: the pixel-centre rays of rows 99 and 80 meet
   // it at zNear = 0.3·200/49.5 and zFar = 0.3·200/30.5, and its quads tile the trapezoid of width (199/200)·z between
-  // them: area = 0.995·(z0² − z1²)/2.
+  // them: area = 0.995·(zFar² − zNear²)/2.
   EXPECT_NEAR(wall_->area, 199.0 * 79.0 * 1e-4, 1e-4);
   const double zFar = 0.3 * 200 / 30.5, zNear = 0.3 * 200 / 49.5;
   EXPECT_NEAR(floor_->area, 0.995 * (zFar * zFar - zNear * zNear) / 2.0, 1e-3);
