@@ -14,9 +14,9 @@ namespace {
 // and returns the ground-truth labels of the points `pred` holds, checking that the coordinates agree.
 core::Result<std::vector<std::uint32_t>> alignedGroundTruth(const core::Cloud& gt, const core::Cloud& pred) {
   std::vector<std::size_t> index;  // pred point k is gt point index[k]
+  index.reserve(gt.size());
   if (pred.size() == gt.size()) {
-    index.resize(gt.size());
-    for (std::size_t i = 0; i < gt.size(); ++i) index[i] = i;
+    for (std::size_t i = 0; i < gt.size(); ++i) index.push_back(i);
   } else if (pred.size() == gt.validCount()) {
     for (std::size_t i = 0; i < gt.size(); ++i)
       if (gt.isValid(i)) index.push_back(i);
