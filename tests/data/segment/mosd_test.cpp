@@ -13,7 +13,7 @@ namespace arsurf {
 namespace {
 
 // The table is labels 1–9 in mOSD (README_mOSD.md); mergeMosdParts maps them all to 1 and each object to one label.
-double tableIou(const std::vector<std::uint32_t>& truth, const eval::EvalReport& report) {
+double tableIou(const eval::EvalReport& report) {
   for (const auto& r : report.regions)
     if (r.label == 1) return r.bestIou;
   return 0.0;
@@ -32,7 +32,7 @@ TEST(Mosd, TableIsOnePlaneOnNinetyPercentOfFrames) {
     ASSERT_TRUE(seg.ok()) << seg.error().message;
     const auto truth = eval::mergeMosdParts(cloud->labels);
     const eval::EvalReport report = eval::evaluate(truth, seg->labels);
-    const double iou = tableIou(truth, report);
+    const double iou = tableIou(report);
     bool plane = false;
     for (const auto& r : report.regions)
       if (r.label == 1 && r.bestMachine > 0) plane = seg->surfaces[r.bestMachine - 1].type == core::SurfaceType::Plane;
@@ -48,7 +48,7 @@ TEST(Mosd, TableIsOnePlaneOnNinetyPercentOfFrames) {
     ASSERT_TRUE(obj.ok());
     const eval::EvalReport o = eval::evaluate(truth, obj->labels);
     objectF1 += o.match.f1;
-    objectCorrect += o.hoover.correct - (tableIou(truth, o) >= 0.8 ? 1 : 0);
+    objectCorrect += o.hoover.correct - (tableIou(o) >= 0.8 ? 1 : 0);
     objects += o.hoover.groundTruthRegions - 1;
   }
   std::printf("mOSD learn set: table one plane with IoU >= 0.9 on %d of %d frames\n", good, frames);

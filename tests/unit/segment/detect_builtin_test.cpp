@@ -62,6 +62,7 @@ TEST(DetectBuiltin, MainSurfacesAreCorrectDetectionsOnMostRooms) {
     std::string which;
     for (std::uint32_t l : mainRegions(r)) {
       const auto* g = regionOf(r.report, l);
+      ASSERT_NE(g, nullptr);
       if (!g->correct) {
         ++missed;
         for (const auto& s : r.scene.surfaces)
@@ -147,7 +148,9 @@ TEST(DetectBuiltin, AnOccludedPlaneIsRecombinedIntoOne) {
   core::DetectParams off;
   off.refine.mergeDistance = 0.0f;
   const DetectRun apart = detect("occluded", off);
-  EXPECT_FALSE(regionOf(apart.report, gt->label)->correct);
+  const auto* split = regionOf(apart.report, gt->label);
+  ASSERT_NE(split, nullptr);
+  EXPECT_FALSE(split->correct);
 }
 
 TEST(DetectBuiltin, GrowingWorkDoesNotDependOnMu) {
@@ -192,7 +195,9 @@ TEST(DetectBuiltin, PlanesReadNearZeroCurvatureAndFitTheirGroundTruth) {
   }
   // The floor faces up.
   const auto* floor = find(r.scene, "floor");
+  ASSERT_NE(floor, nullptr);
   const auto* g = regionOf(r.report, floor->label);
+  ASSERT_TRUE(g && g->bestMachine > 0);
   EXPECT_EQ(r.seg.surfaces[g->bestMachine - 1].orientation, core::Orientation::HorizontalUp);
 }
 
