@@ -3,9 +3,9 @@
 
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 #include <vector>
 
+#include "arsurf/core/parse.h"
 #include "arsurf/scene/builtin.h"
 #include "commands.h"
 
@@ -13,24 +13,6 @@ namespace {
 
 using arsurf::app::DetectOptions;
 using arsurf::app::EvalOptions;
-
-// "a,b,c" -> numbers; false when the text is not exactly `n` comma-separated finite numbers.
-bool parseNumbers(const std::string& text, std::size_t n, std::vector<double>& out) {
-  out.clear();
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (used != item.size() || !std::isfinite(v)) return false;
-      out.push_back(v);
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-  return out.size() == n;
-}
 
 std::string builtinList() {
   std::string s = "Built-in scenes (INPUT = builtin:NAME[?seed=N&noise=0|1]):\n";
@@ -122,14 +104,14 @@ int main(int argc, char** argv) {
     return 2;
   };
   if (detectCmd->parsed()) {
-    std::vector<double> v;
     if (!up.empty()) {
-      if (!parseNumbers(up, 3, v)) return usage("--up takes x,y,z (three numbers), got '" + up + "'");
-      detect.params.describe.up = Eigen::Vector3f(float(v[0]), float(v[1]), float(v[2]));
+      const auto v = arsurf::core::parseNumbers(up, 3);
+      if (!v) return usage("--up takes x,y,z (three numbers), got '" + up + "'");
+      detect.params.describe.up = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
     }
     if (!intrinsics.empty()) {
-      if (parseNumbers(intrinsics, 4, v))
-        detect.rgbd.intrinsics = arsurf::core::Intrinsics{v[0], v[1], v[2], v[3]};
+      if (const auto v = arsurf::core::parseNumbers(intrinsics, 4))
+        detect.rgbd.intrinsics = arsurf::core::Intrinsics{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
       else if (intrinsics.find(',') == std::string::npos)
         detect.rgbd.intrinsicsFile = intrinsics;
       else

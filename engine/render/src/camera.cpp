@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "arsurf/core/geometry.h"
+#include "arsurf/core/parse.h"
 
 namespace arsurf::render {
 namespace {
@@ -20,21 +21,9 @@ constexpr float kMinPolar = 0.01f;
 constexpr float kMinDistance = 1e-3f;  // m
 
 bool parseVector(std::string_view text, Eigen::Vector3f& out) {
-  std::vector<float> v;
-  std::stringstream ss{std::string(text)};
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const float f = std::stof(item, &used);
-      if (used != item.size() || !std::isfinite(f)) return false;
-      v.push_back(f);
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-  if (v.size() != 3) return false;
-  out = {v[0], v[1], v[2]};
+  const auto v = core::parseNumbers(text, 3);
+  if (!v) return false;
+  out = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
   return true;
 }
 

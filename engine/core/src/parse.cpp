@@ -1,0 +1,27 @@
+// parseNumbers: strict, locale-free (std::from_chars) parsing of comma-separated numbers.
+#include "arsurf/core/parse.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace arsurf::core {
+
+std::optional<std::vector<double>> parseNumbers(std::string_view text, std::size_t count) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    std::string_view item = text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    if (!item.empty() && item.front() == '+') item.remove_prefix(1);
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !std::isfinite(v)) return std::nullopt;
+    out.push_back(v);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  if (out.size() != count) return std::nullopt;
+  return out;
+}
+
+}  // namespace arsurf::core

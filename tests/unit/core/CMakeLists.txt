@@ -1,0 +1,3 @@
+arsurf_test(core_tests
+  SOURCES parse_test.cpp
+  LIBS arsurf::core)
