@@ -17,6 +17,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "arsurf/segment/supervoxels.h"
 #include "bench_method.h"
 
 namespace arsurf::bench {
@@ -71,10 +72,8 @@ class VccsLccp final : public Method {
     cloudSize_ = cloud.size();
     denseValidPoints(cloud, *input_, index_);
     if (input_->empty()) return core::makeError("VCCS+LCCP: the cloud has no valid points");
-    // The same decision as ours (vccs_supervoxels.cpp), so that both start from the same over-segmentation.
-    using CT = core::SupervoxelParams::CameraTransform;
-    camera_ = params_.cameraTransform == CT::On ||
-              (params_.cameraTransform == CT::Auto && (cloud.organized() || cloud.intrinsics.has_value()));
+    // The same decision as ours, so that both start from the same over-segmentation.
+    camera_ = segment::usesCameraTransform(cloud, params_);
     return {};
   }
 

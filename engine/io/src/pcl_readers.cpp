@@ -23,46 +23,37 @@ void setViewpoint(core::Cloud& cloud, const Eigen::Vector4f& origin, const Eigen
   if (!identity || !atZero) cloud.viewpoint = origin.head<3>();
 }
 
-}  // namespace
-
-core::Result<core::Cloud> readPcdFile(const std::filesystem::path& path) {
+// PCD and PLY go the same way: arsurf's own check of the header against the file (`check`), then PCL's reader,
+// then the conversion to a core::Cloud.
+template <class Reader>
+core::Result<core::Cloud> readChecked(const std::filesystem::path& path, core::Status check, const char* format) {
+  if (!check) return check.error();
   const std::string name = displayName(path);
-  auto header = readPcdHeader(path);
-  if (!header) return header.error();
-  if (auto body = checkPcdBody(path, header.value()); !body) return body.error();
-
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   int version = 0;
-  pcl::PCDReader reader;
+  Reader reader;
   if (reader.read(path.string(), blob, origin, orientation, version) < 0)
-    return core::makeError(name + ": PCL's PCD reader could not read the file (corrupt data?)");
-
+    return core::makeError(name + ": PCL's " + format + " reader could not read the file (corrupt data?)");
   auto cloud = blobToCloud(blob, name);
   if (!cloud) return cloud.error();
   setViewpoint(cloud.value(), origin, orientation);
   return cloud;
 }
 
+}  // namespace
+
+core::Result<core::Cloud> readPcdFile(const std::filesystem::path& path) {
+  auto header = readPcdHeader(path);
+  if (!header) return header.error();
+  return readChecked<pcl::PCDReader>(path, checkPcdBody(path, header.value()), "PCD");
+}
+
 core::Result<core::Cloud> readPlyFile(const std::filesystem::path& path) {
-  const std::string name = displayName(path);
   auto header = readPlyHeader(path);
   if (!header) return header.error();
-  if (auto body = checkPlyBody(path, header.value()); !body) return body.error();
-
-  pcl::PCLPointCloud2 blob;
-  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
-  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-  int version = 0;
-  pcl::PLYReader reader;
-  if (reader.read(path.string(), blob, origin, orientation, version) < 0)
-    return core::makeError(name + ": PCL's PLY reader could not read the file (corrupt data?)");
-
-  auto cloud = blobToCloud(blob, name);
-  if (!cloud) return cloud.error();
-  setViewpoint(cloud.value(), origin, orientation);
-  return cloud;
+  return readChecked<pcl::PLYReader>(path, checkPlyBody(path, header.value()), "PLY");
 }
 
 }  // namespace arsurf::io::detail

@@ -38,10 +38,7 @@ class VccsBuilder final : public SupervoxelBuilder {
     progress.report("supervoxels", 0.0f);
 
     pcl::SupervoxelClustering<pcl::PointXYZRGBA> vccs(params.voxelResolution, params.seedResolution);
-    using CT = core::SupervoxelParams::CameraTransform;
-    const bool camera = params.cameraTransform == CT::On ||
-                        (params.cameraTransform == CT::Auto && (cloud.organized() || cloud.intrinsics.has_value()));
-    vccs.setUseSingleCameraTransform(camera);
+    vccs.setUseSingleCameraTransform(usesCameraTransform(cloud, params));
     vccs.setInputCloud(input);
     vccs.setColorImportance(params.colorWeight);
     vccs.setSpatialImportance(params.spatialWeight);
@@ -68,6 +65,12 @@ class VccsBuilder final : public SupervoxelBuilder {
 };
 
 }  // namespace
+
+bool usesCameraTransform(const core::Cloud& cloud, const core::SupervoxelParams& params) {
+  using CT = core::SupervoxelParams::CameraTransform;
+  return params.cameraTransform == CT::On ||
+         (params.cameraTransform == CT::Auto && (cloud.organized() || cloud.intrinsics.has_value()));
+}
 
 std::unique_ptr<SupervoxelBuilder> makeVccsBuilder() { return std::make_unique<VccsBuilder>(); }
 

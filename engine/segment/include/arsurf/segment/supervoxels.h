@@ -22,6 +22,10 @@ class SupervoxelBuilder {
                                               const core::Progress& progress) const = 0;
 };
 
+// Whether VCCS works in its single-camera space (x/z, y/z, ln z) for this cloud: as the params say, and for Auto
+// when the cloud is a depth camera's (organized, or with intrinsics).
+bool usesCameraTransform(const core::Cloud& cloud, const core::SupervoxelParams& params);
+
 // VCCS (Papon et al. 2013) through pcl::SupervoxelClustering — the paper's supervoxels.
 std::unique_ptr<SupervoxelBuilder> makeVccsBuilder();
 
