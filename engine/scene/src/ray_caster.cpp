@@ -44,37 +44,20 @@ GroundTruthSurface toCameraFrame(const SurfaceDef& s, const ToCamera& tc) {
   return g;
 }
 
-// Standard normals from a core::Rng by Box–Muller, using both values of each pair, truncated to ±3: the error of
-// a point then stays within a known bound of its surface, which the ground-truth tests rely on (the clipped tail is
-// 0.27 % of the draws).
+// Standard normals from core::Rng::normal, truncated to ±3: the error of a point then stays within a known bound of
+// its surface, which the ground-truth tests rely on (the clipped tail is 0.27 % of the draws).
 class TruncatedNormal {
  public:
   explicit TruncatedNormal(core::Rng& rng) : rng_(rng) {}
   double operator()() {
     for (;;) {
-      const double x = next();
+      const double x = rng_.normal();
       if (std::abs(x) <= 3.0) return x;
     }
   }
 
  private:
-  double next() {
-    if (hasSpare_) {
-      hasSpare_ = false;
-      return spare_;
-    }
-    double u1 = rng_.uniform();
-    while (u1 <= 0.0) u1 = rng_.uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    const double a = 2.0 * std::numbers::pi * rng_.uniform();
-    spare_ = r * std::sin(a);
-    hasSpare_ = true;
-    return r * std::cos(a);
-  }
-
   core::Rng& rng_;
-  double spare_ = 0.0;
-  bool hasSpare_ = false;
 };
 
 // The pixels a shape can cover: the image rectangle around the projected corners of the cube around its bounding

@@ -29,7 +29,7 @@ class Rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
-  // Standard normal (Box–Muller; one value per call for simplicity and reproducibility).
+  // Standard normal by Box–Muller, using both values of each pair (cos first, then the sin kept for the next call).
   double normal();
 
   template <class T>
@@ -39,6 +39,8 @@ class Rng {
 
  private:
   std::uint64_t state_;
+  double spare_ = 0.0;
+  bool hasSpare_ = false;
 };
 
 }  // namespace arsurf::core
