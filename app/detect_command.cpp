@@ -50,11 +50,9 @@ int runDetect(const DetectOptions& o) {
   const double loadMs = msSince(t0);
   const core::Cloud& c = cloud.value();
 
-  segment::Pipeline pipeline;
-  pipeline.setCloud(std::shared_ptr<const core::Cloud>(std::shared_ptr<const core::Cloud>(), &c));
-  pipeline.setParams(o.params);
-  if (auto s = pipeline.update(); !s) return fail(o.input + ": " + s.error().message);
-  const core::Segmentation& seg = *pipeline.result();
+  auto detected = segment::detectSurfaces(c, o.params);
+  if (!detected) return fail(o.input + ": " + detected.error().message);
+  const core::Segmentation& seg = detected.value();
 
   std::map<core::SurfaceType, int> byType;
   std::size_t labelled = 0;

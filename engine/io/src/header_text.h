@@ -9,6 +9,9 @@
 
 namespace arsurf::io::detail {
 
+// A header longer than this is not a PCD or PLY header (real ones are a few hundred bytes).
+inline constexpr std::uint64_t kMaxHeaderBytes = 1u << 20;
+
 inline bool isHeaderSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 // The whitespace-separated words of one header line.

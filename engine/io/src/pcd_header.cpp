@@ -20,8 +20,6 @@ namespace arsurf::io::detail {
 
 namespace {
 
-// A header longer than this is not a PCD header (real ones are a few hundred bytes).
-constexpr std::uint64_t kMaxHeaderBytes = 1u << 20;
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {

@@ -14,7 +14,6 @@ namespace arsurf::io::detail {
 
 namespace {
 
-constexpr std::uint64_t kMaxHeaderBytes = 1u << 20;
 
 // Bytes of a PLY scalar type (both the 1.0 names and the sized aliases), 0 when unknown.
 std::uint32_t typeBytes(std::string_view t) {
