@@ -25,6 +25,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # headless rendering
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)     # the window
 # PCL: only the components the engine links; its headers stay in the .cpp files that need them (PRIVATE).
 find_package(PCL 1.13 REQUIRED COMPONENTS common io octree kdtree search features segmentation sample_consensus)
 

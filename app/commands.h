@@ -31,6 +31,16 @@ struct EvalOptions {
 };
 int runEval(const EvalOptions& o);
 
+struct RenderOptions {
+  DetectOptions detect;            // input, RGB-D options and detection parameters (as `arsurf detect`)
+  std::string view = "labels";     // render::parseViews syntax
+  std::string out = "render.png";
+  int width = 1024, height = 768;  // pixels
+  std::string camera = "auto";     // auto (sensor for organized clouds, else fit), sensor, fit, or explicit
+  float pointSize = 2.0f;          // pixels
+};
+int runRender(const RenderOptions& o);
+
 // Prints "arsurf: error: <message>" to stderr and returns 1.
 int fail(const std::string& message);
 

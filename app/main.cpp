@@ -1,11 +1,14 @@
-// arsurf: the command line — `arsurf detect`, `arsurf eval` — parsed with CLI11.
+// arsurf: the command line — `arsurf detect`, `arsurf eval`, `arsurf render` — parsed with CLI11.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include "arsurf/core/parse.h"
+#include "arsurf/render/camera.h"
+#include "arsurf/render/view.h"
 #include "arsurf/scene/builtin.h"
 #include "commands.h"
 
@@ -13,6 +16,12 @@ namespace {
 
 using arsurf::app::DetectOptions;
 using arsurf::app::EvalOptions;
+using arsurf::app::RenderOptions;
+
+// The detection options' text forms, turned into parameters by applyDetectArgs once parsing is done.
+struct DetectArgs {
+  std::string up, intrinsics, cameraTransform = "auto";
+};
 
 std::string builtinList() {
   std::string s = "Built-in scenes (INPUT = builtin:NAME[?seed=N&noise=0|1]):\n";
@@ -20,8 +29,10 @@ std::string builtinList() {
   return s;
 }
 
-void addDetectOptions(CLI::App& cmd, DetectOptions& o, std::string& up, std::string& intrinsics,
-                      std::string& cameraTransform) {
+void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args) {
+  std::string& up = args.up;
+  std::string& intrinsics = args.intrinsics;
+  std::string& cameraTransform = args.cameraTransform;
   auto& sv = o.params.supervoxels;
   auto& g = o.params.growing;
   auto& r = o.params.refine;
@@ -57,6 +68,29 @@ void addDetectOptions(CLI::App& cmd, DetectOptions& o, std::string& up, std::str
   cmd.add_option("--depth-scale", o.rgbd.depthScale, "RGB-D: metres per depth unit (default 0.001)");
 }
 
+// Applies the text forms of the detection options and validates the parameters; an error message for the user, or
+// nothing when all is well.
+std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions& o) {
+  if (!args.up.empty()) {
+    const auto v = arsurf::core::parseNumbers(args.up, 3);
+    if (!v) return "--up takes x,y,z (three numbers), got '" + args.up + "'";
+    o.params.describe.up = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
+  }
+  if (!args.intrinsics.empty()) {
+    if (const auto v = arsurf::core::parseNumbers(args.intrinsics, 4))
+      o.rgbd.intrinsics = arsurf::core::Intrinsics{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
+    else if (args.intrinsics.find(',') == std::string::npos)
+      o.rgbd.intrinsicsFile = args.intrinsics;
+    else
+      return "--intrinsics takes fx,fy,cx,cy or a file, got '" + args.intrinsics + "'";
+  }
+  using CT = arsurf::core::SupervoxelParams::CameraTransform;
+  o.params.supervoxels.cameraTransform =
+      args.cameraTransform == "on" ? CT::On : args.cameraTransform == "off" ? CT::Off : CT::Auto;
+  if (auto bad = arsurf::core::validate(o.params)) return *bad;
+  return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,9 +100,9 @@ int main(int argc, char** argv) {
   app.footer(builtinList());
 
   DetectOptions detect;
-  std::string up, intrinsics, cameraTransform = "auto";
+  DetectArgs detectArgs;
   CLI::App* detectCmd = app.add_subcommand("detect", "detect the surfaces of a cloud and export them");
-  addDetectOptions(*detectCmd, detect, up, intrinsics, cameraTransform);
+  addDetectOptions(*detectCmd, detect, detectArgs);
   detectCmd->add_option("-o,--out", detect.out, "labelled cloud: .ply (x y z rgb label curvature) or .pcd");
   detectCmd->add_option("--json", detect.json, "per-surface records, parameters and timings as JSON");
   detectCmd->add_flag("--timings", detect.timings, "print a per-stage timing table");
@@ -85,6 +119,22 @@ int main(int argc, char** argv) {
   evalCmd->add_option("--iou", eval.iou, "IoU threshold of a match, in (0.5, 1]")->capture_default_str();
   evalCmd->add_option("--min-region-points", eval.minRegionPoints, "ignore smaller ground-truth regions")
       ->capture_default_str();
+
+  RenderOptions render;
+  DetectArgs renderArgs;
+  CLI::App* renderCmd =
+      app.add_subcommand("render", "detect, then draw a view off screen (no display needed) and write it as PNG");
+  addDetectOptions(*renderCmd, render.detect, renderArgs);
+  renderCmd->add_option("--view", render.view, "what to draw: " + arsurf::render::viewHelp())->capture_default_str();
+  renderCmd->add_option("--out", render.out, "the picture, .png")->capture_default_str();
+  renderCmd->add_option("--width", render.width, "pixels")->capture_default_str();
+  renderCmd->add_option("--height", render.height, "pixels")->capture_default_str();
+  renderCmd->add_option("--camera", render.camera,
+                        "auto (the sensor's view for organized clouds, else fit), sensor, fit, or "
+                        "\"eye=x,y,z;target=x,y,z;up=x,y,z;fov=deg\"")
+      ->capture_default_str();
+  renderCmd->add_option("--point-size", render.pointSize, "point diameter, pixels")->capture_default_str();
+  renderCmd->footer(builtinList());
 
   try {
     app.parse(argc, argv);
@@ -104,24 +154,18 @@ int main(int argc, char** argv) {
     return 2;
   };
   if (detectCmd->parsed()) {
-    if (!up.empty()) {
-      const auto v = arsurf::core::parseNumbers(up, 3);
-      if (!v) return usage("--up takes x,y,z (three numbers), got '" + up + "'");
-      detect.params.describe.up = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
-    }
-    if (!intrinsics.empty()) {
-      if (const auto v = arsurf::core::parseNumbers(intrinsics, 4))
-        detect.rgbd.intrinsics = arsurf::core::Intrinsics{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
-      else if (intrinsics.find(',') == std::string::npos)
-        detect.rgbd.intrinsicsFile = intrinsics;
-      else
-        return usage("--intrinsics takes fx,fy,cx,cy or a file, got '" + intrinsics + "'");
-    }
-    using CT = arsurf::core::SupervoxelParams::CameraTransform;
-    detect.params.supervoxels.cameraTransform =
-        cameraTransform == "on" ? CT::On : cameraTransform == "off" ? CT::Off : CT::Auto;
-    if (auto bad = arsurf::core::validate(detect.params)) return usage(*bad);
+    if (auto bad = applyDetectArgs(detectArgs, detect)) return usage(*bad);
     return arsurf::app::runDetect(detect);
+  }
+  if (renderCmd->parsed()) {
+    if (auto bad = applyDetectArgs(renderArgs, render.detect)) return usage(*bad);
+    if (render.width <= 0 || render.height <= 0 || render.width > 16384 || render.height > 16384)
+      return usage("--width and --height must be in 1..16384 pixels");
+    if (!(render.pointSize > 0.0f && render.pointSize <= 64.0f)) return usage("--point-size must be in (0, 64] pixels");
+    if (auto v = arsurf::render::parseViews(render.view); !v) return usage("--view: " + v.error().message);
+    if (render.camera != "auto" && render.camera != "sensor" && render.camera != "fit")
+      if (auto c = arsurf::render::Camera::parse(render.camera); !c) return usage("--camera: " + c.error().message);
+    return arsurf::app::runRender(render);
   }
   if (evalCmd->parsed()) {
     if (!(eval.tolerance > 0.5 && eval.tolerance <= 1.0)) return usage("--tolerance must be in (0.5, 1]");

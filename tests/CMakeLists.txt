@@ -1,4 +1,5 @@
-# Tests: unit/ (no GL, no files outside the repo), data/ (real clouds from ARSURF_DATA_DIR), bench/ (not tests).
+# Tests: unit/ (no GL, no files outside the repo), render/ (OpenGL: golden images, the window), data/ (real clouds
+# from ARSURF_DATA_DIR), bench/ (not tests).
 include(GoogleTest)
 
 add_library(arsurf_test_support INTERFACE)
@@ -25,7 +26,13 @@ function(arsurf_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
 
-foreach(dir unit data bench)
+# Golden-image comparison for the render tests (reads and writes PNG through arsurf_io).
+add_library(arsurf_golden_support STATIC support/arsurf_test/golden.cpp)
+target_link_libraries(arsurf_golden_support PUBLIC arsurf_test_support arsurf::io)
+target_compile_definitions(arsurf_golden_support PUBLIC ARSURF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+arsurf_warnings(arsurf_golden_support)
+
+foreach(dir unit render data bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -13,3 +13,10 @@ target_compile_definitions(arsurf_bench PRIVATE
   ARSURF_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 arsurf_use_pcl(arsurf_bench)
 arsurf_warnings(arsurf_bench)
+
+# arsurf_render_bench: the renderer's frame and upload times (Google Benchmark). Not a test.
+find_package(benchmark REQUIRED)
+add_executable(arsurf_render_bench render_bench.cpp)
+target_link_libraries(arsurf_render_bench PRIVATE arsurf::render arsurf::scene arsurf::segment arsurf_glad
+                                                  benchmark::benchmark)
+arsurf_warnings(arsurf_render_bench)

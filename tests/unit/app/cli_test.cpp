@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "arsurf/io/cloud_io.h"
+#include "arsurf/io/png.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/segment/pipeline.h"
 #include "arsurf_test/data.h"
@@ -533,3 +534,34 @@ TEST_F(CliTest, AnUnwritableSecondOutputWritesNeither) {
 }
 
 }  // namespace
+
+// ---------------------------------------------------------------------------------------------------------------
+// render: the picture is written off screen with no display; bad views and cameras are usage errors (exit 2) that
+// write nothing.
+
+TEST_F(CliTest, RenderWritesAPngOfTheAskedSize) {
+  const fs::path png = out_ / "room.png";
+  const CliRun r = run({"render", kRoomInput, "--view", "labels,outlines", "--width", "200", "--height", "150",
+                        "--out", png.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto img = arsurf::io::readPng(png);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  EXPECT_EQ(img->width, 200u);
+  EXPECT_EQ(img->height, 150u);
+  std::set<std::uint32_t> colours;
+  for (std::size_t i = 0; i < img->rgba.size(); i += 4)
+    colours.insert(img->rgba[i] | (img->rgba[i + 1] << 8) | (img->rgba[i + 2] << 16));
+  EXPECT_GT(colours.size(), 20u) << "a picture of surfaces, not a blank";
+  EXPECT_TRUE(contains(r.out, "surfaces")) << r.out;
+}
+
+TEST_F(CliTest, RenderRefusesAnUnknownViewAndABadCamera) {
+  const fs::path png = out_ / "x.png";
+  const CliRun view = run({"render", kRoomInput, "--view", "labels,wireframe", "--out", png.string()});
+  EXPECT_EQ(view.exitCode, 2);
+  EXPECT_TRUE(contains(view.err, "wireframe")) << view.err;
+  const CliRun camera = run({"render", kRoomInput, "--camera", "eye=1,2;target=0,0,1", "--out", png.string()});
+  EXPECT_EQ(camera.exitCode, 2);
+  EXPECT_TRUE(contains(camera.err, "eye")) << camera.err;
+  EXPECT_FALSE(fs::exists(png));
+}

@@ -1,0 +1,74 @@
+// `arsurf render`: detect as `arsurf detect` does, then draw one view off screen (OSMesa) and write it as PNG.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "arsurf/io/png.h"
+#include "arsurf/render/headless_context.h"
+#include "arsurf/render/renderer.h"
+#include "arsurf/segment/pipeline.h"
+#include "commands.h"
+#include "input.h"
+
+namespace arsurf::app {
+
+namespace {
+
+core::Result<render::Camera> chooseCamera(const std::string& spec, const core::Cloud& cloud) {
+  if (spec == "sensor") {
+    if (!cloud.organized() && !cloud.intrinsics)
+      return core::makeError("--camera sensor needs an organized cloud (a depth camera's frame); this one is "
+                             "unorganized: use fit or an explicit camera");
+    return render::Camera::sensorView(cloud);
+  }
+  if (spec == "fit") return render::Camera::fit(cloud);
+  if (spec == "auto")
+    return cloud.organized() ? render::Camera::sensorView(cloud) : render::Camera::fit(cloud);
+  auto c = render::Camera::parse(spec);
+  if (!c) return core::makeError("--camera: " + c.error().message);
+  return c;
+}
+
+}  // namespace
+
+int runRender(const RenderOptions& o) {
+  auto view = render::parseViews(o.view);
+  if (!view) return fail("--view: " + view.error().message);
+  view->pointSizePx = o.pointSize;
+  const std::filesystem::path dir = std::filesystem::absolute(o.out).parent_path();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return fail(o.out + ": the folder " + dir.string() + " does not exist");
+
+  auto loaded = loadInput(o.detect.input, o.detect.rgbd);
+  if (!loaded) return fail(loaded.error().message);
+  auto cloud = std::make_shared<const core::Cloud>(std::move(loaded.value()));
+  auto camera = chooseCamera(o.camera, *cloud);
+  if (!camera) return fail(camera.error().message);
+
+  render::Scene scene;
+  scene.cloud = cloud;
+  if (render::needsDetection(view.value())) {
+    segment::Pipeline pipeline;
+    pipeline.setCloud(cloud);
+    pipeline.setParams(o.detect.params);
+    if (auto s = pipeline.update(); !s) return fail(o.detect.input + ": " + s.error().message);
+    scene.supervoxels = pipeline.snapshot().supervoxels;
+    scene.segmentation = pipeline.snapshot().result;
+    std::printf("%s: %zu surfaces, %zu supervoxels (detection %.0f ms)\n", o.detect.input.c_str(),
+                scene.segmentation->surfaces.size(), scene.supervoxels->size(), scene.segmentation->totalMs());
+  }
+
+  auto context = render::HeadlessContext::create(o.width, o.height);
+  if (!context) return fail(context.error().message);
+  auto renderer = render::Renderer::create(render::HeadlessContext::procLoader());
+  if (!renderer) return fail(renderer.error().message);
+  renderer.value()->setScene(scene);
+  if (auto s = renderer.value()->draw(camera.value(), view.value(), o.width, o.height); !s) return fail(s.error().message);
+  const core::Image image = renderer.value()->readPixels();
+  if (auto s = io::writePng(o.out, image); !s) return fail(s.error().message);
+  std::printf("wrote %s (%dx%d, view %s, camera %s; %s)\n", o.out.c_str(), o.width, o.height, o.view.c_str(),
+              camera->toString().c_str(), renderer.value()->glRenderer().c_str());
+  return 0;
+}
+
+}  // namespace arsurf::app

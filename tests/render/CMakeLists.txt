@@ -1,0 +1,27 @@
+# Render tests: OpenGL through OSMesa (off screen) and a GLFW window under Xvfb. `ctest -L golden` runs the goldens.
+set(_render_libs arsurf::render arsurf::scene arsurf::segment arsurf::io arsurf_golden_support)
+
+arsurf_test(render_golden_tests SOURCES golden_test.cpp LIBS ${_render_libs} LABELS golden render)
+arsurf_test(render_gl_tests SOURCES renderer_test.cpp LIBS ${_render_libs} LABELS render)
+
+# Goldens change only through this target; review the new pictures in the diff before committing them.
+add_custom_target(update-goldens
+  COMMAND ${CMAKE_COMMAND} -E env ARSURF_UPDATE_GOLDENS=1 $<TARGET_FILE:render_golden_tests>
+          --gtest_filter=*Match*Golden*
+  DEPENDS render_golden_tests
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  COMMENT "Rewriting screenshots/golden/ from the current renderer"
+  VERBATIM)
+
+# The window test needs a display: ctest starts a private Xvfb server for it (xvfb-run -a picks a free number).
+add_executable(render_window_tests window_test.cpp)
+target_link_libraries(render_window_tests PRIVATE arsurf_test_support ${_render_libs} PkgConfig::GLFW)
+arsurf_warnings(render_window_tests)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME render.window_vs_offscreen
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 800x600x24" $<TARGET_FILE:render_window_tests>)
+else()
+  add_test(NAME render.window_vs_offscreen COMMAND render_window_tests)  # skips without a display
+endif()
+set_tests_properties(render.window_vs_offscreen PROPERTIES LABELS "render;window" TIMEOUT 300)

@@ -1,0 +1,107 @@
+// Golden images of every view of builtin:room (screenshots/golden/render/), drawn off screen through OSMesa with the
+// renderer the window uses. Deterministic: seeded scene, default detection, fixed size and camera, no MSAA, no clock.
+// The goldens were reviewed by eye when made (they show what their names say); `update-goldens` rewrites them.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "arsurf/io/png.h"
+#include "arsurf_test/golden.h"
+#include "render_fixture.h"
+
+namespace arsurf::test {
+namespace {
+
+render::ViewOptions views(const char* list, float pointSize = 3.0f) {
+  auto v = render::parseViews(list);
+  EXPECT_TRUE(v.ok());
+  v->pointSizePx = pointSize;
+  return v.value();
+}
+
+// The overlay scene: the room with two towers on the floor, a path between them over the floor and its end markers.
+render::Scene overlayScene() {
+  const RoomFixture& f = room();
+  render::Scene s = f.scene;
+  auto o = std::make_shared<render::Overlays>();
+  const auto tower = makeTower();
+  o->models.push_back({tower, standOnFloor(f.floor, {-0.35f, 0.0f, 1.9f})});
+  o->models.push_back({tower, standOnFloor(f.floor, {0.55f, 0.0f, 1.55f})});
+  render::Polyline path;
+  const Eigen::Vector3f lift = 0.01f * f.floor.normal;  // 1 cm above the floor
+  for (const Eigen::Vector3f& p : {Eigen::Vector3f(-0.2f, 0, 1.4f), Eigen::Vector3f(0.1f, 0, 1.25f),
+                                  Eigen::Vector3f(0.3f, 0, 1.5f), Eigen::Vector3f(0.45f, 0, 1.45f)})
+    path.points.push_back(standOnFloor(f.floor, p).block<3, 1>(0, 3) + lift);
+  o->paths.push_back(path);
+  o->markers.push_back({path.points.front(), {80, 220, 120}, 14.0f});
+  o->markers.push_back({path.points.back(), {240, 80, 80}, 14.0f});
+  s.overlays = o;
+  return s;
+}
+
+struct GoldenCase {
+  const char* name;
+  const char* views;
+  bool sensorCamera = false;
+};
+
+class RoomGolden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(RoomGolden, MatchesGolden) {
+  const GoldenCase& c = GetParam();
+  const RoomFixture& f = room();
+  const render::Camera camera = c.sensorCamera ? render::Camera::sensorView(*f.scene.cloud) : goldenCamera();
+  const core::Image image = renderOffscreen(f.scene, camera, views(c.views, c.sensorCamera ? 1.0f : 3.0f));
+  EXPECT_TRUE(matchesGolden(image, "render", c.name));
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, RoomGolden,
+                         ::testing::Values(GoldenCase{"room_cloud", "cloud"},
+                                           GoldenCase{"room_sensor_view", "cloud", true},
+                                           GoldenCase{"room_supervoxels", "supervoxels"},
+                                           GoldenCase{"room_labels", "labels"},
+                                           GoldenCase{"room_curvature", "curvature"},
+                                           GoldenCase{"room_outlines_normals_frames", "labels,outlines,normals,frames"}),
+                         [](const auto& test) { return std::string(test.param.name); });
+
+TEST(RoomGolden, OverlaysMatchGolden) {
+  const core::Image image = renderOffscreen(overlayScene(), goldenCamera(), views("labels"));
+  EXPECT_TRUE(matchesGolden(image, "render", "room_overlays"));
+}
+
+// The comparison can fail: a different μ (other surfaces, so other colours) and a camera moved by 2° each exceed
+// the budget against the labels golden by far.
+TEST(RoomGolden, DeliberateChangesFailTheComparison) {
+  if (const char* u = std::getenv("ARSURF_UPDATE_GOLDENS"); u && std::string(u) == "1")
+    GTEST_SKIP() << "updating goldens";
+  const auto golden = io::readPng(goldenPath("render", "room_labels"));
+  ASSERT_TRUE(golden.ok()) << "run the golden tests once with update-goldens first";
+  const GoldenTolerance tol;
+
+  const core::Image otherMu = renderOffscreen(room(0.5f).scene, goldenCamera(), views("labels"));
+  const ImageDiff muDiff = compareImages(otherMu, golden.value(), tol.channel);
+  EXPECT_GT(muDiff.share(), 10 * tol.failingShare) << "μ = 0.5 should change the labels picture";
+
+  render::Camera moved = goldenCamera();
+  moved.orbit(2.0f * 3.14159265f / 180.0f, 0.0f);
+  const core::Image otherCamera = renderOffscreen(room().scene, moved, views("labels"));
+  const ImageDiff camDiff = compareImages(otherCamera, golden.value(), tol.channel);
+  EXPECT_GT(camDiff.share(), 10 * tol.failingShare) << "a 2° orbit should move the picture";
+
+  core::Image cropped(golden->width - 1, golden->height);
+  EXPECT_TRUE(compareImages(cropped, golden.value(), tol.channel).sizeMismatch);
+  EXPECT_FALSE(matchesGolden(cropped, "render", "room_labels")) << "a size mismatch fails at once";
+}
+
+TEST(RoomGolden, MissingGoldenFailsAndWritesTheActualImage) {
+  if (const char* u = std::getenv("ARSURF_UPDATE_GOLDENS"); u && std::string(u) == "1")
+    GTEST_SKIP() << "updating goldens";
+  core::Image img(8, 8);
+  EXPECT_FALSE(matchesGolden(img, "render", "no_such_golden"));
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(ARSURF_BINARY_DIR) / "golden-failures" / "render" /
+                                      "no_such_golden.actual.png"));
+}
+
+}  // namespace
+}  // namespace arsurf::test
