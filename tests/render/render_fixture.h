@@ -112,6 +112,11 @@ inline core::Image renderOffscreen(const render::Scene& scene, const render::Cam
   auto renderer = render::Renderer::create(render::HeadlessContext::procLoader());
   EXPECT_TRUE(renderer.ok()) << (renderer.ok() ? "" : renderer.error().message);
   if (!renderer.ok()) return {};
+  static const bool logged = [&] {  // which GL drew the goldens, in the test log
+    std::printf("GL_RENDERER: %s\n", renderer.value()->glRenderer().c_str());
+    return true;
+  }();
+  (void)logged;
   renderer.value()->setScene(scene);
   const auto status = renderer.value()->draw(camera, view, w, h);
   EXPECT_TRUE(status.ok()) << (status.ok() ? "" : status.error().message);
