@@ -88,6 +88,8 @@ TEST(RoomGolden, DeliberateChangesFailTheComparison) {
   const core::Image otherCamera = renderOffscreen(room().scene, moved, views("labels"));
   const ImageDiff camDiff = compareImages(otherCamera, golden.value(), tol.channel);
   EXPECT_GT(camDiff.share(), 10 * tol.failingShare) << "a 2° orbit should move the picture";
+  std::printf("failing pixels against room_labels: mu 0.5 %.1f %%, camera orbited 2 deg %.1f %%\n",
+              100.0 * muDiff.share(), 100.0 * camDiff.share());
 
   core::Image cropped(golden->width - 1, golden->height);
   EXPECT_TRUE(compareImages(cropped, golden.value(), tol.channel).sizeMismatch);
