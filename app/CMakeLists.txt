@@ -1,4 +1,25 @@
-# The arsurf executable: the command line (and, later, the viewer). No algorithms here.
-add_executable(arsurf main.cpp input.cpp detect_command.cpp eval_command.cpp render_command.cpp)
-target_link_libraries(arsurf PRIVATE arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::eval arsurf::render CLI11::CLI11)
+# The arsurf executable: the command line and the viewer. No algorithms here.
+
+# Dear ImGui's OpenGL3 backend, compiled from the source Debian's libimgui-dev ships, with arsurf's GL loader
+# (libimgui.a's own copy loads GL itself, which fails inside an OSMesa context). Third-party code: no -W flags.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(IMGUI_BACKEND_SOURCE /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp CACHE FILEPATH
+    "Dear ImGui's OpenGL3 backend source (Debian: libimgui-dev)")
+add_library(arsurf_imgui_gl STATIC ${IMGUI_BACKEND_SOURCE})
+target_include_directories(arsurf_imgui_gl SYSTEM PUBLIC /usr/include/imgui/backends)
+target_compile_definitions(arsurf_imgui_gl PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_compile_options(arsurf_imgui_gl PRIVATE -include glad/gl.h)
+target_link_libraries(arsurf_imgui_gl PUBLIC PkgConfig::IMGUI arsurf_glad)
+
+# The viewer without main(): the worker and panels, linked by the executable and by the viewer tests.
+add_library(arsurf_viewer STATIC input.cpp viewer/detection_worker.cpp viewer/viewer.cpp viewer/window.cpp)
+target_include_directories(arsurf_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arsurf_viewer PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::render
+                                    PRIVATE arsurf_imgui_gl PkgConfig::GLFW)
+find_package(Threads REQUIRED)
+target_link_libraries(arsurf_viewer PUBLIC Threads::Threads)
+arsurf_warnings(arsurf_viewer)
+
+add_executable(arsurf main.cpp detect_command.cpp eval_command.cpp render_command.cpp)
+target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval CLI11::CLI11)
 arsurf_warnings(arsurf)

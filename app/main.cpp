@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "arsurf/render/view.h"
 #include "arsurf/scene/builtin.h"
 #include "commands.h"
+#include "input.h"
+#include "viewer/window.h"
 
 namespace {
 
@@ -96,7 +99,19 @@ std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions
 int main(int argc, char** argv) {
   CLI::App app{"arsurf — finds the planar and curved surfaces of the real world in 3-D point clouds.", "arsurf"};
   app.set_version_flag("--version", std::string(ARSURF_VERSION));
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+
+  // Without a command: the viewer, on INPUT or the built-in room.
+  std::string viewerInput = arsurf::app::kDefaultInput;
+  arsurf::app::ScreenshotOptions shot;
+  bool offscreen = false;
+  app.add_option("INPUT", viewerInput, "the viewer opens this cloud, depth image or builtin:NAME")
+      ->capture_default_str();
+  app.add_option("--screenshot", shot.path, "draw the whole app (panels included) and write it as PNG, then exit");
+  app.add_option("--frames", shot.frames, "frames drawn before the screenshot")->capture_default_str();
+  app.add_option("--width", shot.width, "window width, pixels")->capture_default_str();
+  app.add_option("--height", shot.height, "window height, pixels")->capture_default_str();
+  app.add_flag("--offscreen", offscreen, "with --screenshot: draw off screen (OSMesa) even when a display exists");
   app.footer(builtinList());
 
   DetectOptions detect;
@@ -166,6 +181,20 @@ int main(int argc, char** argv) {
     if (render.camera != "auto" && render.camera != "sensor" && render.camera != "fit")
       if (auto c = arsurf::render::Camera::parse(render.camera); !c) return usage("--camera: " + c.error().message);
     return arsurf::app::runRender(render);
+  }
+  if (app.get_subcommands().empty()) {
+    if (shot.width < 64 || shot.height < 64 || shot.width > 16384 || shot.height > 16384)
+      return usage("--width and --height must be in 64..16384 pixels");
+    if (shot.frames < 1) return usage("--frames must be at least 1");
+    if (offscreen && shot.path.empty()) return usage("--offscreen needs --screenshot PNG");
+    arsurf::app::ViewerOptions vo;
+    vo.start.input = viewerInput;
+    // Screenshots are for documentation and tests: the same picture whatever the user's saved layout.
+    vo.configDir = shot.path.empty() ? arsurf::app::defaultConfigDir() : std::string();
+    vo.ignoreMouse = !shot.path.empty();
+    const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+    if (!shot.path.empty() && (offscreen || !display)) return arsurf::app::runOffscreen(vo, shot);
+    return arsurf::app::runWindow(vo, shot);
   }
   if (evalCmd->parsed()) {
     if (!(eval.tolerance > 0.5 && eval.tolerance <= 1.0)) return usage("--tolerance must be in (0.5, 1]");

@@ -4,11 +4,20 @@ set(_render_libs arsurf::render arsurf::scene arsurf::segment arsurf::io arsurf_
 arsurf_test(render_golden_tests SOURCES golden_test.cpp LIBS ${_render_libs} LABELS golden render)
 arsurf_test(render_gl_tests SOURCES renderer_test.cpp LIBS ${_render_libs} LABELS render)
 
+# The whole app (panels included): the off-screen golden, and the real window under Xvfb.
+add_executable(render_app_tests app_test.cpp)
+target_link_libraries(render_app_tests PRIVATE arsurf_test_support arsurf_golden_support arsurf_viewer)
+arsurf_warnings(render_app_tests)
+add_dependencies(render_app_tests arsurf)
+add_test(NAME app.golden COMMAND render_app_tests --gtest_filter=AppGolden.*)
+set_tests_properties(app.golden PROPERTIES LABELS "golden;render" TIMEOUT 300 ENVIRONMENT "DISPLAY=")
+
 # Goldens change only through this target; review the new pictures in the diff before committing them.
 add_custom_target(update-goldens
   COMMAND ${CMAKE_COMMAND} -E env ARSURF_UPDATE_GOLDENS=1 $<TARGET_FILE:render_golden_tests>
           --gtest_filter=*Match*Golden*
-  DEPENDS render_golden_tests
+  COMMAND ${CMAKE_COMMAND} -E env ARSURF_UPDATE_GOLDENS=1 $<TARGET_FILE:render_app_tests> --gtest_filter=AppGolden.*
+  DEPENDS render_golden_tests render_app_tests
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   COMMENT "Rewriting screenshots/golden/ from the current renderer"
   VERBATIM)
@@ -25,3 +34,10 @@ else()
   add_test(NAME render.window_vs_offscreen COMMAND render_window_tests)  # skips without a display
 endif()
 set_tests_properties(render.window_vs_offscreen PROPERTIES LABELS "render;window" TIMEOUT 300)
+if(XVFB_RUN)
+  add_test(NAME app.window COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:render_app_tests>
+                                   --gtest_filter=AppWindow.*)
+else()
+  add_test(NAME app.window COMMAND render_app_tests --gtest_filter=AppWindow.*)
+endif()
+set_tests_properties(app.window PROPERTIES LABELS "render;window" TIMEOUT 300)

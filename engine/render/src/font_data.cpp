@@ -27,3 +27,9 @@ const unsigned char* embeddedFontData() { return arsurf_embedded_font_begin; }
 std::size_t embeddedFontSize() { return static_cast<std::size_t>(arsurf_embedded_font_end - arsurf_embedded_font_begin); }
 
 }  // namespace arsurf::render::detail
+
+#include "arsurf/render/ui_font.h"
+
+namespace arsurf::render {
+std::span<const unsigned char> uiFontTtf() { return {detail::embeddedFontData(), detail::embeddedFontSize()}; }
+}  // namespace arsurf::render

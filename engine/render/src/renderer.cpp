@@ -821,7 +821,9 @@ core::Image Renderer::readPixels() const {
 
 core::Image Renderer::readWindow(int w, int h) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
+  GLboolean doubleBuffered = GL_FALSE;  // a window's back buffer; OSMesa's single buffer is the front one
+  glGetBooleanv(GL_DOUBLEBUFFER, &doubleBuffered);
+  glReadBuffer(doubleBuffered ? GL_BACK : GL_FRONT);
   return readBound(w, h);
 }
 

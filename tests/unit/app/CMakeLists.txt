@@ -2,3 +2,6 @@
 arsurf_test(cli_tests SOURCES cli_test.cpp LIBS arsurf::io arsurf::segment arsurf::scene nlohmann_json::nlohmann_json)
 # The tests run the executable itself (ARSURF_CLI_PATH), so building them must build it too.
 add_dependencies(cli_tests arsurf)
+
+# The viewer's GL-free parts: the detection worker.
+arsurf_test(viewer_unit_tests SOURCES worker_test.cpp LIBS arsurf_viewer)

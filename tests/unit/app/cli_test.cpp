@@ -64,7 +64,9 @@ CliRun runArsurf(const std::vector<std::string>& args, const fs::path& logDir) {
   const fs::path outFile = logDir / ("run" + std::to_string(counter) + ".out");
   const fs::path errFile = logDir / ("run" + std::to_string(counter) + ".err");
   ++counter;
-  std::string cmd = shellQuote(ARSURF_CLI_PATH);
+  // No display, whatever the caller's environment: these tests are of the command line, not of the window.
+  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY ";
+  cmd.append(shellQuote(ARSURF_CLI_PATH));
   // Appended piece by piece: `const char* + std::string&&` trips GCC 12's false -Wrestrict (GCC bug 105329).
   for (const auto& a : args) cmd.append(" ").append(shellQuote(a));
   cmd.append(" >").append(shellQuote(outFile.string()));
@@ -210,10 +212,30 @@ TEST_F(CliTest, HelpExitsZeroAndListsTheOptions) {
     EXPECT_TRUE(contains(detect.out, opt)) << "detect --help does not mention " << opt << ":\n" << detect.out;
 }
 
-TEST_F(CliTest, NoSubcommandIsAUsageError) {
+// Without a command arsurf is the viewer; without a display it says how to run it headless.
+TEST_F(CliTest, NoCommandWithoutADisplaySaysHowToRunHeadless) {
   const CliRun r = run({});
-  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "xvfb-run")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--screenshot")) << r.err;
+}
+
+TEST_F(CliTest, ViewerScreenshotWorksWithoutADisplay) {
+  const fs::path png = out_ / "app.png";
+  const CliRun r = run({kRoomInput, "--screenshot", png.string(), "--frames", "2", "--width", "640", "--height", "400"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto img = arsurf::io::readPng(png);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  EXPECT_EQ(img->width, 640u);
+  EXPECT_EQ(img->height, 400u);
+}
+
+TEST_F(CliTest, ViewerOptionsOutOfRangeAreUsageErrors) {
+  EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--frames", "0"}).exitCode, 2);
+  EXPECT_EQ(run({"--offscreen"}).exitCode, 2);
+  EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--width", "10"}).exitCode, 2);
+  EXPECT_FALSE(fs::exists(out_ / "a.png"));
 }
 
 TEST_F(CliTest, UnknownOptionIsAUsageError) {

@@ -5,6 +5,7 @@
 
 #include "arsurf/render/layers.h"
 #include "arsurf/render/palette.h"
+#include "arsurf/render/picking.h"
 
 namespace arsurf::render {
 namespace {
@@ -126,6 +127,39 @@ TEST(Legend, CountsByTypeAndListsTheLargestFirst) {
   EXPECT_EQ(l[1].text.rfind("#5 plane", 0), 0u);
   EXPECT_EQ(l[1].color, labelColor(5));
   EXPECT_EQ(l[4].text, "... and 2 more");
+}
+
+}  // namespace
+}  // namespace arsurf::render
+
+namespace arsurf::render {
+namespace {
+
+// In the sensor's own view the point at pixel (u, v) of an organized cloud projects to (u + 0.5, v + 0.5) of a
+// window of the cloud's size (pinhole model, see camera_test), so picking there finds it — and finds the nearer of
+// two points on the same ray.
+TEST(Picking, FindsThePointAtItsPixelAndTheNearestOnARay) {
+  core::Cloud c;
+  c.width = 64;
+  c.height = 48;
+  c.intrinsics = core::Intrinsics{50.0, 50.0, 31.5, 23.5};
+  for (std::uint32_t v = 0; v < c.height; ++v)
+    for (std::uint32_t u = 0; u < c.width; ++u) {
+      const float z = 2.0f;
+      c.positions.emplace_back((float(u) - 31.5f) * z / 50.0f, (float(v) - 23.5f) * z / 50.0f, z);
+    }
+  const Camera cam = Camera::sensorView(c);
+  auto p = pickPoint(c, cam, 64, 48, 10.5f, 20.5f, 0.4f);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(*p, 20u * 64u + 10u);
+
+  c.positions.push_back(c.positions[20 * 64 + 10] * 0.5f);  // same ray, half as far
+  c.width = static_cast<std::uint32_t>(c.positions.size());
+  c.height = 1;
+  p = pickPoint(c, cam, 64, 48, 10.5f, 20.5f, 0.4f);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(*p, c.positions.size() - 1);
+  EXPECT_FALSE(pickPoint(c, cam, 64, 48, -50.0f, -50.0f).has_value()) << "nothing outside the view";
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ struct RgbdOptions {
   std::optional<core::Intrinsics> intrinsics;    // default fx = fy = 525, cx = 319.5, cy = 239.5 (Kinect v1)
   std::optional<std::filesystem::path> intrinsicsFile;  // PCL grabber XML or Open3D/Redwood JSON
   std::optional<double> depthScale;              // metres per depth unit; default 0.001 (millimetres)
+  bool operator==(const RgbdOptions&) const = default;
 };
 
 // Reads a cloud by extension: .pcd, .ply (points, or a mesh's vertices), or a 16-bit depth image (.png, .tif,

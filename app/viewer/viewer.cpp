@@ -1,0 +1,516 @@
+// The viewer's panels, camera handling and scene drawing. Heavy work goes to the DetectionWorker; the UI thread
+// only polls it, so a frame never waits for detection.
+#include "viewer.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "arsurf/io/cloud_io.h"
+#include "arsurf/io/png.h"
+#include "arsurf/io/surfaces_json.h"
+#include "arsurf/render/layers.h"
+#include "arsurf/render/palette.h"
+#include "arsurf/render/picking.h"
+#include "arsurf/scene/builtin.h"
+
+namespace arsurf::app {
+namespace {
+
+constexpr float kPanelWidth = 400.0f;
+constexpr std::size_t kMaxRecent = 8;
+
+ImVec4 toImVec(core::Rgb c) { return {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f}; }
+
+std::string formatVector(const Eigen::Vector3f& v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f, %.2f, %.2f", double(v.x()), double(v.y()), double(v.z()));
+  return buf;
+}
+
+}  // namespace
+
+struct Viewer::State {
+  ViewerOptions options;
+  DetectionWorker worker;
+  std::unique_ptr<render::Renderer> renderer;
+
+  // What is shown: the last successful detection.
+  render::Scene scene;
+  DetectOutcome shown;
+  bool hasScene = false;
+  std::string message;  // the last error or export result
+  bool messageIsError = false;
+
+  // What is asked: the parameters the sliders edit, and the input.
+  DetectRequest wanted;
+  std::uint64_t lastGeneration = 0;
+
+  render::Camera camera;
+  render::ViewOptions view;
+  int sceneX = 0, sceneW = 1, sceneH = 1;  // the scene's region of the framebuffer (x from the left)
+
+  std::uint32_t hovered = 0;   // surface id under the mouse
+  std::uint32_t selected = 0;  // surface id clicked
+  ImVec2 pressPos{0, 0};
+  bool cameraPending = false;
+
+  char openPath[1024] = "";
+  char exportStem[1024] = "arsurf-scene";
+  std::vector<std::string> recent;
+  bool showHelp = false;
+
+  explicit State(ViewerOptions o) : options(std::move(o)), wanted(options.start) {
+    loadRecent();
+    std::snprintf(openPath, sizeof openPath, "%s", wanted.input.c_str());
+  }
+
+  std::filesystem::path recentFile() const { return std::filesystem::path(options.configDir) / "recent.txt"; }
+  void loadRecent() {
+    if (options.configDir.empty()) return;
+    std::ifstream in(recentFile());
+    for (std::string line; std::getline(in, line) && recent.size() < kMaxRecent;)
+      if (!line.empty()) recent.push_back(line);
+  }
+  void remember(const std::string& input) {
+    if (scene::isBuiltinSpec(input)) return;
+    std::vector<std::string> next{input};  // newest first, each once
+    for (const auto& r : recent)
+      if (r != input && next.size() < kMaxRecent) next.push_back(r);
+    recent = std::move(next);
+    if (options.configDir.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(options.configDir, ec);
+    (void)io::writeAtomically(recentFile(), [&](std::ostream& os) -> core::Status {
+      for (const auto& r : recent) os << r << "\n";
+      return {};
+    }, false);
+  }
+
+  void ask() { lastGeneration = worker.request(wanted); }
+
+  // The sensor's view for depth-camera frames (with points just big enough to close the image at this window's
+  // size), a fitted view for everything else.
+  void resetCamera() {
+    if (!scene.cloud) return;
+    if (scene.cloud->organized()) {
+      camera = render::Camera::sensorView(*scene.cloud);
+      const float pixelsPerPoint = float(sceneH) / float(scene.cloud->height);
+      view.pointSizePx = std::clamp(std::ceil(pixelsPerPoint * 1.2f), 1.0f, 8.0f);
+    } else {
+      camera = render::Camera::fit(*scene.cloud);
+    }
+  }
+
+  void takeNews() {
+    auto out = worker.poll();
+    if (!out) return;
+    if (!out->ok) {
+      if (out->error != "cancelled") {
+        message = out->request.input + ": " + out->error;
+        messageIsError = true;
+      } else if (out->generation == lastGeneration) {
+        message = "cancelled; the previous scene stays";
+        messageIsError = false;
+      }
+      // a failed open leaves the input box on what is still shown
+      if (hasScene) wanted.input = shown.request.input, wanted.rgbd = shown.request.rgbd;
+      return;
+    }
+    const bool newCloud = !hasScene || out->snapshot.cloud != scene.cloud;
+    scene.cloud = out->snapshot.cloud;
+    scene.supervoxels = out->snapshot.supervoxels;
+    scene.segmentation = out->snapshot.result;
+    shown = std::move(*out);
+    hasScene = true;
+    if (newCloud) {
+      cameraPending = true;  // reset once the scene's region is known (frame())
+      remember(shown.request.input);
+      selected = hovered = 0;
+      message.clear();
+    }
+    if (selected > scene.segmentation->surfaces.size()) selected = 0;
+    renderer->setScene(scene);
+  }
+
+  const core::Surface* surface(std::uint32_t id) const {
+    if (!scene.segmentation || id == 0 || id > scene.segmentation->surfaces.size()) return nullptr;
+    return &scene.segmentation->surfaces[id - 1];
+  }
+
+  void handleMouse() {
+    ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 m = io.MousePos;
+    const bool inScene = m.x >= float(sceneX) && m.x < float(sceneX + sceneW) && m.y >= 0 && m.y < float(sceneH);
+    if (options.ignoreMouse || io.WantCaptureMouse || !inScene) {
+      hovered = 0;
+      return;
+    }
+    const float scale = 1.0f / float(std::max(sceneH, 1));
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f))
+      camera.orbit(-io.MouseDelta.x * scale * 3.0f, -io.MouseDelta.y * scale * 3.0f);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 2.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 2.0f))
+      camera.pan(-io.MouseDelta.x * scale, io.MouseDelta.y * scale);
+    if (io.MouseWheel != 0.0f) camera.dolly(std::pow(0.85f, io.MouseWheel));
+
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) pressPos = m;
+    hovered = 0;
+    if (scene.cloud && scene.segmentation && !ImGui::IsAnyMouseDown()) {
+      if (auto p = render::pickPoint(*scene.cloud, camera, sceneW, sceneH, m.x - float(sceneX), m.y))
+        hovered = scene.segmentation->labels[*p];
+    }
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+      const float dx = m.x - pressPos.x, dy = m.y - pressPos.y;
+      if (dx * dx + dy * dy < 9.0f && scene.cloud && scene.segmentation) {  // a click, not a drag
+        auto p = render::pickPoint(*scene.cloud, camera, sceneW, sceneH, m.x - float(sceneX), m.y);
+        selected = p ? scene.segmentation->labels[*p] : 0;
+      }
+    }
+    if (hovered) {
+      if (const core::Surface* s = surface(hovered)) {
+        ImGui::BeginTooltip();
+        ImGui::ColorButton("##c", toImVec(render::labelColor(s->id)), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+        ImGui::SameLine();
+        ImGui::Text("#%u %s, %s", s->id, std::string(core::toString(s->type)).c_str(),
+                    std::string(core::toString(s->orientation)).c_str());
+        ImGui::Text("%u points, %.2f m², curvature %.2f 1/m", s->pointCount, double(s->area), double(s->curvature));
+        ImGui::EndTooltip();
+      }
+    }
+  }
+
+  // Shortcuts from typed characters (Dear ImGui 1.86 names only navigation keys), so they work with any keyboard
+  // layout and in any platform layer; not while a text field has the keyboard.
+  void handleKeys() {
+    ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+      if (worker.status().busy) worker.cancel();
+      else selected = 0;
+    }
+    if (io.WantCaptureKeyboard || io.WantTextInput) return;
+    for (const ImWchar ch : io.InputQueueCharacters) {
+      switch (ch) {
+        case 'f': case 'F': if (scene.cloud) camera = render::Camera::fit(*scene.cloud); break;
+        case 's': case 'S': resetCamera(); break;
+        case '1': view.color = render::ColorMode::Rgb; break;
+        case '2': view.color = render::ColorMode::Supervoxels, view.supervoxelGraph = true; break;
+        case '3': view.color = render::ColorMode::Labels; break;
+        case '4': view.color = render::ColorMode::Curvature; break;
+        case 'o': case 'O': view.outlines = !view.outlines; break;
+        case 'n': case 'N': view.normals = !view.normals; break;
+        case 'g': case 'G': view.supervoxelGraph = !view.supervoxelGraph; break;
+        case 'l': case 'L': view.legend = !view.legend; break;
+        case 'h': case 'H': case '?': showHelp = !showHelp; break;
+        default: break;
+      }
+    }
+  }
+
+  // --- panels -------------------------------------------------------------------------------------------------
+
+  void statusLine() {
+    const auto st = worker.status();
+    if (st.busy) {
+      ImGui::ProgressBar(st.fraction > 0 ? st.fraction : -1.0f * float(ImGui::GetTime()), ImVec2(-70, 0),
+                         st.stage.c_str());
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel")) worker.cancel();
+    } else if (hasScene) {
+      ImGui::TextDisabled("%s", shown.request.input.c_str());
+    } else {
+      ImGui::TextDisabled("nothing loaded");
+    }
+    if (!message.empty()) {
+      if (messageIsError) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+      ImGui::TextWrapped("%s", message.c_str());
+      if (messageIsError) ImGui::PopStyleColor();
+    }
+  }
+
+  void openPanel() {
+    if (!ImGui::CollapsingHeader("Open")) return;
+    ImGui::SetNextItemWidth(-60);
+    const bool enter = ImGui::InputText("##path", openPath, sizeof openPath, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if (ImGui::Button("Open") || enter) openInput(openPath);
+    ImGui::TextDisabled(".pcd .ply, a depth image, or drop a file on the window");
+    ImGui::TextUnformatted("Built-in:");
+    for (const auto& b : scene::builtinScenes()) {
+      ImGui::SameLine();
+      if (ImGui::SmallButton(b.name.c_str())) openInput("builtin:" + b.name);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", b.description.c_str());
+    }
+    if (!recent.empty()) {
+      ImGui::TextUnformatted("Recent:");
+      for (const auto& r : recent)
+        if (ImGui::Selectable(r.c_str())) openInput(r);
+    }
+  }
+
+  void openInput(const std::string& input) {
+    std::snprintf(openPath, sizeof openPath, "%s", input.c_str());
+    wanted.input = input;
+    ask();
+  }
+
+  void detectPanel() {
+    if (!ImGui::CollapsingHeader("Detect", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    auto& p = wanted.params;
+    bool cheap = false, heavy = false;
+    // Cheap stages (growing, refinement) re-run while a slider is dragged; the supervoxels only on release.
+    auto edited = [&](bool& flag) { flag = flag || ImGui::IsItemEdited(); };
+    auto released = [&] { heavy = heavy || ImGui::IsItemDeactivatedAfterEdit(); };
+    ImGui::SliderFloat("mu", &p.growing.mu, 0.0f, 1.0f, "%.2f");
+    edited(cheap);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("curved weighting: 0 planar, higher lets surfaces bend");
+    ImGui::SliderFloat("angle (deg)", &p.growing.angleDeg, 1.0f, 89.0f, "%.1f");
+    edited(cheap);
+    int seed = static_cast<int>(p.growing.seed);
+    if (ImGui::InputInt("seed", &seed) && seed >= 0) p.growing.seed = static_cast<std::uint64_t>(seed), cheap = true;
+    int minSv = static_cast<int>(p.refine.minSupervoxels);
+    if (ImGui::SliderInt("min supervoxels", &minSv, 1, 50)) p.refine.minSupervoxels = static_cast<std::uint32_t>(minSv);
+    edited(cheap);
+    ImGui::SliderFloat("merge angle (deg)", &p.refine.mergeAngleDeg, 0.0f, 45.0f, "%.1f");
+    edited(cheap);
+    ImGui::SliderFloat("merge distance (m)", &p.refine.mergeDistance, 0.0f, 0.3f, "%.3f");
+    edited(cheap);
+    ImGui::Separator();
+    ImGui::TextDisabled("supervoxels (re-run when the slider is released)");
+    ImGui::SliderFloat("voxel (m)", &p.supervoxels.voxelResolution, 0.004f, 0.1f, "%.3f",
+                       ImGuiSliderFlags_Logarithmic);
+    released();
+    ImGui::SliderFloat("seed resolution (m)", &p.supervoxels.seedResolution, 0.02f, 0.6f, "%.3f",
+                       ImGuiSliderFlags_Logarithmic);
+    released();
+    ImGui::SliderFloat("spatial weight", &p.supervoxels.spatialWeight, 0.0f, 4.0f, "%.2f");
+    released();
+    ImGui::SliderFloat("normal weight", &p.supervoxels.normalWeight, 0.0f, 8.0f, "%.2f");
+    released();
+    ImGui::SliderFloat("colour weight", &p.supervoxels.colorWeight, 0.0f, 4.0f, "%.2f");
+    released();
+    if (ImGui::Button("Reset to defaults")) {
+      p = core::DetectParams{};
+      cheap = true;
+    }
+    if (cheap || heavy) {
+      if (auto bad = core::validate(p)) {
+        message = *bad;
+        messageIsError = true;
+      } else if (hasScene || worker.status().busy) {
+        ask();
+      }
+    }
+    if (hasScene) {
+      const auto& seg = *scene.segmentation;
+      // One row per stage: its last time and how often it has run (a μ change must not re-run supervoxels).
+      if (ImGui::BeginTable("stages", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+        ImGui::TableSetupColumn("stage", ImGuiTableColumnFlags_WidthFixed, 110.0f);
+        ImGui::TableSetupColumn("ms", ImGuiTableColumnFlags_WidthFixed, 70.0f);
+        ImGui::TableSetupColumn("runs", ImGuiTableColumnFlags_WidthFixed, 50.0f);
+        ImGui::TableHeadersRow();
+        const int runs[4] = {shown.runs.supervoxels, shown.runs.growing, shown.runs.refinement,
+                             shown.runs.description};
+        for (std::size_t k = 0; k < seg.timings.size(); ++k) {
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(seg.timings[k].stage.c_str());
+          ImGui::TableNextColumn();
+          ImGui::Text("%7.1f", seg.timings[k].ms);
+          ImGui::TableNextColumn();
+          ImGui::Text("%d", k < 4 ? runs[k] : 0);
+        }
+        ImGui::EndTable();
+      }
+    }
+  }
+
+  void viewPanel() {
+    if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    int mode = static_cast<int>(view.color);
+    ImGui::RadioButton("cloud", &mode, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("supervoxels", &mode, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("labels", &mode, 2);
+    ImGui::SameLine();
+    ImGui::RadioButton("curvature", &mode, 3);
+    if (mode != static_cast<int>(view.color)) {
+      view.color = static_cast<render::ColorMode>(mode);
+      if (view.color == render::ColorMode::Supervoxels) view.supervoxelGraph = true;
+    }
+    ImGui::Checkbox("outlines", &view.outlines);
+    ImGui::SameLine();
+    ImGui::Checkbox("normals", &view.normals);
+    ImGui::SameLine();
+    ImGui::Checkbox("frames", &view.frames);
+    ImGui::Checkbox("graph", &view.supervoxelGraph);
+    ImGui::SameLine();
+    ImGui::Checkbox("legend", &view.legend);
+    ImGui::SliderFloat("point size (px)", &view.pointSizePx, 1.0f, 8.0f, "%.1f");
+    if (view.color == render::ColorMode::Curvature)
+      ImGui::SliderFloat("curvature top (1/m)", &view.curvatureMaxPerM, 0.0f, 20.0f, view.curvatureMaxPerM > 0 ? "%.2f" : "auto");
+    if (view.normals) ImGui::SliderFloat("normal length (m)", &view.normalLengthM, 0.01f, 0.2f, "%.3f");
+    float bg[3] = {view.background.r / 255.0f, view.background.g / 255.0f, view.background.b / 255.0f};
+    if (ImGui::ColorEdit3("background", bg, ImGuiColorEditFlags_NoInputs))
+      view.background = {static_cast<std::uint8_t>(bg[0] * 255), static_cast<std::uint8_t>(bg[1] * 255),
+                         static_cast<std::uint8_t>(bg[2] * 255)};
+    if (ImGui::Button("Fit (F)") && scene.cloud) camera = render::Camera::fit(*scene.cloud);
+    ImGui::SameLine();
+    if (ImGui::Button("Sensor view (S)")) resetCamera();
+  }
+
+  void scenePanel() {
+    if (!hasScene || !ImGui::CollapsingHeader("Surfaces", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const auto& seg = *scene.segmentation;
+    const core::Cloud& c = *scene.cloud;
+    std::size_t planes = 0;
+    for (const auto& s : seg.surfaces) planes += s.type == core::SurfaceType::Plane;
+    ImGui::Text("%zu points (%zu valid)%s", c.size(), c.validCount(),
+                c.organized() ? (", " + std::to_string(c.width) + "x" + std::to_string(c.height)).c_str() : "");
+    ImGui::Text("%u supervoxels, %u seeds, %zu surfaces: %zu planes, %zu curved", seg.stats.supervoxels,
+                seg.stats.seeds, seg.surfaces.size(), planes, seg.surfaces.size() - planes);
+    const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
+                                  ImGuiTableFlags_SizingFixedFit;
+    if (ImGui::BeginTable("surfaces", 6, flags, ImVec2(0, 240))) {
+      ImGui::TableSetupScrollFreeze(0, 1);
+      for (const char* h : {"id", "type", "points", "m²", "1/m", "orientation"}) ImGui::TableSetupColumn(h);
+      ImGui::TableHeadersRow();
+      for (const auto& s : seg.surfaces) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::ColorButton("##c", toImVec(render::labelColor(s.id)), ImGuiColorEditFlags_NoTooltip, ImVec2(10, 10));
+        ImGui::SameLine();
+        char label[32];
+        std::snprintf(label, sizeof label, "%u", s.id);
+        if (ImGui::Selectable(label, selected == s.id || hovered == s.id, ImGuiSelectableFlags_SpanAllColumns))
+          selected = selected == s.id ? 0 : s.id;
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip("normal %s\ncentroid %s m\nrms %.1f mm", formatVector(s.normal).c_str(),
+                            formatVector(s.centroid).c_str(), double(s.rms) * 1000.0);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(std::string(core::toString(s.type)).c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text("%u", s.pointCount);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.2f", double(s.area));
+        ImGui::TableNextColumn();
+        ImGui::Text("%.2f", double(s.curvature));
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(std::string(core::toString(s.orientation)).c_str());
+      }
+      ImGui::EndTable();
+    }
+  }
+
+  void exportPanel() {
+    if (!ImGui::CollapsingHeader("Export")) return;
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputText("##stem", exportStem, sizeof exportStem);
+    ImGui::TextDisabled("written as <name>.ply / .pcd / .json / .png");
+    const bool can = hasScene;
+    if (!can) ImGui::BeginDisabled();
+    const std::string stem = exportStem;
+    auto report = [&](const std::string& file, const core::Status& st) {
+      message = st ? "wrote " + file : st.error().message;
+      messageIsError = !st;
+    };
+    if (ImGui::Button("PLY")) report(stem + ".ply", io::writeLabelledPly(stem + ".ply", *scene.cloud, *scene.segmentation));
+    ImGui::SameLine();
+    if (ImGui::Button("PCD")) report(stem + ".pcd", io::writeLabelledPcd(stem + ".pcd", *scene.cloud, *scene.segmentation));
+    ImGui::SameLine();
+    if (ImGui::Button("JSON")) {
+      io::DetectionInfo info{shown.request.input, "vccs", scene.cloud->size(), scene.cloud->validCount()};
+      report(stem + ".json", io::writeSurfacesJson(stem + ".json", info, shown.request.params, *scene.segmentation));
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Screenshot")) report(stem + ".png", io::writePng(stem + ".png", renderer->readPixels()));
+    if (!can) ImGui::EndDisabled();
+  }
+
+  void helpWindow() {
+    if (!showHelp) return;
+    ImGui::SetNextWindowPos(ImVec2(float(sceneX) + 20, 60), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Help", &showHelp, ImGuiWindowFlags_AlwaysAutoResize)) {
+      ImGui::TextUnformatted(
+          "left drag      orbit\n"
+          "right drag     pan (middle drag too)\n"
+          "wheel          dolly\n"
+          "click          select a surface (Esc clears)\n"
+          "F              fit the cloud\n"
+          "S              the sensor's view\n"
+          "1 2 3 4        cloud, supervoxels, labels, curvature\n"
+          "O N G L        outlines, normals, graph, legend\n"
+          "Esc            cancel detection\n"
+          "H or ?         this help");
+    }
+    ImGui::End();
+  }
+};
+
+Viewer::Viewer(ViewerOptions options) : s_(std::make_unique<State>(std::move(options))) {}
+Viewer::~Viewer() = default;
+
+core::Status Viewer::init(render::GlProcLoader load) {
+  auto r = render::Renderer::create(load);
+  if (!r) return r.error();
+  s_->renderer = std::move(r.value());
+  s_->ask();
+  return {};
+}
+
+void Viewer::open(const std::string& input) { s_->openInput(input); }
+
+bool Viewer::settle(double timeoutSeconds) {
+  const bool idle = s_->worker.waitIdle(timeoutSeconds);
+  s_->takeNews();
+  return idle;
+}
+
+void Viewer::frame(int width, int height) {
+  State& s = *s_;
+  s.takeNews();
+
+  // The panel sits at the left edge unless the user moved it; the scene takes the rest of the window.
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, float(height)), ImGuiCond_FirstUseEver);
+  ImGui::Begin("arsurf", nullptr, ImGuiWindowFlags_NoCollapse);
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  ImGui::PushItemWidth(-170.0f);  // room for the labels right of the sliders
+  s.statusLine();
+  s.openPanel();
+  s.detectPanel();
+  s.viewPanel();
+  s.scenePanel();
+  s.exportPanel();
+  if (ImGui::CollapsingHeader("Help")) s.showHelp = true;
+  ImGui::PopItemWidth();
+  ImGui::End();
+  s.helpWindow();
+
+  const bool docked = pos.x < 4.0f && size.x < float(width) * 0.6f;
+  s.sceneX = docked ? static_cast<int>(pos.x + size.x) : 0;
+  s.sceneW = std::max(1, width - s.sceneX);
+  s.sceneH = std::max(1, height);
+  if (s.cameraPending) {
+    s.resetCamera();
+    s.cameraPending = false;
+  }
+  s.handleMouse();
+  s.handleKeys();
+
+  auto v = s.view;
+  v.highlight = s.selected ? s.selected : s.hovered;
+  if (auto st = s.renderer->draw(s.camera, v, s.sceneW, s.sceneH); !st) {
+    s.message = st.error().message;
+    s.messageIsError = true;
+    return;
+  }
+  s.renderer->blitTo(0, s.sceneX, 0, s.sceneW, s.sceneH);
+}
+
+}  // namespace arsurf::app

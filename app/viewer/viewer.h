@@ -1,0 +1,47 @@
+// Viewer: the application a user opens — the scene drawn by the renderer, Dear ImGui panels to open, tune, look
+// and export, and the camera under the mouse. Platform-free: a GLFW window (window.cpp) or an off-screen context
+// feeds it frames, so the full app can be drawn and tested without a display.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "arsurf/core/result.h"
+#include "arsurf/render/renderer.h"
+#include "detection_worker.h"
+
+namespace arsurf::app {
+
+struct ViewerOptions {
+  DetectRequest start;    // what to open first (builtin:room by default)
+  std::string configDir;  // where the layout (imgui.ini) and recent files persist; empty = nothing persisted
+  bool ignoreMouse = false;  // screenshots: the pointer's position (e.g. Xvfb's, mid-screen) must not hover
+};
+
+class Viewer {
+ public:
+  explicit Viewer(ViewerOptions options);
+  ~Viewer();
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+
+  // With the GL context current and an ImGui context created: makes the renderer, starts loading the first input.
+  core::Status init(render::GlProcLoader load);
+
+  // One frame, between ImGui::NewFrame() and ImGui::Render(): takes the worker's news, moves the camera, draws the
+  // scene into the current framebuffer (width × height pixels) and builds the panels over it.
+  void frame(int width, int height);
+
+  // Opens a file or built-in scene (drag-and-drop, the Open panel); the current scene stays until it has loaded.
+  void open(const std::string& input);
+
+  // Waits until the worker has answered everything asked so far and takes the answer (for --screenshot).
+  bool settle(double timeoutSeconds);
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace arsurf::app

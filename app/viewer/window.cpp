@@ -1,0 +1,167 @@
+// The platform joined to the renderer in one place (as Dear ImGui's example_glfw_opengl3/main.cpp does): GLFW for
+// the window and input, Dear ImGui's GLFW and OpenGL3 backends, and the same Viewer in an OSMesa context off screen.
+#include "window.h"
+
+#include <glad/gl.h>
+#define GLFW_INCLUDE_NONE  // glad has declared GL; GLFW must not include a GL header of its own
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <cfloat>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "arsurf/io/png.h"
+#include "arsurf/render/headless_context.h"
+#include "arsurf/render/ui_font.h"
+
+namespace arsurf::app {
+namespace {
+
+int fail(const std::string& m) {
+  std::fprintf(stderr, "arsurf: error: %s\n", m.c_str());
+  return 1;
+}
+
+// Dear ImGui with DejaVu Sans (the renderer's font) and a dark style; the ini file only when persisting.
+void setUpImGui(const std::string& iniPath, std::string& iniStorage) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  iniStorage = iniPath;
+  io.IniFilename = iniStorage.empty() ? nullptr : iniStorage.c_str();
+  ImGui::StyleColorsDark();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 4.0f;
+  style.FrameRounding = 3.0f;
+  ImFontConfig cfg;
+  cfg.FontDataOwnedByAtlas = false;  // static storage, embedded in the binary
+  const auto ttf = render::uiFontTtf();
+  io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(ttf.data()), static_cast<int>(ttf.size()), 15.0f, &cfg,
+                                 io.Fonts->GetGlyphRangesDefault());
+}
+
+core::Status savePicture(const std::string& path, int w, int h) {
+  const core::Image img = render::Renderer::readWindow(w, h);
+  return io::writePng(path, img);
+}
+
+}  // namespace
+
+std::string defaultConfigDir() {
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return (std::filesystem::path(x) / "arsurf").string();
+  if (const char* h = std::getenv("HOME"); h && *h) return (std::filesystem::path(h) / ".config" / "arsurf").string();
+  return {};
+}
+
+int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
+  const bool hasDisplay = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+  if (!hasDisplay || !glfwInit())
+    return fail("no display to open a window on. Run it under a virtual display: xvfb-run -a build/app/arsurf; "
+                "or draw off screen: arsurf --screenshot app.png (the whole app) or arsurf render INPUT --out "
+                "view.png (one view)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(shot.width, shot.height, "arsurf", nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    return fail("the display gives no OpenGL 3.3 core window; arsurf --screenshot draws the app off screen");
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+
+  std::string ini;
+  setUpImGui(options.configDir.empty() ? "" : (std::filesystem::path(options.configDir) / "imgui.ini").string(), ini);
+  if (!options.configDir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options.configDir, ec);
+  }
+  int code = 0;
+  {
+    Viewer viewer(options);
+    if (auto s = viewer.init(reinterpret_cast<render::GlProcLoader>(&glfwGetProcAddress)); !s) {
+      code = fail(s.error().message);
+    } else {
+      ImGui_ImplGlfw_InitForOpenGL(window, true);
+      ImGui_ImplOpenGL3_Init("#version 330 core");
+      glfwSetWindowUserPointer(window, &viewer);
+      glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
+        if (count > 0) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->open(paths[0]);
+      });
+      if (!shot.path.empty() && !viewer.settle(600.0)) code = fail("detection did not finish in 10 minutes");
+      for (int frame = 0; code == 0 && !glfwWindowShouldClose(window); ++frame) {
+        glfwPollEvents();
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window, &w, &h);
+        glViewport(0, 0, w, h);
+        glClearColor(0.086f, 0.094f, 0.114f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        viewer.frame(w, h);
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (!shot.path.empty() && frame + 1 >= shot.frames) {
+          if (auto saved = savePicture(shot.path, w, h); !saved) code = fail(saved.error().message);
+          else std::printf("wrote %s (%dx%d, the window)\n", shot.path.c_str(), w, h);
+          break;
+        }
+        glfwSwapBuffers(window);
+      }
+      ImGui_ImplOpenGL3_Shutdown();
+      ImGui_ImplGlfw_Shutdown();
+    }
+  }  // the viewer's GL objects go while the context is still current
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return code;
+}
+
+int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
+  auto context = render::HeadlessContext::create(shot.width, shot.height);
+  if (!context) return fail(context.error().message);
+  std::string ini;
+  setUpImGui("", ini);  // off screen: a fixed layout, never the user's
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(shot.width), static_cast<float>(shot.height));
+  io.DisplayFramebufferScale = ImVec2(1, 1);
+  int code = 0;
+  {
+    Viewer viewer(options);
+    if (auto s = viewer.init(render::HeadlessContext::procLoader()); !s) {
+      code = fail(s.error().message);
+    } else if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+      code = fail("Dear ImGui's OpenGL backend did not start");
+    } else {
+      if (!viewer.settle(600.0)) code = fail("detection did not finish in 10 minutes");
+      for (int frame = 0; code == 0 && frame < std::max(1, shot.frames); ++frame) {
+        io.DeltaTime = 1.0f / 60.0f;  // a fixed clock: the same picture every run
+        io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui::NewFrame();
+        glViewport(0, 0, shot.width, shot.height);
+        glClearColor(0.086f, 0.094f, 0.114f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        viewer.frame(shot.width, shot.height);
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      }
+      if (code == 0) {
+        if (auto saved = savePicture(shot.path, shot.width, shot.height); !saved) code = fail(saved.error().message);
+        else std::printf("wrote %s (%dx%d, the app drawn off screen)\n", shot.path.c_str(), shot.width, shot.height);
+      }
+      ImGui_ImplOpenGL3_Shutdown();
+    }
+  }
+  ImGui::DestroyContext();
+  return code;
+}
+
+}  // namespace arsurf::app

@@ -1,0 +1,28 @@
+// The viewer's two shells: a GLFW window (GLX/Wayland through GLFW) and an off-screen OSMesa context for the
+// full-app screenshots that documentation and the golden test use. Both run the same Viewer::frame.
+#pragma once
+
+#include <string>
+
+#include "viewer.h"
+
+namespace arsurf::app {
+
+struct ScreenshotOptions {
+  std::string path;        // PNG of the whole window, panels included; empty = run interactively
+  int frames = 3;          // frames drawn before the picture is taken (after the first detection has finished)
+  int width = 1280, height = 800;  // window pixels
+};
+
+// Opens the window and runs until it is closed (or, with a screenshot path, for `frames` frames). Returns the
+// process exit code; without a display it says how to run headless and returns 1.
+int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot);
+
+// Draws `frames` frames of the full app off screen (no display, fixed 1/60 s frame time, no ini file) and writes
+// the picture to `shot.path`. Returns the process exit code.
+int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot);
+
+// The user's config folder for the layout and recent files: $XDG_CONFIG_HOME/arsurf or ~/.config/arsurf.
+std::string defaultConfigDir();
+
+}  // namespace arsurf::app

@@ -1,0 +1,63 @@
+// The whole app, panels included: drawn off screen (a golden image, fixed size, no ini file, fixed frame time) and
+// in a real window under Xvfb (it opens the built-in room, shows its surfaces and exits cleanly).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "arsurf/io/png.h"
+#include "arsurf_test/data.h"
+#include "arsurf_test/golden.h"
+#include "viewer/window.h"
+
+namespace arsurf::test {
+namespace {
+
+constexpr int kAppWidth = 1280, kAppHeight = 800;
+
+app::ViewerOptions roomViewer() {
+  app::ViewerOptions o;
+  o.start.input = "builtin:room";
+  o.ignoreMouse = true;
+  return o;  // configDir empty: no ini file, no recent files
+}
+
+core::Image offscreenApp(const std::filesystem::path& png) {
+  app::ScreenshotOptions shot{png.string(), 3, kAppWidth, kAppHeight};
+  EXPECT_EQ(app::runOffscreen(roomViewer(), shot), 0);
+  auto img = io::readPng(png);
+  EXPECT_TRUE(img.ok());
+  return img.ok() ? img.value() : core::Image{};
+}
+
+// The stage times in the panel are wall-clock numbers: their digits differ between runs by a few hundred pixels,
+// well inside the 0.2 % budget (2048 pixels of 1280×800); everything else is deterministic.
+TEST(AppGolden, FullAppOffscreenMatchesGolden) {
+  const auto dir = scratchDir("app-golden");
+  EXPECT_TRUE(matchesGolden(offscreenApp(dir / "app.png"), "app", "viewer_room"));
+}
+
+// Run by ctest under xvfb-run: the real executable opens a GLFW window on the built-in room, draws three frames,
+// saves the window and exits 0 — and the window shows what the off-screen app shows.
+TEST(AppWindow, OpensTheRoomShowsItsSurfacesAndExitsCleanly) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this under xvfb-run)";
+  const auto dir = scratchDir("app-window");
+  const auto png = dir / "window.png";
+  const std::string cmd = std::string("'") + ARSURF_CLI_PATH + "' --screenshot '" + png.string() +
+                          "' --frames 3 --width " + std::to_string(kAppWidth) + " --height " +
+                          std::to_string(kAppHeight) + " > '" + (dir / "log.txt").string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0) << "see " << (dir / "log.txt");
+  auto shown = io::readPng(png);
+  ASSERT_TRUE(shown.ok()) << shown.error().message;
+  const core::Image offscreen = offscreenApp(dir / "offscreen.png");
+  const ImageDiff d = compareImages(shown.value(), offscreen, GoldenTolerance{}.channel);
+  ASSERT_FALSE(d.sizeMismatch);
+  std::printf("window vs off-screen app: %zu of %zu pixels differ (largest %d)\n", d.failing, d.total, d.maxDelta);
+  EXPECT_LE(d.share(), GoldenTolerance{}.failingShare);
+}
+
+}  // namespace
+}  // namespace arsurf::test
