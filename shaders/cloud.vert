@@ -12,7 +12,8 @@ uniform samplerBuffer uLabelPalette;       // rgb = colour, a = 1 plane, 0 curve
 uniform samplerBuffer uSupervoxelPalette;  // rgb per supervoxel index
 uniform sampler2D uColormap;               // curvature colour map, u = 0 flat … 1 most curved
 uniform float uCurvatureMax;               // 1/m at u = 1
-uniform uint uHighlight;                   // highlighted label, 0 = none
+uniform uint uHighlight[16];               // highlighted labels (ViewOptions::highlight)
+uniform int uHighlightCount;               // 0 = none: nothing dims
 
 out vec3 vColor;
 flat out float vHatch;
@@ -35,5 +36,9 @@ void main() {
   bool known = aLabel != 0u && !isnan(aCurvature);
   vColor = known ? texture(uColormap, vec2(clamp(abs(aCurvature) / uCurvatureMax, 0.0, 1.0), 0.5)).rgb : kUnlabelled;
 #endif
-  if (uHighlight != 0u) vColor = aLabel == uHighlight ? mix(vColor, vec3(1.0), 0.3) : vColor * 0.35;
+  if (uHighlightCount > 0) {
+    bool lit = false;
+    for (int k = 0; k < uHighlightCount; ++k) lit = lit || aLabel == uHighlight[k];
+    vColor = lit ? mix(vColor, vec3(1.0), 0.3) : vColor * 0.35;
+  }
 }

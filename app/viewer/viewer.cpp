@@ -2,6 +2,8 @@
 // only polls it, so a frame never waits for detection.
 #include "viewer.h"
 
+#include "history.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include "arsurf/render/palette.h"
 #include "arsurf/render/picking.h"
 #include "arsurf/scene/builtin.h"
+#include "arsurf/segment/edits.h"
 
 namespace arsurf::app {
 namespace {
@@ -56,7 +59,12 @@ struct Viewer::State {
   int sceneX = 0, sceneW = 1, sceneH = 1;  // the scene's region of the framebuffer (x from the left)
 
   std::uint32_t hovered = 0;   // surface id under the mouse
-  std::uint32_t selected = 0;  // surface id clicked
+  std::vector<std::uint32_t> selection;  // surface ids clicked (Ctrl+click adds), in click order
+  History history;                       // parameters and edits, with undo/redo
+  std::shared_ptr<const core::Segmentation> detected;  // the worker's answer, before the edits
+  bool boxMode = false;                  // the next left drag in the scene selects a box to split off
+  ImVec2 boxStart{0, 0};
+  bool boxDragging = false;
   ImVec2 pressPos{0, 0};
   bool cameraPending = false;
 
@@ -65,7 +73,8 @@ struct Viewer::State {
   std::vector<std::string> recent;
   bool showHelp = false;
 
-  explicit State(ViewerOptions o) : options(std::move(o)), wanted(options.start) {
+  explicit State(ViewerOptions o)
+      : options(std::move(o)), wanted(options.start), history(DocumentState{options.start.params, {}}) {
     loadRecent();
     std::snprintf(openPath, sizeof openPath, "%s", wanted.input.c_str());
   }
@@ -125,18 +134,79 @@ struct Viewer::State {
     const bool newCloud = !hasScene || out->snapshot.cloud != scene.cloud;
     scene.cloud = out->snapshot.cloud;
     scene.supervoxels = out->snapshot.supervoxels;
-    scene.segmentation = out->snapshot.result;
+    detected = out->snapshot.result;
     shown = std::move(*out);
     hasScene = true;
     if (newCloud) {
       cameraPending = true;  // reset once the scene's region is known (frame())
       remember(shown.request.input);
-      selected = hovered = 0;
+      hovered = 0;
+      selection.clear();
       message.clear();
+      history = History(DocumentState{history.current().params, {}});  // edits and their undo belong to the old cloud
     }
-    if (selected > scene.segmentation->surfaces.size()) selected = 0;
+    applyEdits();
+  }
+
+  // The shown segmentation: the detection with the document's edits on top — when the detection is the one the
+  // edits were made on (same parameters); while a slider is dragged the edits wait.
+  void applyEdits() {
+    if (!detected) return;
+    std::shared_ptr<const core::Segmentation> seg = detected;
+    const DocumentState& doc = history.current();
+    if (!doc.edits.empty() && shown.request.params == doc.params) {
+      auto r = segment::applyEdits(*scene.cloud, *scene.supervoxels, *detected, doc.edits, doc.params.describe);
+      if (r) {
+        seg = std::make_shared<const core::Segmentation>(std::move(r.value()));
+      } else {
+        message = r.error().message;
+        messageIsError = true;
+      }
+    }
+    scene.segmentation = seg;
+    std::erase_if(selection, [&](std::uint32_t id) { return id > seg->surfaces.size(); });
     renderer->setScene(scene);
   }
+
+  core::Status edit(segment::Edit e) {
+    if (!scene.segmentation) return core::makeError("nothing to edit: no surfaces are shown yet");
+    // Validate against what is shown before it enters the history.
+    auto r = segment::applyEdit(*scene.cloud, *scene.supervoxels, *scene.segmentation, e, history.current().params.describe);
+    if (!r) {
+      message = r.error().message;
+      messageIsError = true;
+      return r.error();
+    }
+    history.addEdit(e);
+    message = segment::describe(e);
+    messageIsError = false;
+    selection.clear();
+    applyEdits();
+    return {};
+  }
+
+  // Undo and redo restore the parameters too: a detection runs when they differ from what is shown.
+  bool stepHistory(bool forward) {
+    if (!(forward ? history.redo() : history.undo())) return false;
+    wanted.params = history.current().params;
+    if (!(shown.request.params == wanted.params)) ask();
+    selection.clear();
+    applyEdits();
+    return true;
+  }
+
+  // A click selects one surface (or clears on empty space); Ctrl+click adds or removes one.
+  void select(std::uint32_t id, bool add) {
+    if (!add) {
+      selection.clear();
+      if (id) selection.push_back(id);
+      return;
+    }
+    if (id == 0) return;
+    if (auto it = std::find(selection.begin(), selection.end(), id); it != selection.end()) selection.erase(it);
+    else selection.push_back(id);
+  }
+  bool isSelected(std::uint32_t id) const { return std::find(selection.begin(), selection.end(), id) != selection.end(); }
 
   const core::Surface* surface(std::uint32_t id) const {
     if (!scene.segmentation || id == 0 || id > scene.segmentation->surfaces.size()) return nullptr;
@@ -152,6 +222,21 @@ struct Viewer::State {
       return;
     }
     const float scale = 1.0f / float(std::max(sceneH, 1));
+    if (boxMode) {  // a rectangle to split the selected surface by, instead of orbiting
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) boxStart = m, boxDragging = true;
+      if (boxDragging) {
+        ImGui::GetForegroundDrawList()->AddRect(boxStart, m, IM_COL32(255, 220, 60, 255), 0.0f, 0, 2.0f);
+        if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+          boxDragging = boxMode = false;
+          if (selection.size() == 1 && scene.cloud) {
+            auto pts = render::pointsInRect(*scene.cloud, camera, sceneW, sceneH, boxStart.x - float(sceneX),
+                                            boxStart.y, m.x - float(sceneX), m.y);
+            (void)edit({segment::Edit::Op::Split, {selection[0]}, std::move(pts), {}});  // errors show in the panel
+          }
+        }
+      }
+      return;
+    }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f))
       camera.orbit(-io.MouseDelta.x * scale * 3.0f, -io.MouseDelta.y * scale * 3.0f);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 2.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 2.0f))
@@ -168,13 +253,13 @@ struct Viewer::State {
       const float dx = m.x - pressPos.x, dy = m.y - pressPos.y;
       if (dx * dx + dy * dy < 9.0f && scene.cloud && scene.segmentation) {  // a click, not a drag
         auto p = render::pickPoint(*scene.cloud, camera, sceneW, sceneH, m.x - float(sceneX), m.y);
-        selected = p ? scene.segmentation->labels[*p] : 0;
+        select(p ? scene.segmentation->labels[*p] : 0, io.KeyCtrl);
       }
     }
     if (hovered) {
       if (const core::Surface* s = surface(hovered)) {
         ImGui::BeginTooltip();
-        ImGui::ColorButton("##c", toImVec(render::labelColor(s->id)), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+        ImGui::ColorButton("##c", toImVec(render::surfaceColor(*s)), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
         ImGui::SameLine();
         ImGui::Text("#%u %s, %s", s->id, std::string(core::toString(s->type)).c_str(),
                     std::string(core::toString(s->orientation)).c_str());
@@ -190,9 +275,13 @@ struct Viewer::State {
     ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
       if (worker.status().busy) worker.cancel();
-      else selected = 0;
+      else if (boxMode) boxMode = boxDragging = false;
+      else selection.clear();
     }
-    if (io.WantCaptureKeyboard || io.WantTextInput) return;
+    if (io.WantTextInput) return;
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) stepHistory(io.KeyShift);
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) stepHistory(true);
+    if (io.WantCaptureKeyboard) return;
     for (const ImWchar ch : io.InputQueueCharacters) {
       switch (ch) {
         case 'f': case 'F': if (scene.cloud) camera = render::Camera::fit(*scene.cloud); break;
@@ -295,8 +384,12 @@ struct Viewer::State {
     released();
     if (ImGui::Button("Reset to defaults")) {
       p = core::DetectParams{};
+      history.setParams(p, "reset to defaults");
       cheap = true;
     }
+    // The history gets one step per finished slider movement, not one per dragged frame.
+    const bool finished = heavy || ImGui::IsMouseReleased(ImGuiMouseButton_Left) || ImGui::IsKeyReleased(ImGui::GetKeyIndex(ImGuiKey_Enter));
+    if (finished && !core::validate(p)) history.setParams(p, "detection parameters");
     if (cheap || heavy) {
       if (auto bad = core::validate(p)) {
         message = *bad;
@@ -374,21 +467,22 @@ struct Viewer::State {
                 c.organized() ? (", " + std::to_string(c.width) + "x" + std::to_string(c.height)).c_str() : "");
     ImGui::Text("%u supervoxels, %u seeds, %zu surfaces: %zu planes, %zu curved", seg.stats.supervoxels,
                 seg.stats.seeds, seg.surfaces.size(), planes, seg.surfaces.size() - planes);
+    editTools();
     const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
                                   ImGuiTableFlags_SizingFixedFit;
-    if (ImGui::BeginTable("surfaces", 6, flags, ImVec2(0, 240))) {
+    if (ImGui::BeginTable("surfaces", 7, flags, ImVec2(0, 240))) {
       ImGui::TableSetupScrollFreeze(0, 1);
-      for (const char* h : {"id", "type", "points", "m²", "1/m", "orientation"}) ImGui::TableSetupColumn(h);
+      for (const char* h : {"id", "type", "points", "m²", "1/m", "orientation", "kind"}) ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
       for (const auto& s : seg.surfaces) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::ColorButton("##c", toImVec(render::labelColor(s.id)), ImGuiColorEditFlags_NoTooltip, ImVec2(10, 10));
+        ImGui::ColorButton("##c", toImVec(render::surfaceColor(s)), ImGuiColorEditFlags_NoTooltip, ImVec2(10, 10));
         ImGui::SameLine();
         char label[32];
         std::snprintf(label, sizeof label, "%u", s.id);
-        if (ImGui::Selectable(label, selected == s.id || hovered == s.id, ImGuiSelectableFlags_SpanAllColumns))
-          selected = selected == s.id ? 0 : s.id;
+        if (ImGui::Selectable(label, isSelected(s.id) || hovered == s.id, ImGuiSelectableFlags_SpanAllColumns))
+          select(isSelected(s.id) && !ImGui::GetIO().KeyCtrl ? 0 : s.id, ImGui::GetIO().KeyCtrl);
         if (ImGui::IsItemHovered())
           ImGui::SetTooltip("normal %s\ncentroid %s m\nrms %.1f mm", formatVector(s.normal).c_str(),
                             formatVector(s.centroid).c_str(), double(s.rms) * 1000.0);
@@ -402,9 +496,59 @@ struct Viewer::State {
         ImGui::Text("%.2f", double(s.curvature));
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(std::string(core::toString(s.orientation)).c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(std::string(core::toString(s.kind)).c_str());
       }
       ImGui::EndTable();
     }
+  }
+
+  // Merge, delete, kind, split by box, and undo/redo — on the selection (click a surface, Ctrl+click for more).
+  void editTools() {
+    using Op = segment::Edit::Op;
+    if (selection.empty()) {
+      ImGui::TextDisabled("click a surface to select it, Ctrl+click for more");
+    } else {
+      std::string sel = "selected:";
+      for (std::uint32_t id : selection) sel += " #" + std::to_string(id);
+      ImGui::TextUnformatted(sel.c_str());
+    }
+    const bool one = selection.size() == 1, some = !selection.empty();
+    ImGui::BeginDisabled(selection.size() < 2);
+    if (ImGui::Button("Merge")) (void)edit({Op::Merge, selection, {}, {}});  // errors show in the panel
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!some);
+    if (ImGui::Button("Delete")) (void)edit({Op::Delete, selection, {}, {}});
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!one);
+    if (ImGui::Button(boxMode ? "Drag a box..." : "Split by box")) boxMode = !boxMode;
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("drag a rectangle in the view: the selected surface's points inside it become a new surface");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!some);
+    ImGui::SetNextItemWidth(-1);
+    static const char* kKinds[] = {"kind...", "floor", "wall", "table", "other"};
+    int kind = 0;
+    if (ImGui::Combo("##kind", &kind, kKinds, 5) && kind > 0)
+      (void)edit({Op::SetKind, selection, {}, static_cast<core::SurfaceKind>(kind)});
+    ImGui::EndDisabled();
+
+    ImGui::BeginDisabled(!history.canUndo());
+    if (ImGui::Button("Undo")) stepHistory(false);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && history.canUndo())
+      ImGui::SetTooltip("undo %s (Ctrl+Z)", history.undoLabel().c_str());
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!history.canRedo());
+    if (ImGui::Button("Redo")) stepHistory(true);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled) && history.canRedo())
+      ImGui::SetTooltip("redo %s (Ctrl+Y)", history.redoLabel().c_str());
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("%zu edits", history.current().edits.size());
   }
 
   void exportPanel() {
@@ -440,7 +584,8 @@ struct Viewer::State {
           "left drag      orbit\n"
           "right drag     pan (middle drag too)\n"
           "wheel          dolly\n"
-          "click          select a surface (Esc clears)\n"
+          "click          select a surface (Ctrl+click: more; Esc clears)\n"
+          "Ctrl+Z Ctrl+Y  undo, redo (edits and parameters)\n"
           "F              fit the cloud\n"
           "S              the sensor's view\n"
           "1 2 3 4        cloud, supervoxels, labels, curvature\n"
@@ -464,6 +609,18 @@ core::Status Viewer::init(render::GlProcLoader load) {
 }
 
 void Viewer::open(const std::string& input) { s_->openInput(input); }
+
+std::shared_ptr<const core::Segmentation> Viewer::shown() const { return s_->scene.segmentation; }
+core::Status Viewer::edit(const segment::Edit& e) { return s_->edit(e); }
+bool Viewer::undo() { return s_->stepHistory(false); }
+bool Viewer::redo() { return s_->stepHistory(true); }
+segment::Pipeline::RunCounts Viewer::runCounts() const { return s_->shown.runs; }
+
+void Viewer::setParams(const core::DetectParams& params) {
+  s_->wanted.params = params;
+  s_->history.setParams(params, "detection parameters");
+  s_->ask();
+}
 
 bool Viewer::settle(double timeoutSeconds) {
   const bool idle = s_->worker.waitIdle(timeoutSeconds);
@@ -504,7 +661,8 @@ void Viewer::frame(int width, int height) {
   s.handleKeys();
 
   auto v = s.view;
-  v.highlight = s.selected ? s.selected : s.hovered;
+  v.highlight = s.selection;
+  if (v.highlight.empty() && s.hovered) v.highlight.push_back(s.hovered);
   if (auto st = s.renderer->draw(s.camera, v, s.sceneW, s.sceneH); !st) {
     s.message = st.error().message;
     s.messageIsError = true;

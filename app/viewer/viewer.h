@@ -9,6 +9,7 @@
 
 #include "arsurf/core/result.h"
 #include "arsurf/render/renderer.h"
+#include "arsurf/segment/edits.h"
 #include "detection_worker.h"
 
 namespace arsurf::app {
@@ -38,6 +39,16 @@ class Viewer {
 
   // Waits until the worker has answered everything asked so far and takes the answer (for --screenshot).
   bool settle(double timeoutSeconds);
+
+  // What the panels do, for scripts and tests: the segmentation shown (the detection with the edits applied), an
+  // edit (refused with a message when it does not apply), undo/redo, new parameters (a history step and a
+  // detection), and the stage run counts of the last answer.
+  std::shared_ptr<const core::Segmentation> shown() const;
+  core::Status edit(const segment::Edit& e);
+  bool undo();
+  bool redo();
+  void setParams(const core::DetectParams& params);
+  segment::Pipeline::RunCounts runCounts() const;
 
  private:
   struct State;

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "arsurf/io/png.h"
+#include "arsurf/render/headless_context.h"
 #include "arsurf_test/data.h"
 #include "arsurf_test/golden.h"
 #include "viewer/window.h"
@@ -57,6 +58,49 @@ TEST(AppWindow, OpensTheRoomShowsItsSurfacesAndExitsCleanly) {
   ASSERT_FALSE(d.sizeMismatch);
   std::printf("window vs off-screen app: %zu of %zu pixels differ (largest %d)\n", d.failing, d.total, d.maxDelta);
   EXPECT_LE(d.share(), GoldenTolerance{}.failingShare);
+}
+
+// The viewer's edits, undo/redo and re-detection wired together, through the same calls its buttons make (a real
+// renderer off screen; the detector is VCCS as in the app, on a 320×240 room to keep it quick).
+TEST(AppEditing, EditsUndoAndNewParametersWorkTogether) {
+  auto ctx = render::HeadlessContext::create(64, 64);
+  ASSERT_TRUE(ctx.ok());
+  app::ViewerOptions o = roomViewer();
+  o.start.input = "builtin:room?width=320&height=240";
+  app::Viewer v(o);
+  ASSERT_TRUE(v.init(render::HeadlessContext::procLoader()).ok());
+  ASSERT_TRUE(v.settle(120.0));
+  const auto base = v.shown();
+  ASSERT_NE(base, nullptr);
+  const std::size_t n = base->surfaces.size();
+  ASSERT_GE(n, 4u);
+  using Op = segment::Edit::Op;
+
+  ASSERT_TRUE(v.edit({Op::Merge, {2, 3}, {}, {}}).ok());
+  EXPECT_EQ(v.shown()->surfaces.size(), n - 1);
+  ASSERT_TRUE(v.edit({Op::Delete, {1}, {}, {}}).ok());
+  EXPECT_EQ(v.shown()->surfaces.size(), n - 2);
+  EXPECT_FALSE(v.edit({Op::Delete, {99}, {}, {}}).ok()) << "an edit that does not apply is refused";
+  EXPECT_EQ(v.shown()->surfaces.size(), n - 2) << "and changes nothing";
+
+  ASSERT_TRUE(v.undo());
+  EXPECT_EQ(v.shown()->surfaces.size(), n - 1);
+  ASSERT_TRUE(v.undo());
+  EXPECT_EQ(v.shown(), base) << "undoing every edit shows the detection itself";
+  ASSERT_TRUE(v.redo());
+  EXPECT_EQ(v.shown()->surfaces.size(), n - 1);
+
+  // New parameters: a detection that re-runs growing and later stages only, without the edits.
+  core::DetectParams p;
+  p.growing.mu = 0.5f;
+  v.setParams(p);
+  ASSERT_TRUE(v.settle(120.0));
+  EXPECT_EQ(v.runCounts(), (segment::Pipeline::RunCounts{1, 2, 2, 2}));
+  // Undo: back to μ = 0.2 with the merge, re-detected (growing again, supervoxels still once).
+  ASSERT_TRUE(v.undo());
+  ASSERT_TRUE(v.settle(120.0));
+  EXPECT_EQ(v.runCounts(), (segment::Pipeline::RunCounts{1, 3, 3, 3}));
+  EXPECT_EQ(v.shown()->surfaces.size(), n - 1);
 }
 
 }  // namespace

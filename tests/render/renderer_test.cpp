@@ -118,7 +118,7 @@ TEST_F(RendererTest, HighlightBrightensOneSurfaceAndDimsTheRest) {
   v.legend = false;
   ASSERT_TRUE(draw(v).ok());
   const core::Image plain = renderer->readPixels();
-  v.highlight = 1;  // the largest surface, the floor
+  v.highlight = {1};  // the largest surface, the floor
   ASSERT_TRUE(draw(v).ok());
   const core::Image lit = renderer->readPixels();
   double sumPlain = 0, sumLit = 0;

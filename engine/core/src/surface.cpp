@@ -1,4 +1,4 @@
-// Names of surface types and orientations, as the command line and JSON print them.
+// Names of surface types, orientations and kinds, as the command line and JSON print them.
 #include "arsurf/core/surface.h"
 
 namespace arsurf::core {
@@ -13,6 +13,17 @@ std::string_view toString(Orientation o) {
     case Orientation::Sloped: return "sloped";
   }
   return "sloped";
+}
+
+std::string_view toString(SurfaceKind k) {
+  switch (k) {
+    case SurfaceKind::Unset: return "";
+    case SurfaceKind::Floor: return "floor";
+    case SurfaceKind::Wall: return "wall";
+    case SurfaceKind::Table: return "table";
+    case SurfaceKind::Other: return "other";
+  }
+  return "";
 }
 
 }  // namespace arsurf::core

@@ -81,6 +81,7 @@ std::string surfacesJson(const DetectionInfo& info, const core::DetectParams& pa
               {"area", num(s.area)},
               {"extent", vec<3>(s.extent)},
               {"orientation", core::toString(s.orientation)}};
+    if (s.kind != core::SurfaceKind::Unset) j["kind"] = core::toString(s.kind);  // set by a user in the viewer
     surfaces.push_back(std::move(j));
   }
   json timings = json::object();

@@ -125,10 +125,13 @@ std::vector<std::uint8_t> outlineMask(const core::Cloud& cloud, const std::vecto
 PointSet outlinePoints(const core::Cloud& cloud, const core::Segmentation& seg) {
   PointSet out;
   const auto mask = outlineMask(cloud, seg.labels);
+  std::vector<core::Rgb> colorOf(seg.surfaces.size() + 1, kUnlabelledColor);
+  for (const auto& s : seg.surfaces)
+    if (s.id < colorOf.size()) colorOf[s.id] = scaled(surfaceColor(s), 0.45f);
   for (std::size_t i = 0; i < mask.size(); ++i)
-    if (mask[i]) {
+    if (mask[i] && seg.labels[i] < colorOf.size()) {
       out.positions.push_back(cloud.positions[i]);
-      out.colors.push_back(scaled(labelColor(seg.labels[i]), 0.45f));
+      out.colors.push_back(colorOf[seg.labels[i]]);
     }
   return out;
 }
@@ -214,7 +217,7 @@ std::vector<LegendEntry> labelLegend(const core::Segmentation& seg, std::size_t 
     const bool isCurved = s.type == core::SurfaceType::Curved;
     std::snprintf(line, sizeof line, "#%u %s  %u pts  %.2f m\xc2\xb2", s.id, isCurved ? "curved" : "plane",
                   s.pointCount, static_cast<double>(s.area));
-    out.push_back({labelColor(s.id), isCurved, true, line});
+    out.push_back({surfaceColor(s), isCurved, true, line});
   }
   if (bySize.size() > maxEntries) {
     std::snprintf(line, sizeof line, "... and %zu more", bySize.size() - maxEntries);

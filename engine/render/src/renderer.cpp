@@ -297,7 +297,7 @@ void Renderer::Impl::syncSegmentation() {
     for (const auto& s : seg->surfaces) maxId = std::max(maxId, s.id);
     palette.resize(std::size_t(maxId) + 1, {kUnlabelledColor.r, kUnlabelledColor.g, kUnlabelledColor.b, 255});
     for (const auto& s : seg->surfaces) {
-      const core::Rgb col = labelColor(s.id);
+      const core::Rgb col = surfaceColor(s);
       palette[s.id] = {col.r, col.g, col.b, static_cast<std::uint8_t>(s.type == core::SurfaceType::Curved ? 0 : 255)};
     }
     autoCurvatureMax = render::autoCurvatureMax(*seg);
@@ -688,7 +688,9 @@ core::Status Renderer::draw(const Camera& camera, const ViewOptions& view, int w
     glUniform1f(p.uniform("uPointSize"), view.pointSizePx * enlarge);
     glUniform1f(p.uniform("uCurvatureMax"),
                 view.curvatureMaxPerM > 0.0f ? view.curvatureMaxPerM : m.autoCurvatureMax);
-    glUniform1ui(p.uniform("uHighlight"), view.highlight);
+    const auto lit = static_cast<GLsizei>(std::min(view.highlight.size(), kMaxHighlights));
+    if (lit > 0) glUniform1uiv(p.uniform("uHighlight"), lit, view.highlight.data());
+    glUniform1i(p.uniform("uHighlightCount"), lit);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_BUFFER, m.labelPaletteTex.id);
     glUniform1i(p.uniform("uLabelPalette"), 0);

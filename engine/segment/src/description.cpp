@@ -28,6 +28,18 @@ double edgeCurvature(const SupervoxelGraph& g, std::uint32_t i, std::uint32_t j)
   return static_cast<double>((nj - g.normals[i]).dot(dc)) / d2;
 }
 
+// Unorganized clouds' area cells: 1 cm, finer than any surface an AR user places things on, coarser than a dense
+// scan's spacing.
+constexpr float kAreaCell = 0.01f;
+
+// What surface normals face: the sensor; without one, the middle of the cloud (the inside of a scanned room).
+Eigen::Vector3f facingPoint(const core::Cloud& cloud, const SupervoxelGraph& graph) {
+  if (const auto origin = cloud.sensorOrigin()) return *origin;
+  core::Moments all;
+  for (std::size_t sv = 0; sv < graph.size(); ++sv) all.merge(graph.moments[sv]);
+  return all.empty() ? Eigen::Vector3f::Zero() : all.mean();
+}
+
 Orientation orientationOf(const Eigen::Vector3f& normal, const Eigen::Vector3f& up, double toleranceDeg) {
   const double a = core::radToDeg(core::angleBetween(normal, up));  // 0 = faces up
   if (a <= toleranceDeg) return Orientation::HorizontalUp;
@@ -139,20 +151,13 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   if (cloud.organized()) {
     organizedArea(cloud, out.labels, area);
   } else {
-    // 1 cm cells: finer than any surface an AR user places things on, coarser than a dense scan's spacing.
-    const float cell = 0.01f;
     for (std::size_t sv = 0; sv < graph.size(); ++sv)
-      if (refined.labelOf[sv] != 0) area[refined.labelOf[sv]] += scatteredArea(cloud, graph, static_cast<std::uint32_t>(sv), cell);
+      if (refined.labelOf[sv] != 0)
+        area[refined.labelOf[sv]] += scatteredArea(cloud, graph, static_cast<std::uint32_t>(sv), kAreaCell);
   }
 
   const Eigen::Vector3f up = upDirection(cloud, params);
-  const auto origin = cloud.sensorOrigin();
-  Eigen::Vector3f cloudCentroid = Eigen::Vector3f::Zero();
-  if (!origin) {
-    core::Moments all;
-    for (std::size_t sv = 0; sv < graph.size(); ++sv) all.merge(graph.moments[sv]);
-    cloudCentroid = all.mean();
-  }
+  const Eigen::Vector3f facing = facingPoint(cloud, graph);
 
   out.surfaces.clear();
   out.surfaces.reserve(m);
@@ -160,12 +165,13 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     const RefinedSurface& r = refined.surfaces[k];
     core::Surface s;
     s.id = static_cast<std::uint32_t>(k + 1);
+    s.key = s.id;
     s.type = r.type;
     s.pointCount = static_cast<std::uint32_t>(r.fit.count);
     s.supervoxelCount = static_cast<std::uint32_t>(r.supervoxels.size());
     s.centroid = r.fit.centroid;
     // Toward the sensor; without one, toward the middle of the cloud (the inside of a scanned room).
-    s.normal = core::orientToward(r.fit.normal, r.fit.centroid, origin ? *origin : cloudCentroid);
+    s.normal = core::orientToward(r.fit.normal, r.fit.centroid, facing);
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = r.fit.rms();
     s.curvature = curvCount[k + 1] ? static_cast<float>(std::abs(curvSum[k + 1] / curvCount[k + 1]))
@@ -188,6 +194,101 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   }
   for (std::size_t k = 0; k < m; ++k)
     if (out.surfaces[k].pointCount > 0) out.surfaces[k].extent = hi[k] - lo[k];
+}
+
+}  // namespace arsurf::segment
+
+namespace arsurf::segment {
+
+void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& graph,
+                            const std::vector<LabelledSurface>& given, const core::DescribeParams& params,
+                            core::Segmentation& out) {
+  const std::size_t m = given.size();
+  const std::size_t n = cloud.size();
+  std::vector<core::Moments> moments(m + 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (out.labels[i] != 0 && out.labels[i] <= m && cloud.isValid(i)) moments[out.labels[i]].add(cloud.positions[i]);
+
+  // Each supervoxel belongs to the label most of its points carry (0 when most carry none).
+  std::vector<std::uint32_t> majority(graph.size(), 0), majorityCount(graph.size(), 0);
+  std::vector<std::uint32_t> count(m + 1, 0);
+  for (std::size_t sv = 0; sv < graph.size(); ++sv) {
+    for (std::uint32_t p : graph.points(sv)) ++count[out.labels[p] <= m ? out.labels[p] : 0];
+    for (std::uint32_t p : graph.points(sv)) {
+      const std::uint32_t l = out.labels[p] <= m ? out.labels[p] : 0;
+      if (count[l] > majorityCount[sv] || (count[l] == majorityCount[sv] && l < majority[sv]))
+        majority[sv] = l, majorityCount[sv] = count[l];
+    }
+    for (std::uint32_t p : graph.points(sv)) count[out.labels[p] <= m ? out.labels[p] : 0] = 0;
+  }
+
+  std::vector<double> curvSum(m + 1, 0.0), area(m + 1, 0.0);
+  std::vector<std::uint32_t> curvCount(m + 1, 0), svCount(m + 1, 0);
+  for (std::size_t i = 0; i < graph.size(); ++i) {
+    const std::uint32_t l = majority[i];
+    if (l == 0) continue;
+    ++svCount[l];
+    for (std::uint32_t j : graph.neighbours(i)) {
+      if (j <= i || majority[j] != l) continue;
+      const double kij = edgeCurvature(graph, static_cast<std::uint32_t>(i), j);
+      if (std::isnan(kij)) continue;
+      curvSum[l] += kij;
+      ++curvCount[l];
+    }
+  }
+  if (cloud.organized()) {
+    organizedArea(cloud, out.labels, area);
+  } else {
+    // Each supervoxel's covered area, shared among the labels of its points in proportion to their counts.
+    for (std::size_t sv = 0; sv < graph.size(); ++sv) {
+      if (graph.pointCount(sv) == 0) continue;
+      const double a = scatteredArea(cloud, graph, static_cast<std::uint32_t>(sv), kAreaCell);
+      for (std::uint32_t p : graph.points(sv))
+        if (out.labels[p] != 0 && out.labels[p] <= m) area[out.labels[p]] += a / graph.pointCount(sv);
+    }
+  }
+
+  const Eigen::Vector3f up = upDirection(cloud, params);
+  const Eigen::Vector3f facing = facingPoint(cloud, graph);
+  std::vector<core::PcaFit> fits(m + 1);
+  out.surfaces.assign(m, core::Surface{});
+  for (std::size_t l = 1; l <= m; ++l) {
+    core::Surface& s = out.surfaces[l - 1];
+    s.id = static_cast<std::uint32_t>(l);
+    s.key = given[l - 1].key ? given[l - 1].key : s.id;
+    s.kind = given[l - 1].kind;
+    s.type = given[l - 1].type;
+    if (moments[l].empty()) continue;
+    fits[l] = moments[l].pca();
+    s.pointCount = static_cast<std::uint32_t>(fits[l].count);
+    s.supervoxelCount = svCount[l];
+    s.centroid = fits[l].centroid;
+    s.normal = core::orientToward(fits[l].normal, fits[l].centroid, facing);
+    if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
+    s.rms = fits[l].rms();
+    if (curvCount[l]) {
+      s.curvature = static_cast<float>(std::abs(curvSum[l] / curvCount[l]));
+    } else {  // a piece smaller than a supervoxel: the mean curvature of its points' supervoxels
+      double sum = 0.0;
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (out.labels[i] == l && std::isfinite(out.curvature[i])) sum += std::abs(double(out.curvature[i])), ++k;
+      s.curvature = k ? static_cast<float>(sum / static_cast<double>(k)) : 0.0f;
+    }
+    s.area = static_cast<float>(area[l]);
+    s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
+  }
+  std::vector<Eigen::Vector3f> lo(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
+  std::vector<Eigen::Vector3f> hi(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t l = out.labels[i];
+    if (l == 0 || l > m || !cloud.isValid(i)) continue;
+    const Eigen::Vector3f q = fits[l].axes.transpose() * (cloud.positions[i] - fits[l].centroid);
+    lo[l] = lo[l].cwiseMin(q);
+    hi[l] = hi[l].cwiseMax(q);
+  }
+  for (std::size_t l = 1; l <= m; ++l)
+    if (out.surfaces[l - 1].pointCount > 0) out.surfaces[l - 1].extent = hi[l] - lo[l];
 }
 
 }  // namespace arsurf::segment

@@ -9,12 +9,19 @@ namespace arsurf::core {
 
 enum class SurfaceType { Plane, Curved };
 enum class Orientation { HorizontalUp, HorizontalDown, Vertical, Sloped };
+// What a user says a surface is (the viewer's editor); the detector leaves it Unset.
+enum class SurfaceKind { Unset, Floor, Wall, Table, Other };
 
 std::string_view toString(SurfaceType t);
 std::string_view toString(Orientation o);
+std::string_view toString(SurfaceKind k);  // "", "floor", "wall", "table", "other"
 
 struct Surface {
   std::uint32_t id = 0;  // the label of its points, 1..N (0 = no surface)
+  // A stable identity: equal to id after detection; edits keep it when ids are renumbered (a merge keeps the
+  // target's, a split part gets a new one), so colours do not jump. The renderer colours by it.
+  std::uint32_t key = 0;
+  SurfaceKind kind = SurfaceKind::Unset;
   SurfaceType type = SurfaceType::Plane;
   std::uint32_t pointCount = 0;
   std::uint32_t supervoxelCount = 0;

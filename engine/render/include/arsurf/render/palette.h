@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "arsurf/core/cloud.h"
+#include "arsurf/core/surface.h"
 
 namespace arsurf::render {
 
@@ -14,6 +15,9 @@ inline constexpr core::Rgb kUnlabelledColor{115, 115, 115};
 // between the window, the command line and the goldens. Hues step by the golden angle in OKLCH (perceptually even
 // lightness and chroma), lightness alternating in three steps, so neighbouring ids differ clearly. id 0 is grey.
 core::Rgb labelColor(std::uint32_t id);
+
+// The colour of a surface: labelColor of its stable key (its id when the key is unset).
+inline core::Rgb surfaceColor(const core::Surface& s) { return labelColor(s.key ? s.key : s.id); }
 
 // The colour of supervoxel `index`: the same scheme at a different phase, so supervoxels and surfaces do not look
 // alike.

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "arsurf/core/cloud.h"
 #include "arsurf/core/result.h"
@@ -19,6 +20,8 @@ enum class ColorMode {
 };
 
 std::string_view toString(ColorMode m);
+
+inline constexpr std::size_t kMaxHighlights = 16;
 
 // Everything here is cheap to change: a layer switch or a colouring change swaps or skips a program, a size or a
 // range is a uniform — none of it re-uploads the cloud.
@@ -36,7 +39,7 @@ struct ViewOptions {
   float lineWidthPx = 1.5f;     // adjacency and normal lines, pixels
   float normalLengthM = 0.04f;  // length of a normal line, metres
   float curvatureMaxPerM = 0.0f;   // top of the curvature colour bar, 1/m; 0 = automatic (layers.h)
-  std::uint32_t highlight = 0;     // a surface id drawn highlighted, the others dimmed; 0 = none
+  std::vector<std::uint32_t> highlight;  // surface ids drawn highlighted (up to kMaxHighlights), the others dimmed
   core::Rgb background{22, 24, 29};
   bool operator==(const ViewOptions&) const = default;
 };

@@ -22,4 +22,20 @@ Eigen::Vector3f upDirection(const core::Cloud& cloud, const core::DescribeParams
 void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const RefinementResult& refined,
                       const core::DescribeParams& params, core::Segmentation& out);
 
+// What the caller knows of a surface whose points were relabelled by hand (segment/edits.h).
+struct LabelledSurface {
+  core::SurfaceType type = core::SurfaceType::Plane;
+  std::uint32_t key = 0;
+  core::SurfaceKind kind = core::SurfaceKind::Unset;
+};
+
+// Surface records for point labels that need not follow the supervoxels (after a user's edits): out.labels holds
+// 1..given.size() (0 = none), given[l − 1] the type, key and kind of label l. Fills out.surfaces with ids 1..m from
+// the points themselves (fit, area, extent, orientation); a surface's curvature is |mean edge curvature| over the
+// adjacencies of the supervoxels whose points are mostly its own, as describeSurfaces defines it. Keeps out.labels
+// and out.curvature.
+void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& graph,
+                            const std::vector<LabelledSurface>& given, const core::DescribeParams& params,
+                            core::Segmentation& out);
+
 }  // namespace arsurf::segment
