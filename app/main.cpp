@@ -112,6 +112,9 @@ int main(int argc, char** argv) {
   app.add_option("--width", shot.width, "window width, pixels")->capture_default_str();
   app.add_option("--height", shot.height, "window height, pixels")->capture_default_str();
   app.add_flag("--offscreen", offscreen, "with --screenshot: draw off screen (OSMesa) even when a display exists");
+  std::vector<std::string> clicks;
+  app.add_option("--click", clicks, "with --screenshot: click at window pixel X,Y first (repeatable; off screen)");
+  app.add_flag("--ctrl", shot.ctrlClicks, "hold Ctrl for the --click clicks (select several surfaces)");
   app.footer(builtinList());
 
   DetectOptions detect;
@@ -187,11 +190,18 @@ int main(int argc, char** argv) {
       return usage("--width and --height must be in 64..16384 pixels");
     if (shot.frames < 1) return usage("--frames must be at least 1");
     if (offscreen && shot.path.empty()) return usage("--offscreen needs --screenshot PNG");
+    for (const auto& c : clicks) {
+      const auto xy = arsurf::core::parseNumbers(c, 2);
+      if (!xy) return usage("--click takes X,Y in window pixels, got '" + c + "'");
+      shot.clicks.emplace_back(static_cast<float>((*xy)[0]), static_cast<float>((*xy)[1]));
+    }
+    if (!shot.clicks.empty() && shot.path.empty()) return usage("--click needs --screenshot PNG");
+    if (!shot.clicks.empty()) offscreen = true;  // scripted input is for the off-screen app
     arsurf::app::ViewerOptions vo;
     vo.start.input = viewerInput;
     // Screenshots are for documentation and tests: the same picture whatever the user's saved layout.
     vo.configDir = shot.path.empty() ? arsurf::app::defaultConfigDir() : std::string();
-    vo.ignoreMouse = !shot.path.empty();
+    vo.ignoreMouse = !shot.path.empty() && shot.clicks.empty();
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (!shot.path.empty() && (offscreen || !display)) return arsurf::app::runOffscreen(vo, shot);
     return arsurf::app::runWindow(vo, shot);

@@ -11,6 +11,7 @@
 
 #include <cfloat>
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -141,9 +142,19 @@ int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
       code = fail("Dear ImGui's OpenGL backend did not start");
     } else {
       if (!viewer.settle(600.0)) code = fail("detection did not finish in 10 minutes");
-      for (int frame = 0; code == 0 && frame < std::max(1, shot.frames); ++frame) {
+      // Each scripted click takes two frames (press, release) after a first frame that lays the panels out.
+      const int frames = std::max({1, shot.frames, 2 + 2 * static_cast<int>(shot.clicks.size())});
+      for (int frame = 0; code == 0 && frame < frames; ++frame) {
         io.DeltaTime = 1.0f / 60.0f;  // a fixed clock: the same picture every run
         io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+        io.MouseDown[0] = false;
+        io.KeyCtrl = false;
+        const int click = (frame - 1) / 2;
+        if (frame >= 1 && click < static_cast<int>(shot.clicks.size())) {
+          io.MousePos = ImVec2(shot.clicks[click].first, shot.clicks[click].second);
+          io.MouseDown[0] = (frame - 1) % 2 == 0;
+          io.KeyCtrl = shot.ctrlClicks;
+        }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
         glViewport(0, 0, shot.width, shot.height);

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "viewer.h"
 
@@ -12,6 +14,10 @@ struct ScreenshotOptions {
   std::string path;        // PNG of the whole window, panels included; empty = run interactively
   int frames = 3;          // frames drawn before the picture is taken (after the first detection has finished)
   int width = 1280, height = 800;  // window pixels
+  // Off screen only: left clicks at these window pixels, one per frame from the second frame on (to show a
+  // selected surface in a documentation picture, and to test clicking). Ctrl held when `ctrlClicks`.
+  std::vector<std::pair<float, float>> clicks;
+  bool ctrlClicks = false;
 };
 
 // Opens the window and runs until it is closed (or, with a screenshot path, for `frames` frames). Returns the

@@ -587,3 +587,23 @@ TEST_F(CliTest, RenderRefusesAnUnknownViewAndABadCamera) {
   EXPECT_TRUE(contains(camera.err, "eye")) << camera.err;
   EXPECT_FALSE(fs::exists(png));
 }
+
+// A scripted click on the floor in the full app: the floor is highlighted (mixed toward white) and every other
+// surface dims to 35 % (cloud.vert), so the floor pixel gets lighter and a wall pixel darker than without a click.
+// Pixels: the 1280×800 window's scene starts right of the 400-pixel panel; in the sensor's view of the room the
+// floor fills the bottom and the right wall the top right.
+TEST_F(CliTest, ClickingASurfaceInTheAppHighlightsIt) {
+  const fs::path plain = out_ / "plain.png", clicked = out_ / "clicked.png";
+  ASSERT_EQ(run({"--screenshot", plain.string(), "--offscreen"}).exitCode, 0);
+  const CliRun r = run({"--screenshot", clicked.string(), "--click", "840,700"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto a = arsurf::io::readPng(plain), b = arsurf::io::readPng(clicked);
+  ASSERT_TRUE(a.ok() && b.ok());
+  auto sum = [](const arsurf::core::Image& img, std::uint32_t x, std::uint32_t y) {
+    const std::uint8_t* p = img.pixel(x, y);
+    return p[0] + p[1] + p[2];
+  };
+  EXPECT_GT(sum(b.value(), 840, 700), sum(a.value(), 840, 700) + 20) << "the clicked floor is highlighted";
+  EXPECT_LT(sum(b.value(), 1200, 100), sum(a.value(), 1200, 100) / 2) << "the wall is dimmed";
+  EXPECT_EQ(run({"--screenshot", clicked.string(), "--click", "840"}).exitCode, 2) << "X,Y or a usage error";
+}
