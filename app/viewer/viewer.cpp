@@ -469,10 +469,11 @@ struct Viewer::State {
                 seg.stats.seeds, seg.surfaces.size(), planes, seg.surfaces.size() - planes);
     editTools();
     const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
-                                  ImGuiTableFlags_SizingFixedFit;
-    if (ImGui::BeginTable("surfaces", 7, flags, ImVec2(0, 240))) {
-      ImGui::TableSetupScrollFreeze(0, 1);
-      for (const char* h : {"id", "type", "points", "m²", "1/m", "orientation", "kind"}) ImGui::TableSetupColumn(h);
+                                  ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit;
+    if (ImGui::BeginTable("surfaces", 8, flags, ImVec2(0, 240))) {
+      ImGui::TableSetupScrollFreeze(1, 1);
+      for (const char* h : {"id", "type", "points", "m²", "1/m", "orientation", "normal", "kind"})
+        ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
       for (const auto& s : seg.surfaces) {
         ImGui::TableNextRow();
@@ -484,8 +485,8 @@ struct Viewer::State {
         if (ImGui::Selectable(label, isSelected(s.id) || hovered == s.id, ImGuiSelectableFlags_SpanAllColumns))
           select(isSelected(s.id) && !ImGui::GetIO().KeyCtrl ? 0 : s.id, ImGui::GetIO().KeyCtrl);
         if (ImGui::IsItemHovered())
-          ImGui::SetTooltip("normal %s\ncentroid %s m\nrms %.1f mm", formatVector(s.normal).c_str(),
-                            formatVector(s.centroid).c_str(), double(s.rms) * 1000.0);
+          ImGui::SetTooltip("centroid %s m\nrms %.1f mm, %u supervoxels", formatVector(s.centroid).c_str(),
+                            double(s.rms) * 1000.0, s.supervoxelCount);
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(std::string(core::toString(s.type)).c_str());
         ImGui::TableNextColumn();
@@ -496,6 +497,8 @@ struct Viewer::State {
         ImGui::Text("%.2f", double(s.curvature));
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(std::string(core::toString(s.orientation)).c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(formatVector(s.normal).c_str());
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(std::string(core::toString(s.kind)).c_str());
       }

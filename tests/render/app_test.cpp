@@ -25,7 +25,11 @@ app::ViewerOptions roomViewer() {
 }
 
 core::Image offscreenApp(const std::filesystem::path& png) {
-  app::ScreenshotOptions shot{png.string(), 3, kAppWidth, kAppHeight};
+  app::ScreenshotOptions shot;
+  shot.path = png.string();
+  shot.frames = 3;
+  shot.width = kAppWidth;
+  shot.height = kAppHeight;
   EXPECT_EQ(app::runOffscreen(roomViewer(), shot), 0);
   auto img = io::readPng(png);
   EXPECT_TRUE(img.ok());
