@@ -25,6 +25,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 pkg_check_modules(JPEG REQUIRED IMPORTED_TARGET libjpeg)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)        # image decoding (and tinygltf's images)
+find_package(TinyGLTF REQUIRED)                            # glTF models (header-only)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # headless rendering
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)     # the window
 # PCL: only the components the engine links; its headers stay in the .cpp files that need them (PRIVATE).

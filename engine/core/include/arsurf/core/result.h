@@ -36,6 +36,8 @@ class [[nodiscard]] Result {
   }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
 
   const Error& error() const {
     assert(!ok() && "Result::error() on a value: check ok() first");

@@ -1,0 +1,54 @@
+// Placement: the pose at which an AR model stands on a detected surface (METHOD.md §6, paper §3.D) — a RANSAC plane
+// fit on the surface's own points, refined by least squares on the inliers, in ARCore's frame convention.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+
+#include "arsurf/core/cloud.h"
+#include "arsurf/core/mesh.h"
+#include "arsurf/core/result.h"
+#include "arsurf/core/segmentation.h"
+
+namespace arsurf::ar {
+
+struct PlacementParams {
+  float inlierDistanceM = 0.0f;  // RANSAC inlier band, m; 0 = 2.5 σ of the sensor's noise at the surface's depth
+                                 // (clouds with a sensor), else 1 cm
+  int iterations = 200;          // RANSAC hypotheses
+  std::uint64_t seed = 1;        // RANSAC's random seed: the same pose every run
+  float localRadiusM = 0.15f;    // curved surfaces: fit only the points within this distance of the hit point
+  float onSurfaceM = 0.03f;      // a hit point farther than this from every point of the surface is refused
+  bool operator==(const PlacementParams&) const = default;
+};
+
+struct Placement {
+  // Model → cloud frame: +Y the surface normal (toward the eye), X in the plane perpendicular to the view ray,
+  // Z = X × Y (ARCore's convention); the origin on the fitted plane.
+  Eigen::Matrix4f pose = Eigen::Matrix4f::Identity();
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();  // m, on the plane
+  Eigen::Vector3f normal = Eigen::Vector3f::UnitY();   // unit
+  float inlierRatio = 0.0f;  // inliers / points fitted
+  float rmsM = 0.0f;         // RMS distance of the inliers to the refined plane
+  std::size_t pointsFitted = 0;
+  bool local = false;        // fitted around the hit point (a curved surface)
+};
+
+// Places on surface `surfaceId` of `seg`: at `at` (projected onto the fitted plane) or, without it, at the centre of
+// the inliers; `eye` is the viewer's position (orients the normal and the X axis). Errors: no such surface, too few
+// points, `at` off the surface (farther than onSurfaceM from all its points).
+core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Segmentation& seg,
+                                       std::uint32_t surfaceId, const std::optional<Eigen::Vector3f>& at,
+                                       const Eigen::Vector3f& eye, const PlacementParams& params = {});
+
+// The largest surface facing up (Orientation::HorizontalUp), e.g. the floor; 0 when there is none.
+std::uint32_t largestHorizontalSurface(const core::Segmentation& seg);
+
+// The model → cloud matrix that stands `model` on a placement: scaled uniformly to `heightM` metres tall (along its
+// +Y; 0 keeps its own size, glTF's units being metres), turned by `yawDeg` about the normal, its lowest point (its
+// base) on the plane, its X/Z centre at the placement's position.
+Eigen::Matrix4f modelPose(const core::Model& model, const Placement& placement, float heightM = 0.0f,
+                          float yawDeg = 0.0f);
+
+}  // namespace arsurf::ar

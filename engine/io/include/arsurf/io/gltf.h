@@ -1,0 +1,23 @@
+// glTF 2.0 models (.gltf with external or embedded buffers and images, .glb) read into core::Model with tinygltf.
+#pragma once
+
+#include <filesystem>
+
+#include "arsurf/core/mesh.h"
+#include "arsurf/core/result.h"
+
+namespace arsurf::io {
+
+// The default scene (else the first) flattened into triangle parts, each with its node's world matrix; base colour
+// factors and textures (RGBA8), KHR_materials_unlit. Skinned meshes load in their rest pose: the vertices as
+// stored, without the skinned node's own transform (the glTF spec ignores it; the skeleton poses the vertices).
+// Points, lines and strips are skipped. Every accessor is checked against its buffer before it is read, so a broken
+// model — bad JSON, a missing or short buffer, an accessor or index out of range — is an error naming the file and
+// the part, never a crash; nothing is returned half-read.
+core::Result<core::Model> readGltf(const std::filesystem::path& path);
+
+// The axis-aligned bounds of a model's vertices after their parts' transforms, metres: {min, max}. Both zero for a
+// model without vertices.
+std::pair<Eigen::Vector3f, Eigen::Vector3f> modelBounds(const core::Model& model);
+
+}  // namespace arsurf::io

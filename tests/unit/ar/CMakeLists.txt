@@ -1,0 +1,1 @@
+arsurf_test(ar_tests SOURCES placement_test.cpp LIBS arsurf::ar arsurf::scene)
