@@ -34,6 +34,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io octree kdtree search feature
 
 add_subdirectory(engine)
 add_subdirectory(app)
+add_subdirectory(tools)
 
 if(ARSURF_BUILD_TESTS)
   enable_testing()

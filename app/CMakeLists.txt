@@ -21,6 +21,6 @@ find_package(Threads REQUIRED)
 target_link_libraries(arsurf_viewer PUBLIC Threads::Threads)
 arsurf_warnings(arsurf_viewer)
 
-add_executable(arsurf main.cpp detect_command.cpp eval_command.cpp render_command.cpp)
-target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval CLI11::CLI11)
+add_executable(arsurf main.cpp detect_command.cpp eval_command.cpp render_command.cpp place_command.cpp)
+target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval arsurf::ar CLI11::CLI11)
 arsurf_warnings(arsurf)

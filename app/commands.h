@@ -7,6 +7,9 @@
 
 #include "arsurf/core/params.h"
 #include "arsurf/io/cloud_io.h"
+#include "arsurf/render/camera.h"
+#include "arsurf/render/scene.h"
+#include "arsurf/render/view.h"
 
 namespace arsurf::app {
 
@@ -41,7 +44,29 @@ struct RenderOptions {
 };
 int runRender(const RenderOptions& o);
 
+struct PlaceOptions {
+  DetectOptions detect;                 // input, RGB-D options and detection parameters
+  std::string model = "builtin:tower";  // a .gltf/.glb file or builtin:tower / builtin:walker
+  std::string surface = "largest-horizontal";  // a surface id or largest-horizontal
+  std::string at;                       // "x,y,z" in the cloud's frame (m); empty = the surface's centre
+  float heightM = 0.0f;                 // the model's height in metres; 0 = its own size
+  float yawDeg = 0.0f;                  // turn about the surface normal, degrees
+  std::string screenshot;               // PNG of the placed model over the cloud; empty = none
+  std::string out;                      // .glb of the AR scene (cloud with labels + the placed model); empty = none
+  std::string camera = "auto";
+  int width = 1024, height = 768;
+};
+int runPlace(const PlaceOptions& o);
+
 // Prints "arsurf: error: <message>" to stderr and returns 1.
 int fail(const std::string& message);
+
+// The camera a --camera option names for `cloud`: auto (the sensor's view for organized clouds, else fit), sensor,
+// fit, or an explicit "eye=…;target=…" camera.
+core::Result<render::Camera> chooseCamera(const std::string& spec, const core::Cloud& cloud);
+
+// Draws `scene` off screen (OSMesa) and writes the picture to `png`.
+core::Status drawOffscreen(const render::Scene& scene, const render::Camera& camera, const render::ViewOptions& view,
+                           int width, int height, const std::string& png);
 
 }  // namespace arsurf::app

@@ -154,6 +154,24 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--point-size", render.pointSize, "point diameter, pixels")->capture_default_str();
   renderCmd->footer(builtinList());
 
+  arsurf::app::PlaceOptions place;
+  DetectArgs placeArgs;
+  CLI::App* placeCmd = app.add_subcommand("place", "detect, then stand a glTF model on a surface and report the fit");
+  addDetectOptions(*placeCmd, place.detect, placeArgs);
+  placeCmd->add_option("MODEL", place.model, "a .gltf/.glb model, or builtin:tower, builtin:walker")
+      ->capture_default_str();
+  placeCmd->add_option("--surface", place.surface, "surface id, or largest-horizontal (the floor)")
+      ->capture_default_str();
+  placeCmd->add_option("--at", place.at, "x,y,z on the surface, metres in the cloud's frame (default: its centre)");
+  placeCmd->add_option("--scale", place.heightM, "the model's height in metres (default: its own size)");
+  placeCmd->add_option("--yaw", place.yawDeg, "turn about the surface normal, degrees")->capture_default_str();
+  placeCmd->add_option("--screenshot", place.screenshot, "draw the placed model over the cloud into this PNG");
+  placeCmd->add_option("--out", place.out, "the AR scene as glTF binary (.glb): the cloud with labels, the model");
+  placeCmd->add_option("--camera", place.camera, "as for render")->capture_default_str();
+  placeCmd->add_option("--width", place.width, "screenshot pixels")->capture_default_str();
+  placeCmd->add_option("--height", place.height, "screenshot pixels")->capture_default_str();
+  placeCmd->footer(builtinList());
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -205,6 +223,13 @@ int main(int argc, char** argv) {
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (!shot.path.empty() && (offscreen || !display)) return arsurf::app::runOffscreen(vo, shot);
     return arsurf::app::runWindow(vo, shot);
+  }
+  if (placeCmd->parsed()) {
+    if (auto bad = applyDetectArgs(placeArgs, place.detect)) return usage(*bad);
+    if (!(place.heightM >= 0.0f && place.heightM <= 100.0f)) return usage("--scale must be a height in (0, 100] m");
+    if (place.width < 1 || place.height < 1 || place.width > 16384 || place.height > 16384)
+      return usage("--width and --height must be in 1..16384 pixels");
+    return arsurf::app::runPlace(place);
   }
   if (evalCmd->parsed()) {
     if (!(eval.tolerance > 0.5 && eval.tolerance <= 1.0)) return usage("--tolerance must be in (0.5, 1]");

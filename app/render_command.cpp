@@ -12,8 +12,6 @@
 
 namespace arsurf::app {
 
-namespace {
-
 core::Result<render::Camera> chooseCamera(const std::string& spec, const core::Cloud& cloud) {
   if (spec == "sensor") {
     if (!cloud.organized() && !cloud.intrinsics)
@@ -29,7 +27,19 @@ core::Result<render::Camera> chooseCamera(const std::string& spec, const core::C
   return c;
 }
 
-}  // namespace
+core::Status drawOffscreen(const render::Scene& scene, const render::Camera& camera, const render::ViewOptions& view,
+                           int width, int height, const std::string& png) {
+  auto context = render::HeadlessContext::create(width, height);
+  if (!context) return context.error();
+  auto renderer = render::Renderer::create(render::HeadlessContext::procLoader());
+  if (!renderer) return renderer.error();
+  renderer.value()->setScene(scene);
+  if (auto s = renderer.value()->draw(camera, view, width, height); !s) return s;
+  if (auto s = io::writePng(png, renderer.value()->readPixels()); !s) return s;
+  std::printf("wrote %s (%dx%d, camera %s; %s)\n", png.c_str(), width, height, camera.toString().c_str(),
+              renderer.value()->glRenderer().c_str());
+  return {};
+}
 
 int runRender(const RenderOptions& o) {
   auto view = render::parseViews(o.view);
@@ -58,16 +68,8 @@ int runRender(const RenderOptions& o) {
                 scene.segmentation->surfaces.size(), scene.supervoxels->size(), scene.segmentation->totalMs());
   }
 
-  auto context = render::HeadlessContext::create(o.width, o.height);
-  if (!context) return fail(context.error().message);
-  auto renderer = render::Renderer::create(render::HeadlessContext::procLoader());
-  if (!renderer) return fail(renderer.error().message);
-  renderer.value()->setScene(scene);
-  if (auto s = renderer.value()->draw(camera.value(), view.value(), o.width, o.height); !s) return fail(s.error().message);
-  const core::Image image = renderer.value()->readPixels();
-  if (auto s = io::writePng(o.out, image); !s) return fail(s.error().message);
-  std::printf("wrote %s (%dx%d, view %s, camera %s; %s)\n", o.out.c_str(), o.width, o.height, o.view.c_str(),
-              camera->toString().c_str(), renderer.value()->glRenderer().c_str());
+  if (auto s = drawOffscreen(scene, camera.value(), view.value(), o.width, o.height, o.out); !s)
+    return fail(s.error().message);
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "arsurf/io/png.h"
+#include "arsurf/scene/models.h"
 #include "arsurf_test/golden.h"
 #include "render_fixture.h"
 
@@ -20,14 +21,20 @@ render::ViewOptions views(const char* list, float pointSize = 3.0f) {
   return v.value();
 }
 
-// The overlay scene: the room with two towers on the floor, a path between them over the floor and its end markers.
+// The overlay scene: the room with the product's tower and walker (scene/models.h) and a textured test tower on the
+// floor, a path over the floor and its end markers.
 render::Scene overlayScene() {
   const RoomFixture& f = room();
   render::Scene s = f.scene;
   auto o = std::make_shared<render::Overlays>();
-  const auto tower = makeTower();
-  o->models.push_back({tower, standOnFloor(f.floor, {-0.35f, 0.0f, 1.9f})});
-  o->models.push_back({tower, standOnFloor(f.floor, {0.55f, 0.0f, 1.55f})});
+  auto builtin = [](const char* name) {
+    auto m = scene::builtinModel(name);
+    EXPECT_TRUE(m.ok());
+    return std::make_shared<const core::Model>(std::move(m.value()));
+  };
+  o->models.push_back({makeTower(), standOnFloor(f.floor, {-0.35f, 0.0f, 1.9f})});
+  o->models.push_back({builtin("tower"), standOnFloor(f.floor, {0.55f, 0.0f, 1.55f})});
+  o->models.push_back({builtin("walker"), standOnFloor(f.floor, {-0.2f, 0.0f, 1.4f})});
   render::Polyline path;
   const Eigen::Vector3f lift = 0.01f * f.floor.normal;  // 1 cm above the floor
   for (const Eigen::Vector3f& p : {Eigen::Vector3f(-0.2f, 0, 1.4f), Eigen::Vector3f(0.1f, 0, 1.25f),

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -54,10 +55,13 @@ core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Seg
     if (curved && at && (p - *at).norm() > params.localRadiusM) continue;
     pts.push_back(p);
   }
-  if (at && nearest2 > params.onSurfaceM * params.onSurfaceM)
-    return core::makeError("the point (" + std::to_string((*at).x()) + ", " + std::to_string((*at).y()) + ", " +
-                           std::to_string((*at).z()) + ") is not on surface #" + std::to_string(surfaceId) +
-                           ": its nearest point is " + std::to_string(std::sqrt(nearest2)) + " m away");
+  if (at && nearest2 > params.onSurfaceM * params.onSurfaceM) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, "the point (%.3f, %.3f, %.3f) is not on surface #%u: its nearest point is %.3f m "
+                  "away (at most %.3f m allowed)", double(at->x()), double(at->y()), double(at->z()), surfaceId,
+                  std::sqrt(double(nearest2)), double(params.onSurfaceM));
+    return core::makeError(msg);
+  }
   if (pts.size() < 3)
     return core::makeError("surface #" + std::to_string(surfaceId) + " has too few points there to fit a plane (" +
                            std::to_string(pts.size()) + ")");

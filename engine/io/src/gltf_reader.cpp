@@ -1,8 +1,7 @@
 // glTF reading with tinygltf (Debian's libtinygltf-dev; images decoded by Debian's libstb), then arsurf's own checks
 // of every accessor against its buffer before any vertex is copied.
-#define TINYGLTF_IMPLEMENTATION
-#define TINYGLTF_NO_STB_IMAGE_WRITE  // arsurf never writes images through tinygltf
-#include <tiny_gltf.h>
+#define TINYGLTF_IMPLEMENTATION  // tinygltf's implementation is compiled here, once
+#include "tinygltf.h"
 
 #include <Eigen/Geometry>
 #include <functional>

@@ -19,6 +19,7 @@
 
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
+#include "arsurf/io/gltf.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/segment/pipeline.h"
 #include "arsurf_test/data.h"
@@ -606,4 +607,38 @@ TEST_F(CliTest, ClickingASurfaceInTheAppHighlightsIt) {
   EXPECT_GT(sum(b.value(), 840, 700), sum(a.value(), 840, 700) + 20) << "the clicked floor is highlighted";
   EXPECT_LT(sum(b.value(), 1200, 100), sum(a.value(), 1200, 100) / 2) << "the wall is dimmed";
   EXPECT_EQ(run({"--screenshot", clicked.string(), "--click", "840"}).exitCode, 2) << "X,Y or a usage error";
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// place: the built-in tower on the room's floor (its largest surface facing up), a point off the surface refused,
+// a broken model refused before any work, naming the file.
+
+TEST_F(CliTest, PlaceStandsTheTowerOnTheFloorAndDrawsIt) {
+  const fs::path png = out_ / "placed.png";
+  const fs::path glb = out_ / "scene.glb";
+  const CliRun r = run({"place", kRoomInput, "--screenshot", png.string(), "--width", "320", "--height", "240",
+                        "--out", glb.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto scene = arsurf::io::readGltf(glb);  // the exported scene's model comes back (the cloud is a point primitive)
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FALSE(scene->parts.empty());
+  EXPECT_TRUE(contains(r.out, "horizontal-up")) << r.out;
+  EXPECT_TRUE(contains(r.out, "RANSAC inliers")) << r.out;
+  auto img = arsurf::io::readPng(png);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  EXPECT_EQ(img->width, 320u);
+}
+
+TEST_F(CliTest, PlaceRefusesAPointOffTheSurfaceAndABrokenModel) {
+  const CliRun off = run({"place", kRoomInput, "--at", "0,-5,3"});
+  EXPECT_EQ(off.exitCode, 1);
+  EXPECT_TRUE(contains(off.err, "is not on surface")) << off.err;
+  const fs::path bad = in_ / "broken.glb";
+  writeFile(bad, "glTF\x02\x00\x00\x00 truncated");
+  const CliRun broken = run({"place", kRoomInput, bad.string()});
+  EXPECT_EQ(broken.exitCode, 1);
+  EXPECT_TRUE(contains(broken.err, "broken.glb")) << broken.err;
+  const CliRun unknown = run({"place", kRoomInput, "builtin:dragon"});
+  EXPECT_EQ(unknown.exitCode, 1);
+  EXPECT_TRUE(contains(unknown.err, "tower, walker")) << unknown.err;
 }

@@ -1,0 +1,88 @@
+// `arsurf place`: detect, place a model on a surface (RANSAC plane, ARCore frame), report the fit, and draw it.
+#include <cmath>
+#include <cstdio>
+
+#include "arsurf/ar/placement.h"
+#include "arsurf/core/parse.h"
+#include "arsurf/io/gltf.h"
+#include "arsurf/io/gltf_writer.h"
+#include "arsurf/scene/builtin.h"
+#include "arsurf/scene/models.h"
+#include "arsurf/segment/pipeline.h"
+#include "commands.h"
+#include "input.h"
+
+namespace arsurf::app {
+
+core::Result<core::Model> loadModel(const std::string& spec) {
+  if (scene::isBuiltinSpec(spec)) return scene::builtinModel(std::string_view(spec).substr(8));
+  return io::readGltf(spec);
+}
+
+int runPlace(const PlaceOptions& o) {
+  std::optional<Eigen::Vector3f> at;
+  if (!o.at.empty()) {
+    const auto v = core::parseNumbers(o.at, 3);
+    if (!v) return fail("--at takes x,y,z in metres, got '" + o.at + "'");
+    at = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
+  }
+  auto model = loadModel(o.model);  // before detection: a broken model fails fast
+  if (!model) return fail(model.error().message);
+  auto loaded = loadInput(o.detect.input, o.detect.rgbd);
+  if (!loaded) return fail(loaded.error().message);
+  auto cloud = std::make_shared<const core::Cloud>(std::move(loaded.value()));
+  auto camera = chooseCamera(o.camera, *cloud);
+  if (!camera) return fail(camera.error().message);
+
+  segment::Pipeline pipeline;
+  pipeline.setCloud(cloud);
+  pipeline.setParams(o.detect.params);
+  if (auto s = pipeline.update(); !s) return fail(o.detect.input + ": " + s.error().message);
+  const auto seg = pipeline.snapshot().result;
+
+  std::uint32_t id = 0;
+  if (o.surface == "largest-horizontal") {
+    id = ar::largestHorizontalSurface(*seg);
+    if (id == 0) return fail(o.detect.input + ": no horizontal surface facing up to place on; give --surface ID");
+  } else {
+    const auto v = core::parseNumbers(o.surface, 1);
+    if (!v || (*v)[0] < 1 || (*v)[0] != std::floor((*v)[0]))
+      return fail("--surface takes a surface id (1, 2, ...) or largest-horizontal, got '" + o.surface + "'");
+    id = static_cast<std::uint32_t>((*v)[0]);
+  }
+  // The viewer's eye: the sensor for camera clouds, else the render camera.
+  const Eigen::Vector3f eye = cloud->sensorOrigin() ? *cloud->sensorOrigin() : camera->eye();
+  auto placed = ar::placeOnSurface(*cloud, *seg, id, at, eye);
+  if (!placed) return fail(o.detect.input + ": " + placed.error().message);
+  const ar::Placement& p = placed.value();
+  const core::Surface& s = seg->surfaces[id - 1];
+  std::printf("%s: surface #%u (%s, %s, %u points)\n", o.detect.input.c_str(), id,
+              std::string(core::toString(s.type)).c_str(), std::string(core::toString(s.orientation)).c_str(),
+              s.pointCount);
+  std::printf("placed %s at %.3f, %.3f, %.3f m, normal %.4f, %.4f, %.4f; RANSAC inliers %.1f %% of %zu points, "
+              "RMS %.2f mm%s\n",
+              model->name.c_str(), double(p.position.x()), double(p.position.y()), double(p.position.z()),
+              double(p.normal.x()), double(p.normal.y()), double(p.normal.z()), 100.0 * double(p.inlierRatio),
+              p.pointsFitted, 1000.0 * double(p.rmsM), p.local ? " (local fit around the point)" : "");
+
+  const Eigen::Matrix4f pose = ar::modelPose(*model, p, o.heightM, o.yawDeg);
+  if (!o.out.empty()) {
+    io::GlbScene glb{cloud.get(), seg.get(), {{&model.value(), pose}}};
+    if (auto st = io::writeGlb(o.out, glb); !st) return fail(st.error().message);
+    std::printf("wrote %s (the cloud with its labels and the placed model)\n", o.out.c_str());
+  }
+  if (!o.screenshot.empty()) {
+    auto overlays = std::make_shared<render::Overlays>();
+    overlays->models.push_back({std::make_shared<const core::Model>(std::move(model.value())), pose});
+    render::Scene scene{cloud, pipeline.snapshot().supervoxels, seg, overlays};
+    render::ViewOptions view;
+    view.color = cloud->hasColors() ? render::ColorMode::Rgb : render::ColorMode::Labels;
+    view.legend = false;
+    view.pointSizePx = 2.0f;
+    if (auto st = drawOffscreen(scene, camera.value(), view, o.width, o.height, o.screenshot); !st)
+      return fail(st.error().message);
+  }
+  return 0;
+}
+
+}  // namespace arsurf::app

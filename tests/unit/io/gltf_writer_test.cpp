@@ -1,0 +1,106 @@
+// .glb export: a scene written and read back gives the same model poses, geometry and textures; the cloud is a
+// POINTS primitive with colours and labels (checked in the file's own JSON chunk).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <nlohmann/json.hpp>
+
+#include "arsurf/io/gltf.h"
+#include "arsurf/io/gltf_writer.h"
+#include "arsurf_test/data.h"
+
+namespace arsurf::io {
+namespace {
+
+core::Model texturedQuad() {
+  core::Model m;
+  m.name = "quad";
+  core::Image tex(2, 2);
+  for (std::uint32_t k = 0; k < 4; ++k) {
+    std::uint8_t* p = tex.rgba.data() + 4 * k;
+    p[0] = static_cast<std::uint8_t>(60 * k), p[1] = 200, p[2] = static_cast<std::uint8_t>(255 - 60 * k), p[3] = 255;
+  }
+  m.textures.push_back(tex);
+  m.materials.push_back({Eigen::Vector4f(1, 0.5f, 1, 1), 0, true});
+  core::MeshPart part;
+  part.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  part.normals.assign(4, Eigen::Vector3f(0, 0, 1));
+  part.uvs = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  part.indices = {0, 1, 2, 0, 2, 3};
+  part.material = 0;
+  part.transform.block<3, 1>(0, 3) = Eigen::Vector3f(0, 0.5f, 0);
+  m.parts.push_back(part);
+  return m;
+}
+
+nlohmann::json glbJson(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string bytes = ss.str();
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);  // the first chunk (JSON): length at 12, data at 20
+  return nlohmann::json::parse(bytes.substr(20, length));
+}
+
+TEST(GltfWriter, AModelComesBackWhereItWasPlaced) {
+  const auto dir = test::scratchDir("gltf-writer");
+  const core::Model quad = texturedQuad();
+  Eigen::Affine3f pose = Eigen::Affine3f::Identity();
+  pose.translate(Eigen::Vector3f(0.2f, 1.0f, 2.5f));
+  pose.rotate(Eigen::AngleAxisf(0.7f, Eigen::Vector3f::UnitY()));
+  GlbScene scene;
+  scene.models.push_back({&quad, pose.matrix()});
+  ASSERT_TRUE(writeGlb(dir / "scene.glb", scene).ok());
+
+  auto back = readGltf(dir / "scene.glb");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  ASSERT_EQ(back->parts.size(), 1u);
+  const core::MeshPart& p = back->parts[0];
+  EXPECT_TRUE(p.transform.isApprox(pose.matrix() * quad.parts[0].transform, 1e-6f)) << "pose × the part's transform";
+  EXPECT_EQ(p.positions, quad.parts[0].positions);
+  EXPECT_EQ(p.indices, quad.parts[0].indices);
+  EXPECT_EQ(p.uvs, quad.parts[0].uvs);
+  ASSERT_EQ(back->textures.size(), 1u);
+  EXPECT_EQ(back->textures[0], quad.textures[0]) << "PNG is lossless";
+  ASSERT_EQ(back->materials.size(), 1u);
+  EXPECT_TRUE(back->materials[0].unlit);
+  EXPECT_TRUE(back->materials[0].baseColor.isApprox(quad.materials[0].baseColor));
+}
+
+TEST(GltfWriter, TheCloudIsAPointPrimitiveWithColoursAndLabels) {
+  const auto dir = test::scratchDir("gltf-writer-cloud");
+  core::Cloud c;
+  c.width = 3;
+  c.positions = {{0, 0, 1}, core::missingPoint(), {1, 0, 1}};
+  c.colors = {{255, 0, 0}, {0, 0, 0}, {0, 0, 255}};
+  core::Segmentation seg;
+  seg.labels = {2, 0, 7};
+  seg.curvature.assign(3, 0.0f);
+  GlbScene scene{&c, &seg, {}};
+  ASSERT_TRUE(writeGlb(dir / "cloud.glb", scene).ok());
+  const auto j = glbJson(dir / "cloud.glb");
+  const auto& prim = j["meshes"][0]["primitives"][0];
+  EXPECT_EQ(prim["mode"], 0) << "POINTS";
+  const auto& attrs = prim["attributes"];
+  ASSERT_TRUE(attrs.contains("COLOR_0") && attrs.contains("_LABEL"));
+  EXPECT_EQ(j["accessors"][attrs["POSITION"].get<int>()]["count"], 2) << "the valid points only";
+  EXPECT_EQ(j["accessors"][attrs["_LABEL"].get<int>()]["count"], 2);
+  EXPECT_FALSE(readGltf(dir / "cloud.glb").ok()) << "a cloud alone has no triangles to load as a model";
+}
+
+TEST(GltfWriter, RefusesAnEmptySceneOtherExtensionsAndMissingFolders) {
+  const auto dir = test::scratchDir("gltf-writer-bad");
+  EXPECT_FALSE(writeGlb(dir / "empty.glb", GlbScene{}).ok());
+  const core::Model quad = texturedQuad();
+  GlbScene scene;
+  scene.models.push_back({&quad, Eigen::Matrix4f::Identity()});
+  EXPECT_FALSE(writeGlb(dir / "scene.gltf", scene).ok());
+  EXPECT_FALSE(writeGlb(dir / "no-such-folder" / "scene.glb", scene).ok());
+}
+
+}  // namespace
+}  // namespace arsurf::io
