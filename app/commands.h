@@ -53,6 +53,8 @@ struct PlaceOptions {
   float yawDeg = 0.0f;                  // turn about the surface normal, degrees
   std::string screenshot;               // PNG of the placed model over the cloud; empty = none
   std::string out;                      // .glb of the AR scene (cloud with labels + the placed model); empty = none
+  std::string cloudOut;                 // .ply/.pcd of the augmented cloud; empty = none
+  std::string mode = "auto";            // combine | reproject | auto (reproject organized clouds, else combine)
   std::string camera = "auto";
   int width = 1024, height = 768;
 };

@@ -167,6 +167,11 @@ int main(int argc, char** argv) {
   placeCmd->add_option("--yaw", place.yawDeg, "turn about the surface normal, degrees")->capture_default_str();
   placeCmd->add_option("--screenshot", place.screenshot, "draw the placed model over the cloud into this PNG");
   placeCmd->add_option("--out", place.out, "the AR scene as glTF binary (.glb): the cloud with labels, the model");
+  placeCmd->add_option("--cloud-out", place.cloudOut, "the augmented cloud (.ply or .pcd)");
+  placeCmd->add_option("--mode", place.mode, "augmentation: combine (add model points), reproject (recolour real points "
+                                             "within 2 cm), auto (reproject organized clouds, else combine)")
+      ->check(CLI::IsMember({"auto", "combine", "reproject"}))
+      ->capture_default_str();
   placeCmd->add_option("--camera", place.camera, "as for render")->capture_default_str();
   placeCmd->add_option("--width", place.width, "screenshot pixels")->capture_default_str();
   placeCmd->add_option("--height", place.height, "screenshot pixels")->capture_default_str();

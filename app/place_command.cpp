@@ -2,7 +2,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "arsurf/ar/augment.h"
 #include "arsurf/ar/placement.h"
+#include "arsurf/io/cloud_io.h"
 #include "arsurf/core/parse.h"
 #include "arsurf/io/gltf.h"
 #include "arsurf/io/gltf_writer.h"
@@ -70,6 +72,29 @@ int runPlace(const PlaceOptions& o) {
     io::GlbScene glb{cloud.get(), seg.get(), {{&model.value(), pose}}};
     if (auto st = io::writeGlb(o.out, glb); !st) return fail(st.error().message);
     std::printf("wrote %s (the cloud with its labels and the placed model)\n", o.out.c_str());
+  }
+  if (!o.cloudOut.empty()) {
+    // The paper's advice (METHOD.md §6): add points to sparse clouds, reproject RGB on dense (organized) ones.
+    const bool combineMode = o.mode == "combine" || (o.mode == "auto" && !cloud->organized());
+    const ar::ModelSamples samples = ar::sampleModel(*model, pose);
+    if (combineMode) {
+      const core::Cloud aug = ar::combine(*cloud, samples);
+      core::Segmentation labels;  // the real points keep their surfaces; the model's samples are one more label
+      for (std::size_t i = 0; i < cloud->size(); ++i)
+        if (cloud->isValid(i)) labels.labels.push_back(seg->labels[i]), labels.curvature.push_back(seg->curvature[i]);
+      const auto modelLabel = static_cast<std::uint32_t>(seg->surfaces.size() + 1);
+      labels.labels.resize(aug.size(), modelLabel);
+      labels.curvature.resize(aug.size(), 0.0f);
+      if (auto st = io::writeLabelled(o.cloudOut, aug, labels); !st) return fail(st.error().message);
+      std::printf("wrote %s (combine: %zu model points added as label %u)\n", o.cloudOut.c_str(),
+                  samples.positions.size(), modelLabel);
+    } else {
+      std::size_t changed = 0;
+      const core::Cloud aug = ar::reproject(*cloud, samples, 0.02f, &changed);
+      if (auto st = io::writeLabelled(o.cloudOut, aug, *seg); !st) return fail(st.error().message);
+      std::printf("wrote %s (reproject: %zu points within 2 cm of the model took its colours)\n", o.cloudOut.c_str(),
+                  changed);
+    }
   }
   if (!o.screenshot.empty()) {
     auto overlays = std::make_shared<render::Overlays>();

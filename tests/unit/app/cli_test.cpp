@@ -622,6 +622,19 @@ TEST_F(CliTest, PlaceStandsTheTowerOnTheFloorAndDrawsIt) {
   auto scene = arsurf::io::readGltf(glb);  // the exported scene's model comes back (the cloud is a point primitive)
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   EXPECT_FALSE(scene->parts.empty());
+
+  // Combining adds the model's samples to the real points; reprojecting keeps the points and recolours some.
+  const fs::path combined = out_ / "combined.ply", reprojected = out_ / "reprojected.pcd";
+  ASSERT_EQ(run({"place", kRoomInput, "--cloud-out", combined.string(), "--mode", "combine"}).exitCode, 0);
+  ASSERT_EQ(run({"place", kRoomInput, "--cloud-out", reprojected.string(), "--mode", "reproject"}).exitCode, 0);
+  auto room = arsurf::scene::makeBuiltin(kRoomSpec);
+  ASSERT_TRUE(room.ok());
+  auto c = arsurf::io::readCloud(combined);
+  auto rp = arsurf::io::readCloud(reprojected);
+  ASSERT_TRUE(c.ok() && rp.ok());
+  EXPECT_GT(c->size(), room->cloud.validCount());
+  EXPECT_EQ(rp->size(), room->cloud.size());
+  EXPECT_EQ(rp->width, room->cloud.width) << "reprojection keeps the layout";
   EXPECT_TRUE(contains(r.out, "horizontal-up")) << r.out;
   EXPECT_TRUE(contains(r.out, "RANSAC inliers")) << r.out;
   auto img = arsurf::io::readPng(png);
