@@ -10,6 +10,7 @@
 #include "arsurf/io/gltf_writer.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/scene/models.h"
+#include "arsurf/segment/description.h"
 #include "arsurf/segment/pipeline.h"
 #include "commands.h"
 #include "input.h"
@@ -44,7 +45,7 @@ int runPlace(const PlaceOptions& o) {
 
   std::uint32_t id = 0;
   if (o.surface == "largest-horizontal") {
-    id = ar::largestHorizontalSurface(*seg);
+    id = ar::largestHorizontalSurface(*seg, segment::upDirection(*cloud, o.detect.params.describe));
     if (id == 0) return fail(o.detect.input + ": no horizontal surface facing up to place on; give --surface ID");
   } else {
     const auto v = core::parseNumbers(o.surface, 1);

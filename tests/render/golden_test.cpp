@@ -6,7 +6,12 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "arsurf/ar/augment.h"
+#include "arsurf/ar/placement.h"
+#include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
+#include "arsurf/segment/description.h"
+#include "arsurf_test/data.h"
 #include "arsurf/scene/models.h"
 #include "arsurf_test/golden.h"
 #include "render_fixture.h"
@@ -110,6 +115,37 @@ TEST(RoomGolden, MissingGoldenFailsAndWritesTheActualImage) {
   EXPECT_FALSE(matchesGolden(img, "render", "no_such_golden"));
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(ARSURF_BINARY_DIR) / "golden-failures" / "render" /
                                       "no_such_golden.actual.png"));
+}
+
+// A real Kinect frame (mOSD learn0, ../shared/data): the product's tower placed on the table in front of the boxes
+// (RANSAC fit on the table's points), the table's points under it recoloured by reprojection, drawn from the
+// sensor's view with the model depth-tested against the real points. Looked at: the tower stands upright on the
+// table, to the right of the cereal boxes.
+TEST(DataGolden, PlacedModelOnARealTableMatchesGolden) {
+  ARSURF_REQUIRE_DATA(frame, "organized/mosd/learn0.pcd");
+  auto loaded = io::readCloud(frame);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto cloud = std::make_shared<const core::Cloud>(std::move(loaded.value()));
+  auto seg = segment::detectSurfaces(*cloud, core::DetectParams{});
+  ASSERT_TRUE(seg.ok());
+  const std::uint32_t table = ar::largestHorizontalSurface(seg.value(), segment::upDirection(*cloud, {}));
+  ASSERT_EQ(table, 1u) << "the table is the largest plane facing up";
+  auto placed = ar::placeOnSurface(*cloud, seg.value(), table, Eigen::Vector3f(0.15f, 0.203f, 0.75f),
+                                   Eigen::Vector3f::Zero());
+  ASSERT_TRUE(placed.ok()) << placed.error().message;
+  auto tower = scene::builtinModel("tower");
+  ASSERT_TRUE(tower.ok());
+  const Eigen::Matrix4f pose = ar::modelPose(tower.value(), placed.value(), 0.12f, 20.0f);
+  auto painted = std::make_shared<const core::Cloud>(ar::reproject(*cloud, ar::sampleModel(*tower, pose), 0.02f));
+  auto overlays = std::make_shared<render::Overlays>();
+  overlays->models.push_back({std::make_shared<const core::Model>(std::move(tower.value())), pose});
+  render::ViewOptions v;
+  v.color = render::ColorMode::Rgb;
+  v.legend = false;
+  v.pointSizePx = 1.0f;
+  const core::Image img = renderOffscreen({painted, nullptr, nullptr, overlays}, render::Camera::sensorView(*cloud), v,
+                                          static_cast<int>(cloud->width), static_cast<int>(cloud->height));
+  EXPECT_TRUE(matchesGolden(img, "data", "learn0_tower_reprojected"));
 }
 
 }  // namespace

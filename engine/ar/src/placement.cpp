@@ -28,10 +28,15 @@ std::pair<core::PcaFit, std::size_t> refine(const std::vector<Eigen::Vector3f>& 
 
 }  // namespace
 
-std::uint32_t largestHorizontalSurface(const core::Segmentation& seg) {
+std::uint32_t largestHorizontalSurface(const core::Segmentation& seg, const Eigen::Vector3f& up, float maxTiltDeg) {
   std::uint32_t best = 0, bestPoints = 0;
   for (const auto& s : seg.surfaces)
     if (s.orientation == core::Orientation::HorizontalUp && s.pointCount > bestPoints) best = s.id, bestPoints = s.pointCount;
+  if (best != 0 || up.squaredNorm() == 0.0f) return best;
+  const float cosTilt = std::cos(maxTiltDeg * std::numbers::pi_v<float> / 180.0f);
+  for (const auto& s : seg.surfaces)
+    if (s.type == core::SurfaceType::Plane && s.normal.dot(up.normalized()) >= cosTilt && s.pointCount > bestPoints)
+      best = s.id, bestPoints = s.pointCount;
   return best;
 }
 

@@ -42,8 +42,11 @@ core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Seg
                                        std::uint32_t surfaceId, const std::optional<Eigen::Vector3f>& at,
                                        const Eigen::Vector3f& eye, const PlacementParams& params = {});
 
-// The largest surface facing up (Orientation::HorizontalUp), e.g. the floor; 0 when there is none.
-std::uint32_t largestHorizontalSurface(const core::Segmentation& seg);
+// The surface to stand things on: the largest facing up (Orientation::HorizontalUp), e.g. the floor; failing that
+// the largest plane whose normal is within `maxTiltDeg` of `up` (a tilted camera's "up" guess is off by its tilt:
+// a Kinect looking down at a table sees the table as sloped); 0 when there is none.
+std::uint32_t largestHorizontalSurface(const core::Segmentation& seg, const Eigen::Vector3f& up = Eigen::Vector3f::Zero(),
+                                       float maxTiltDeg = 45.0f);
 
 // The model → cloud matrix that stands `model` on a placement: scaled uniformly to `heightM` metres tall (along its
 // +Y; 0 keeps its own size, glTF's units being metres), turned by `yawDeg` about the normal, its lowest point (its
