@@ -15,12 +15,12 @@ target_link_libraries(arsurf_imgui_gl PUBLIC PkgConfig::IMGUI arsurf_glad)
 add_library(arsurf_viewer STATIC input.cpp viewer/detection_worker.cpp viewer/history.cpp viewer/viewer.cpp
                                  viewer/window.cpp)
 target_include_directories(arsurf_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(arsurf_viewer PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::render
+target_link_libraries(arsurf_viewer PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::ar arsurf::render
                                     PRIVATE arsurf_imgui_gl PkgConfig::GLFW)
 find_package(Threads REQUIRED)
 target_link_libraries(arsurf_viewer PUBLIC Threads::Threads)
 arsurf_warnings(arsurf_viewer)
 
 add_executable(arsurf main.cpp detect_command.cpp eval_command.cpp render_command.cpp place_command.cpp)
-target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval arsurf::ar CLI11::CLI11)
+target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval CLI11::CLI11)
 arsurf_warnings(arsurf)

@@ -115,6 +115,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> clicks;
   app.add_option("--click", clicks, "with --screenshot: click at window pixel X,Y first (repeatable; off screen)");
   app.add_flag("--ctrl", shot.ctrlClicks, "hold Ctrl for the --click clicks (select several surfaces)");
+  std::string placeModel;
+  app.add_option("--place", placeModel, "start placing this model (builtin:tower, builtin:walker, a .glb): the first "
+                                        "click on a surface places it");
   app.footer(builtinList());
 
   DetectOptions detect;
@@ -225,6 +228,7 @@ int main(int argc, char** argv) {
     // Screenshots are for documentation and tests: the same picture whatever the user's saved layout.
     vo.configDir = shot.path.empty() ? arsurf::app::defaultConfigDir() : std::string();
     vo.ignoreMouse = !shot.path.empty() && shot.clicks.empty();
+    vo.placeModel = placeModel;
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (!shot.path.empty() && (offscreen || !display)) return arsurf::app::runOffscreen(vo, shot);
     return arsurf::app::runWindow(vo, shot);

@@ -13,13 +13,16 @@
 #include <fstream>
 #include <numbers>
 
+#include "arsurf/ar/placement.h"
 #include "arsurf/io/cloud_io.h"
+#include "arsurf/io/gltf.h"
 #include "arsurf/io/png.h"
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/render/layers.h"
 #include "arsurf/render/palette.h"
 #include "arsurf/render/picking.h"
 #include "arsurf/scene/builtin.h"
+#include "arsurf/scene/models.h"
 #include "arsurf/segment/edits.h"
 
 namespace arsurf::app {
@@ -62,6 +65,20 @@ struct Viewer::State {
   std::vector<std::uint32_t> selection;  // surface ids clicked (Ctrl+click adds), in click order
   History history;                       // parameters and edits, with undo/redo
   std::shared_ptr<const core::Segmentation> detected;  // the worker's answer, before the edits
+  // AR models placed on the surfaces: each keeps its fit; size and turn are render-only (a pose change).
+  struct Placed {
+    std::string name;
+    std::shared_ptr<const core::Model> model;
+    ar::Placement placement;
+    std::uint32_t surface = 0;
+    float heightM = 0.0f, yawDeg = 0.0f;
+  };
+  std::vector<Placed> placed;
+  int placedSelected = -1;
+  bool placeMode = false;         // the next click on a surface places `placeWhat` (or moves the selected model)
+  bool moveMode = false;
+  std::string placeWhat = "builtin:tower";
+  char modelPath[1024] = "";
   bool boxMode = false;                  // the next left drag in the scene selects a box to split off
   ImVec2 boxStart{0, 0};
   bool boxDragging = false;
@@ -77,6 +94,7 @@ struct Viewer::State {
       : options(std::move(o)), wanted(options.start), history(DocumentState{options.start.params, {}}) {
     loadRecent();
     std::snprintf(openPath, sizeof openPath, "%s", wanted.input.c_str());
+    if (!options.placeModel.empty()) placeWhat = options.placeModel, placeMode = true;
   }
 
   std::filesystem::path recentFile() const { return std::filesystem::path(options.configDir) / "recent.txt"; }
@@ -253,7 +271,8 @@ struct Viewer::State {
       const float dx = m.x - pressPos.x, dy = m.y - pressPos.y;
       if (dx * dx + dy * dy < 9.0f && scene.cloud && scene.segmentation) {  // a click, not a drag
         auto p = render::pickPoint(*scene.cloud, camera, sceneW, sceneH, m.x - float(sceneX), m.y);
-        select(p ? scene.segmentation->labels[*p] : 0, io.KeyCtrl);
+        if (placeMode || moveMode) placeAt(p);
+        else select(p ? scene.segmentation->labels[*p] : 0, io.KeyCtrl);
       }
     }
     if (hovered) {
@@ -554,6 +573,91 @@ struct Viewer::State {
     ImGui::TextDisabled("%zu edits", history.current().edits.size());
   }
 
+  // A click in place mode: fit the clicked surface around the clicked point and stand the model there (or move the
+  // selected one there). Refusals (no surface, too few points) show in the panel.
+  void placeAt(std::optional<std::uint32_t> point) {
+    const bool moving = moveMode && placedSelected >= 0;
+    placeMode = moveMode = false;
+    const std::uint32_t id = point ? scene.segmentation->labels[*point] : 0;
+    if (id == 0) {
+      message = "click on a surface to place a model";
+      messageIsError = true;
+      return;
+    }
+    auto fit = ar::placeOnSurface(*scene.cloud, *scene.segmentation, id, scene.cloud->positions[*point], camera.eye());
+    if (!fit) {
+      message = fit.error().message;
+      messageIsError = true;
+      return;
+    }
+    if (moving) {
+      placed[static_cast<std::size_t>(placedSelected)].placement = fit.value();
+      placed[static_cast<std::size_t>(placedSelected)].surface = id;
+    } else {
+      auto model = placeWhat.rfind("builtin:", 0) == 0 ? scene::builtinModel(placeWhat.substr(8)) : io::readGltf(placeWhat);
+      if (!model) {
+        message = model.error().message;  // a broken model changes nothing else
+        messageIsError = true;
+        return;
+      }
+      placed.push_back({placeWhat, std::make_shared<const core::Model>(std::move(model.value())), fit.value(), id});
+      placedSelected = static_cast<int>(placed.size()) - 1;
+    }
+    message.clear();
+    updateOverlays();
+  }
+
+  void updateOverlays() {
+    auto o = std::make_shared<render::Overlays>();
+    for (const Placed& p : placed)
+      o->models.push_back({p.model, ar::modelPose(*p.model, p.placement, p.heightM, p.yawDeg)});
+    scene.overlays = placed.empty() ? nullptr : o;
+    renderer->setScene(scene);
+  }
+
+  void arPanel() {
+    if (!ImGui::CollapsingHeader("AR models")) return;
+    const char* current = placeWhat.c_str();
+    if (ImGui::BeginCombo("model", current)) {
+      for (const std::string& n : scene::builtinModelNames())
+        if (ImGui::Selectable(("builtin:" + n).c_str(), placeWhat == "builtin:" + n)) placeWhat = "builtin:" + n;
+      ImGui::EndCombo();
+    }
+    ImGui::SetNextItemWidth(-60);
+    ImGui::InputText("##model", modelPath, sizeof modelPath);
+    ImGui::SameLine();
+    if (ImGui::Button("Use") && modelPath[0]) placeWhat = modelPath;
+    ImGui::BeginDisabled(!hasScene);
+    if (ImGui::Button(placeMode ? "Click a surface..." : "Place")) placeMode = !placeMode, moveMode = false;
+    ImGui::EndDisabled();
+    const bool sel = placedSelected >= 0 && placedSelected < static_cast<int>(placed.size());
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!sel);
+    if (ImGui::Button(moveMode ? "Click the new spot..." : "Move")) moveMode = !moveMode, placeMode = false;
+    ImGui::SameLine();
+    if (ImGui::Button("Remove")) {
+      placed.erase(placed.begin() + placedSelected);
+      placedSelected = -1;
+      updateOverlays();
+    }
+    ImGui::EndDisabled();
+    for (std::size_t k = 0; k < placed.size(); ++k) {
+      char label[96];
+      std::snprintf(label, sizeof label, "%zu  %s on #%u", k + 1, placed[k].model->name.c_str(), placed[k].surface);
+      if (ImGui::Selectable(label, placedSelected == static_cast<int>(k))) placedSelected = static_cast<int>(k);
+    }
+    if (sel) {
+      Placed& p = placed[static_cast<std::size_t>(placedSelected)];
+      bool changed = ImGui::SliderFloat("height (m)", &p.heightM, 0.0f, 2.0f, p.heightM > 0 ? "%.2f" : "own size");
+      changed |= ImGui::SliderFloat("turn (deg)", &p.yawDeg, -180.0f, 180.0f, "%.0f");
+      if (changed) updateOverlays();  // a pose change: nothing is uploaded again
+      const ar::Placement& f = p.placement;
+      ImGui::TextDisabled("at %s m, normal %s", formatVector(f.position).c_str(), formatVector(f.normal).c_str());
+      ImGui::TextDisabled("RANSAC: %.1f %% inliers of %zu points, RMS %.2f mm%s", 100.0 * double(f.inlierRatio),
+                          f.pointsFitted, 1000.0 * double(f.rmsM), f.local ? ", local fit" : "");
+    }
+  }
+
   void exportPanel() {
     if (!ImGui::CollapsingHeader("Export")) return;
     ImGui::SetNextItemWidth(-1);
@@ -646,6 +750,7 @@ void Viewer::frame(int width, int height) {
   s.detectPanel();
   s.viewPanel();
   s.scenePanel();
+  s.arPanel();
   s.exportPanel();
   if (ImGui::CollapsingHeader("Help")) s.showHelp = true;
   ImGui::PopItemWidth();

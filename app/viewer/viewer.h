@@ -18,6 +18,7 @@ struct ViewerOptions {
   DetectRequest start;    // what to open first (builtin:room by default)
   std::string configDir;  // where the layout (imgui.ini) and recent files persist; empty = nothing persisted
   bool ignoreMouse = false;  // screenshots: the pointer's position (e.g. Xvfb's, mid-screen) must not hover
+  std::string placeModel;    // start in place mode with this model (builtin:tower, a .glb): the first click places it
 };
 
 class Viewer {

@@ -655,3 +655,21 @@ TEST_F(CliTest, PlaceRefusesAPointOffTheSurfaceAndABrokenModel) {
   EXPECT_EQ(unknown.exitCode, 1);
   EXPECT_TRUE(contains(unknown.err, "tower, walker")) << unknown.err;
 }
+
+// Placing a model by clicking in the app: the tower stands where the floor was clicked, so the pixels just above the
+// click (its body, 0.4 m tall at about 2 m: some 100 pixels high here) are the tower's, not the floor's.
+TEST_F(CliTest, ClickingTheFloorInPlaceModeStandsTheTowerThere) {
+  const fs::path plain = out_ / "plain.png", placed = out_ / "placed.png";
+  ASSERT_EQ(run({"--screenshot", plain.string(), "--offscreen"}).exitCode, 0);
+  const CliRun r = run({"--screenshot", placed.string(), "--place", "builtin:tower", "--click", "840,700"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto a = arsurf::io::readPng(plain), b = arsurf::io::readPng(placed);
+  ASSERT_TRUE(a.ok() && b.ok());
+  const std::uint8_t* floor = a->pixel(840, 660);
+  const std::uint8_t* tower = b->pixel(840, 660);
+  const int diff = std::abs(floor[0] - tower[0]) + std::abs(floor[1] - tower[1]) + std::abs(floor[2] - tower[2]);
+  EXPECT_GT(diff, 60) << "the tower hides the floor above the click";
+  const std::uint8_t* far = b->pixel(1200, 100);
+  const std::uint8_t* farPlain = a->pixel(1200, 100);
+  EXPECT_EQ(std::memcmp(far, farPlain, 3), 0) << "the rest of the scene is as it was";
+}
