@@ -115,6 +115,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> clicks;
   app.add_option("--click", clicks, "with --screenshot: click at window pixel X,Y first (repeatable; off screen)");
   app.add_flag("--ctrl", shot.ctrlClicks, "hold Ctrl for the --click clicks (select several surfaces)");
+  std::vector<std::string> drags;
+  app.add_option("--shift-drag", drags, "with --screenshot: Shift+drag X0,Y0,X1,Y1 after the clicks (slides the "
+                                        "selected AR model; repeatable; off screen)");
   std::string placeModel;
   app.add_option("--place", placeModel, "start placing this model (builtin:tower, builtin:walker, a .glb): the first "
                                         "click on a surface places it");
@@ -221,13 +224,19 @@ int main(int argc, char** argv) {
       if (!xy) return usage("--click takes X,Y in window pixels, got '" + c + "'");
       shot.clicks.emplace_back(static_cast<float>((*xy)[0]), static_cast<float>((*xy)[1]));
     }
-    if (!shot.clicks.empty() && shot.path.empty()) return usage("--click needs --screenshot PNG");
-    if (!shot.clicks.empty()) offscreen = true;  // scripted input is for the off-screen app
+    for (const auto& d : drags) {
+      const auto v = arsurf::core::parseNumbers(d, 4);
+      if (!v) return usage("--shift-drag takes X0,Y0,X1,Y1 in window pixels, got '" + d + "'");
+      shot.shiftDrags.push_back({float((*v)[0]), float((*v)[1]), float((*v)[2]), float((*v)[3])});
+    }
+    const bool scripted = !shot.clicks.empty() || !shot.shiftDrags.empty();
+    if (scripted && shot.path.empty()) return usage("--click and --shift-drag need --screenshot PNG");
+    if (scripted) offscreen = true;  // scripted input is for the off-screen app
     arsurf::app::ViewerOptions vo;
     vo.start.input = viewerInput;
     // Screenshots are for documentation and tests: the same picture whatever the user's saved layout.
     vo.configDir = shot.path.empty() ? arsurf::app::defaultConfigDir() : std::string();
-    vo.ignoreMouse = !shot.path.empty() && shot.clicks.empty();
+    vo.ignoreMouse = !shot.path.empty() && !scripted;
     vo.placeModel = placeModel;
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (!shot.path.empty() && (offscreen || !display)) return arsurf::app::runOffscreen(vo, shot);

@@ -6,6 +6,8 @@
 
 #include <imgui.h>
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -75,6 +77,8 @@ struct Viewer::State {
   };
   std::vector<Placed> placed;
   int placedSelected = -1;
+  Placed slideStart;      // the selected model before a Shift+drag, to go back to
+  bool sliding = false;
   bool placeMode = false;         // the next click on a surface places `placeWhat` (or moves the selected model)
   bool moveMode = false;
   std::string placeWhat = "builtin:tower";
@@ -253,6 +257,10 @@ struct Viewer::State {
           }
         }
       }
+      return;
+    }
+    if (io.KeyShift && placedSelected >= 0 && placedSelected < static_cast<int>(placed.size())) {
+      slideSelected(m);
       return;
     }
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f))
@@ -607,6 +615,46 @@ struct Viewer::State {
     updateOverlays();
   }
 
+  // Shift + left drag slides the selected model along its fitted plane under the mouse (cheap: no refit while
+  // dragging); on release the plane is fitted again at the new spot, or the model goes back if that is off the
+  // surface.
+  void slideSelected(const ImVec2& m) {
+    Placed& p = placed[static_cast<std::size_t>(placedSelected)];
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) slideStart = p, sliding = false;
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
+      const Eigen::Matrix4f inv =
+          (camera.projection(float(sceneW) / float(sceneH)) * camera.view()).inverse();
+      const float x = 2.0f * (m.x - float(sceneX)) / float(sceneW) - 1.0f, y = 1.0f - 2.0f * m.y / float(sceneH);
+      const Eigen::Vector3f a = (inv * Eigen::Vector4f(x, y, -1, 1)).hnormalized();
+      const Eigen::Vector3f b = (inv * Eigen::Vector4f(x, y, 1, 1)).hnormalized();
+      const Eigen::Vector3f n = p.placement.normal, dir = b - a;
+      const float along = n.dot(dir);
+      if (std::abs(along) > 1e-6f) {
+        const float t = n.dot(p.placement.position - a) / along;
+        if (t > 0.0f) {
+          const Eigen::Vector3f hit = a + t * dir;
+          p.placement.pose.block<3, 1>(0, 3) += hit - p.placement.position;
+          p.placement.position = hit;
+          sliding = true;
+          updateOverlays();
+        }
+      }
+    }
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && sliding) {
+      sliding = false;
+      auto fit = ar::placeOnSurface(*scene.cloud, *scene.segmentation, p.surface, p.placement.position, camera.eye());
+      if (fit) {
+        p.placement = fit.value();
+        message.clear();
+      } else {
+        p = slideStart;
+        message = fit.error().message + "; the model went back";
+        messageIsError = true;
+      }
+      updateOverlays();
+    }
+  }
+
   void updateOverlays() {
     auto o = std::make_shared<render::Overlays>();
     for (const Placed& p : placed)
@@ -692,6 +740,7 @@ struct Viewer::State {
           "right drag     pan (middle drag too)\n"
           "wheel          dolly\n"
           "click          select a surface (Ctrl+click: more; Esc clears)\n"
+          "Shift+drag     slide the selected AR model along its surface\n"
           "Ctrl+Z Ctrl+Y  undo, redo (edits and parameters)\n"
           "F              fit the cloud\n"
           "S              the sensor's view\n"

@@ -143,12 +143,22 @@ int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
     } else {
       if (!viewer.settle(600.0)) code = fail("detection did not finish in 10 minutes");
       // Each scripted click takes two frames (press, release) after a first frame that lays the panels out.
-      const int frames = std::max({1, shot.frames, 2 + 2 * static_cast<int>(shot.clicks.size())});
+      const int clickFrames = 2 * static_cast<int>(shot.clicks.size());
+      const int frames = std::max({1, shot.frames, 2 + clickFrames + 6 * static_cast<int>(shot.shiftDrags.size())});
       for (int frame = 0; code == 0 && frame < frames; ++frame) {
         io.DeltaTime = 1.0f / 60.0f;  // a fixed clock: the same picture every run
         io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
         io.MouseDown[0] = false;
         io.KeyCtrl = false;
+        io.KeyShift = false;
+        const int drag = (frame - 1 - clickFrames) / 6, step = (frame - 1 - clickFrames) % 6;
+        if (frame >= 1 + clickFrames && drag < static_cast<int>(shot.shiftDrags.size())) {
+          const auto& d = shot.shiftDrags[static_cast<std::size_t>(drag)];
+          const float f = std::min(1.0f, float(step) / 4.0f);  // press, move over four frames, release
+          io.MousePos = ImVec2(d[0] + f * (d[2] - d[0]), d[1] + f * (d[3] - d[1]));
+          io.MouseDown[0] = step < 5;
+          io.KeyShift = true;
+        }
         const int click = (frame - 1) / 2;
         if (frame >= 1 && click < static_cast<int>(shot.clicks.size())) {
           io.MousePos = ImVec2(shot.clicks[click].first, shot.clicks[click].second);

@@ -2,6 +2,7 @@
 // full-app screenshots that documentation and the golden test use. Both run the same Viewer::frame.
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,8 @@ struct ScreenshotOptions {
   // selected surface in a documentation picture, and to test clicking). Ctrl held when `ctrlClicks`.
   std::vector<std::pair<float, float>> clicks;
   bool ctrlClicks = false;
+  // Off screen only, after the clicks: Shift+left drags from (x0, y0) to (x1, y1), six frames each.
+  std::vector<std::array<float, 4>> shiftDrags;
 };
 
 // Opens the window and runs until it is closed (or, with a screenshot path, for `frames` frames). Returns the

@@ -673,3 +673,22 @@ TEST_F(CliTest, ClickingTheFloorInPlaceModeStandsTheTowerThere) {
   const std::uint8_t* farPlain = a->pixel(1200, 100);
   EXPECT_EQ(std::memcmp(far, farPlain, 3), 0) << "the rest of the scene is as it was";
 }
+
+// Shift+drag slides the selected model along its surface: after placing at (840, 700) and dragging to
+// (1000, 720), the tower is drawn above the new spot and the floor shows again above the old one.
+TEST_F(CliTest, ShiftDraggingSlidesThePlacedModelAlongTheFloor) {
+  const fs::path plain = out_ / "plain.png", slid = out_ / "slid.png";
+  ASSERT_EQ(run({"--screenshot", plain.string(), "--offscreen"}).exitCode, 0);
+  const CliRun r = run({"--screenshot", slid.string(), "--place", "builtin:tower", "--click", "840,700",
+                        "--shift-drag", "840,700,1000,720"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto a = arsurf::io::readPng(plain), b = arsurf::io::readPng(slid);
+  ASSERT_TRUE(a.ok() && b.ok());
+  auto differs = [&](std::uint32_t x, std::uint32_t y) {
+    const std::uint8_t *p = a->pixel(x, y), *q = b->pixel(x, y);
+    return std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 60;
+  };
+  EXPECT_TRUE(differs(1000, 680)) << "the tower stands at the new spot";
+  EXPECT_FALSE(differs(840, 660)) << "and no longer at the old one";
+  EXPECT_EQ(run({"--screenshot", slid.string(), "--shift-drag", "1,2,3"}).exitCode, 2);
+}
