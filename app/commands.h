@@ -67,6 +67,10 @@ int fail(const std::string& message);
 // fit, or an explicit "eye=…;target=…" camera.
 core::Result<render::Camera> chooseCamera(const std::string& spec, const core::Cloud& cloud);
 
+// Runs the staged pipeline on `cloud` with `o`'s parameters: the scene's cloud, supervoxels and surfaces. Errors
+// name o.input.
+core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud, const DetectOptions& o);
+
 // Draws `scene` off screen (OSMesa) and writes the picture to `png`.
 core::Status drawOffscreen(const render::Scene& scene, const render::Camera& camera, const render::ViewOptions& view,
                            int width, int height, const std::string& png);

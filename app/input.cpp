@@ -1,7 +1,9 @@
 // loadInput: built-in scenes by name, everything else by file extension.
 #include "input.h"
 
+#include "arsurf/io/gltf.h"
 #include "arsurf/scene/builtin.h"
+#include "arsurf/scene/models.h"
 
 namespace arsurf::app {
 
@@ -12,6 +14,11 @@ core::Result<core::Cloud> loadInput(const std::string& input, const io::RgbdOpti
     return std::move(s->cloud);
   }
   return io::readCloud(input, rgbd);
+}
+
+core::Result<core::Model> loadModel(const std::string& spec) {
+  if (scene::isBuiltinSpec(spec)) return scene::builtinModel(std::string_view(spec).substr(8));
+  return io::readGltf(spec);
 }
 
 }  // namespace arsurf::app

@@ -94,6 +94,12 @@ std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions
   return std::nullopt;
 }
 
+// --width/--height of a picture: each in min..16384 pixels.
+std::optional<std::string> sizeError(int width, int height, int min) {
+  if (width >= min && height >= min && width <= 16384 && height <= 16384) return std::nullopt;
+  return "--width and --height must be in " + std::to_string(min) + "..16384 pixels";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -206,8 +212,7 @@ int main(int argc, char** argv) {
   }
   if (renderCmd->parsed()) {
     if (auto bad = applyDetectArgs(renderArgs, render.detect)) return usage(*bad);
-    if (render.width <= 0 || render.height <= 0 || render.width > 16384 || render.height > 16384)
-      return usage("--width and --height must be in 1..16384 pixels");
+    if (auto bad = sizeError(render.width, render.height, 1)) return usage(*bad);
     if (!(render.pointSize > 0.0f && render.pointSize <= 64.0f)) return usage("--point-size must be in (0, 64] pixels");
     if (auto v = arsurf::render::parseViews(render.view); !v) return usage("--view: " + v.error().message);
     if (render.camera != "auto" && render.camera != "sensor" && render.camera != "fit")
@@ -215,8 +220,7 @@ int main(int argc, char** argv) {
     return arsurf::app::runRender(render);
   }
   if (app.get_subcommands().empty()) {
-    if (shot.width < 64 || shot.height < 64 || shot.width > 16384 || shot.height > 16384)
-      return usage("--width and --height must be in 64..16384 pixels");
+    if (auto bad = sizeError(shot.width, shot.height, 64)) return usage(*bad);
     if (shot.frames < 1) return usage("--frames must be at least 1");
     if (offscreen && shot.path.empty()) return usage("--offscreen needs --screenshot PNG");
     for (const auto& c : clicks) {
@@ -245,8 +249,7 @@ int main(int argc, char** argv) {
   if (placeCmd->parsed()) {
     if (auto bad = applyDetectArgs(placeArgs, place.detect)) return usage(*bad);
     if (!(place.heightM >= 0.0f && place.heightM <= 100.0f)) return usage("--scale must be a height in (0, 100] m");
-    if (place.width < 1 || place.height < 1 || place.width > 16384 || place.height > 16384)
-      return usage("--width and --height must be in 1..16384 pixels");
+    if (auto bad = sizeError(place.width, place.height, 1)) return usage(*bad);
     return arsurf::app::runPlace(place);
   }
   if (evalCmd->parsed()) {

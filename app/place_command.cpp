@@ -6,21 +6,12 @@
 #include "arsurf/ar/placement.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/core/parse.h"
-#include "arsurf/io/gltf.h"
 #include "arsurf/io/gltf_writer.h"
-#include "arsurf/scene/builtin.h"
-#include "arsurf/scene/models.h"
 #include "arsurf/segment/description.h"
-#include "arsurf/segment/pipeline.h"
 #include "commands.h"
 #include "input.h"
 
 namespace arsurf::app {
-
-core::Result<core::Model> loadModel(const std::string& spec) {
-  if (scene::isBuiltinSpec(spec)) return scene::builtinModel(std::string_view(spec).substr(8));
-  return io::readGltf(spec);
-}
 
 int runPlace(const PlaceOptions& o) {
   std::optional<Eigen::Vector3f> at;
@@ -37,11 +28,9 @@ int runPlace(const PlaceOptions& o) {
   auto camera = chooseCamera(o.camera, *cloud);
   if (!camera) return fail(camera.error().message);
 
-  segment::Pipeline pipeline;
-  pipeline.setCloud(cloud);
-  pipeline.setParams(o.detect.params);
-  if (auto s = pipeline.update(); !s) return fail(o.detect.input + ": " + s.error().message);
-  const auto seg = pipeline.snapshot().result;
+  auto detected = detectScene(cloud, o.detect);
+  if (!detected) return fail(detected.error().message);
+  const auto seg = detected->segmentation;
 
   std::uint32_t id = 0;
   if (o.surface == "largest-horizontal") {
@@ -100,7 +89,8 @@ int runPlace(const PlaceOptions& o) {
   if (!o.screenshot.empty()) {
     auto overlays = std::make_shared<render::Overlays>();
     overlays->models.push_back({std::make_shared<const core::Model>(std::move(model.value())), pose});
-    render::Scene scene{cloud, pipeline.snapshot().supervoxels, seg, overlays};
+    render::Scene scene = detected.value();
+    scene.overlays = overlays;
     render::ViewOptions view;
     view.color = cloud->hasColors() ? render::ColorMode::Rgb : render::ColorMode::Labels;
     view.legend = false;

@@ -41,6 +41,18 @@ core::Status drawOffscreen(const render::Scene& scene, const render::Camera& cam
   return {};
 }
 
+core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud, const DetectOptions& o) {
+  render::Scene scene;
+  scene.cloud = std::move(cloud);
+  segment::Pipeline pipeline;
+  pipeline.setCloud(scene.cloud);
+  pipeline.setParams(o.params);
+  if (auto s = pipeline.update(); !s) return core::makeError(o.input + ": " + s.error().message);
+  scene.supervoxels = pipeline.snapshot().supervoxels;
+  scene.segmentation = pipeline.snapshot().result;
+  return scene;
+}
+
 int runRender(const RenderOptions& o) {
   auto view = render::parseViews(o.view);
   if (!view) return fail("--view: " + view.error().message);
@@ -58,12 +70,9 @@ int runRender(const RenderOptions& o) {
   render::Scene scene;
   scene.cloud = cloud;
   if (render::needsDetection(view.value())) {
-    segment::Pipeline pipeline;
-    pipeline.setCloud(cloud);
-    pipeline.setParams(o.detect.params);
-    if (auto s = pipeline.update(); !s) return fail(o.detect.input + ": " + s.error().message);
-    scene.supervoxels = pipeline.snapshot().supervoxels;
-    scene.segmentation = pipeline.snapshot().result;
+    auto detected = detectScene(cloud, o.detect);
+    if (!detected) return fail(detected.error().message);
+    scene = std::move(detected.value());
     std::printf("%s: %zu surfaces, %zu supervoxels (detection %.0f ms)\n", o.detect.input.c_str(),
                 scene.segmentation->surfaces.size(), scene.supervoxels->size(), scene.segmentation->totalMs());
   }

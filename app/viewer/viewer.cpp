@@ -3,6 +3,7 @@
 #include "viewer.h"
 
 #include "history.h"
+#include "input.h"
 
 #include <imgui.h>
 
@@ -17,7 +18,6 @@
 
 #include "arsurf/ar/placement.h"
 #include "arsurf/io/cloud_io.h"
-#include "arsurf/io/gltf.h"
 #include "arsurf/io/png.h"
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/render/layers.h"
@@ -64,6 +64,7 @@ struct Viewer::State {
   int sceneX = 0, sceneW = 1, sceneH = 1;  // the scene's region of the framebuffer (x from the left)
 
   std::uint32_t hovered = 0;   // surface id under the mouse
+  bool hoverStale = true;      // the camera or the surfaces changed since `hovered` was picked
   std::vector<std::uint32_t> selection;  // surface ids clicked (Ctrl+click adds), in click order
   History history;                       // parameters and edits, with undo/redo
   std::shared_ptr<const core::Segmentation> detected;  // the worker's answer, before the edits
@@ -125,10 +126,17 @@ struct Viewer::State {
 
   void ask() { lastGeneration = worker.request(wanted); }
 
+  void fitCamera() {
+    if (!scene.cloud) return;
+    camera = render::Camera::fit(*scene.cloud);
+    hoverStale = true;
+  }
+
   // The sensor's view for depth-camera frames (with points just big enough to close the image at this window's
   // size), a fitted view for everything else.
   void resetCamera() {
     if (!scene.cloud) return;
+    hoverStale = true;
     if (scene.cloud->organized()) {
       camera = render::Camera::sensorView(*scene.cloud);
       const float pixelsPerPoint = float(sceneH) / float(scene.cloud->height);
@@ -186,6 +194,7 @@ struct Viewer::State {
       }
     }
     scene.segmentation = seg;
+    hoverStale = true;
     std::erase_if(selection, [&](std::uint32_t id) { return id > seg->surfaces.size(); });
     renderer->setScene(scene);
   }
@@ -241,6 +250,7 @@ struct Viewer::State {
     const bool inScene = m.x >= float(sceneX) && m.x < float(sceneX + sceneW) && m.y >= 0 && m.y < float(sceneH);
     if (options.ignoreMouse || io.WantCaptureMouse || !inScene) {
       hovered = 0;
+      hoverStale = true;
       return;
     }
     const float scale = 1.0f / float(std::max(sceneH, 1));
@@ -267,13 +277,22 @@ struct Viewer::State {
       camera.orbit(-io.MouseDelta.x * scale * 3.0f, -io.MouseDelta.y * scale * 3.0f);
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right, 2.0f) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 2.0f))
       camera.pan(-io.MouseDelta.x * scale, io.MouseDelta.y * scale);
-    if (io.MouseWheel != 0.0f) camera.dolly(std::pow(0.85f, io.MouseWheel));
+    if (io.MouseWheel != 0.0f) {
+      camera.dolly(std::pow(0.85f, io.MouseWheel));
+      hoverStale = true;
+    }
 
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) pressPos = m;
-    hovered = 0;
-    if (scene.cloud && scene.segmentation && !ImGui::IsAnyMouseDown()) {
-      if (auto p = render::pickPoint(*scene.cloud, camera, sceneW, sceneH, m.x - float(sceneX), m.y))
-        hovered = scene.segmentation->labels[*p];
+    // Picking projects every point: only when the mouse, the camera or the surfaces changed, not every frame.
+    if (ImGui::IsAnyMouseDown()) {
+      hovered = 0;
+      hoverStale = true;
+    } else if (hoverStale || io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+      hoverStale = false;
+      hovered = 0;
+      if (scene.cloud && scene.segmentation)
+        if (auto p = render::pickPoint(*scene.cloud, camera, sceneW, sceneH, m.x - float(sceneX), m.y))
+          hovered = scene.segmentation->labels[*p];
     }
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
       const float dx = m.x - pressPos.x, dy = m.y - pressPos.y;
@@ -311,7 +330,7 @@ struct Viewer::State {
     if (io.WantCaptureKeyboard) return;
     for (const ImWchar ch : io.InputQueueCharacters) {
       switch (ch) {
-        case 'f': case 'F': if (scene.cloud) camera = render::Camera::fit(*scene.cloud); break;
+        case 'f': case 'F': fitCamera(); break;
         case 's': case 'S': resetCamera(); break;
         case '1': view.color = render::ColorMode::Rgb; break;
         case '2': view.color = render::ColorMode::Supervoxels, view.supervoxelGraph = true; break;
@@ -479,7 +498,7 @@ struct Viewer::State {
     if (ImGui::ColorEdit3("background", bg, ImGuiColorEditFlags_NoInputs))
       view.background = {static_cast<std::uint8_t>(bg[0] * 255), static_cast<std::uint8_t>(bg[1] * 255),
                          static_cast<std::uint8_t>(bg[2] * 255)};
-    if (ImGui::Button("Fit (F)") && scene.cloud) camera = render::Camera::fit(*scene.cloud);
+    if (ImGui::Button("Fit (F)")) fitCamera();
     ImGui::SameLine();
     if (ImGui::Button("Sensor view (S)")) resetCamera();
   }
@@ -602,7 +621,7 @@ struct Viewer::State {
       placed[static_cast<std::size_t>(placedSelected)].placement = fit.value();
       placed[static_cast<std::size_t>(placedSelected)].surface = id;
     } else {
-      auto model = placeWhat.rfind("builtin:", 0) == 0 ? scene::builtinModel(placeWhat.substr(8)) : io::readGltf(placeWhat);
+      auto model = loadModel(placeWhat);
       if (!model) {
         message = model.error().message;  // a broken model changes nothing else
         messageIsError = true;

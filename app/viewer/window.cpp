@@ -45,6 +45,16 @@ void setUpImGui(const std::string& iniPath, std::string& iniStorage) {
                                  io.Fonts->GetGlyphRangesDefault());
 }
 
+// One frame after ImGui::NewFrame(): the cleared window, the scene and panels, then Dear ImGui's draw lists.
+void drawFrame(Viewer& viewer, int w, int h) {
+  glViewport(0, 0, w, h);
+  glClearColor(0.086f, 0.094f, 0.114f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  viewer.frame(w, h);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 core::Status savePicture(const std::string& path, int w, int h) {
   const core::Image img = render::Renderer::readWindow(w, h);
   return io::writePng(path, img);
@@ -102,12 +112,7 @@ int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
         ImGui::NewFrame();
         int w = 0, h = 0;
         glfwGetFramebufferSize(window, &w, &h);
-        glViewport(0, 0, w, h);
-        glClearColor(0.086f, 0.094f, 0.114f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        viewer.frame(w, h);
-        ImGui::Render();
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        drawFrame(viewer, w, h);
         if (!shot.path.empty() && frame + 1 >= shot.frames) {
           if (auto saved = savePicture(shot.path, w, h); !saved) code = fail(saved.error().message);
           else std::printf("wrote %s (%dx%d, the window)\n", shot.path.c_str(), w, h);
@@ -167,12 +172,7 @@ int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
         }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
-        glViewport(0, 0, shot.width, shot.height);
-        glClearColor(0.086f, 0.094f, 0.114f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        viewer.frame(shot.width, shot.height);
-        ImGui::Render();
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        drawFrame(viewer, shot.width, shot.height);
       }
       if (code == 0) {
         if (auto saved = savePicture(shot.path, shot.width, shot.height); !saved) code = fail(saved.error().message);

@@ -123,14 +123,7 @@ core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Seg
 }
 
 Eigen::Matrix4f modelPose(const core::Model& model, const Placement& placement, float heightM, float yawDeg) {
-  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
-  for (const auto& part : model.parts)
-    for (const auto& p : part.positions) {
-      const Eigen::Vector3f q = (part.transform * p.homogeneous()).hnormalized();
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-  if (!(lo.x() <= hi.x())) lo = hi = Eigen::Vector3f::Zero();
+  const auto [lo, hi] = core::modelBounds(model);
   const float height = hi.y() - lo.y();
   const float s = heightM > 0.0f && height > 0.0f ? heightM / height : 1.0f;
   // Model space: centre its footprint on the origin and put its base at y = 0, then scale, then yaw about +Y.

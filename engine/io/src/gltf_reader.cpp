@@ -279,18 +279,4 @@ core::Result<core::Model> readGltf(const std::filesystem::path& path) {
   return out;
 }
 
-std::pair<Eigen::Vector3f, Eigen::Vector3f> modelBounds(const core::Model& model) {
-  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
-  bool any = false;
-  for (const auto& part : model.parts)
-    for (const auto& p : part.positions) {
-      const Eigen::Vector3f q = (part.transform * p.homogeneous()).hnormalized();
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-      any = true;
-    }
-  if (!any) return {Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
-  return {lo, hi};
-}
-
 }  // namespace arsurf::io

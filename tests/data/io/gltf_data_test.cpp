@@ -32,7 +32,7 @@ TEST(GltfData, BoxTexturedGlbAndGltfGiveTheSameModel) {
     EXPECT_EQ(m->textures[0].height, 211u);
     ASSERT_EQ(m->materials.size(), 1u);
     EXPECT_EQ(m->materials[0].texture, 0);
-    const auto [lo, hi] = modelBounds(m.value());
+    const auto [lo, hi] = core::modelBounds(m.value());
     EXPECT_TRUE(lo.isApprox(Eigen::Vector3f::Constant(-0.5f), 1e-5f)) << lo.transpose();
     EXPECT_TRUE(hi.isApprox(Eigen::Vector3f::Constant(0.5f), 1e-5f)) << hi.transpose();
   }
@@ -61,7 +61,7 @@ TEST(GltfData, SkinnedAndUnlitModelsLoad) {
     ASSERT_TRUE(m.ok()) << m.error().message;
     EXPECT_GE(m->parts.size(), 1u);
     EXPECT_EQ(m->textures.size(), 1u) << p;
-    const auto [lo, hi] = modelBounds(m.value());
+    const auto [lo, hi] = core::modelBounds(m.value());
     EXPECT_GT((hi - lo).maxCoeff(), 0.0f);
   }
   auto r = readGltf(robot);

@@ -78,7 +78,7 @@ TEST_F(GltfReader, ReadsATriangleWithItsTransformAndMaterial) {
   ASSERT_EQ(m->materials.size(), 1u);
   EXPECT_FLOAT_EQ(m->materials[0].baseColor.y(), 0.25f);
   EXPECT_TRUE(m->materials[0].unlit);
-  const auto [lo, hi] = modelBounds(m.value());
+  const auto [lo, hi] = core::modelBounds(m.value());
   EXPECT_EQ(lo, Eigen::Vector3f(0, 2, 0));
   EXPECT_EQ(hi, Eigen::Vector3f(1, 3, 0));
 }

@@ -28,7 +28,7 @@ TEST(Models, SizesAsStatedAndStandingOnTheGround) {
   for (const Expect& e : {Expect{"tower", 0.40f, 0.17f}, Expect{"walker", 0.30f, 0.14f}}) {
     auto m = builtinModel(e.name);
     ASSERT_TRUE(m.ok());
-    const auto [lo, hi] = io::modelBounds(m.value());
+    const auto [lo, hi] = core::modelBounds(m.value());
     EXPECT_NEAR(lo.y(), 0.0f, 1e-6f) << e.name << " stands on y = 0";
     EXPECT_NEAR(hi.y(), e.height, 1e-3f) << e.name;
     EXPECT_NEAR(hi.x() - lo.x(), e.width, 0.01f) << e.name;

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arsurf/core/image.h"
@@ -34,5 +35,9 @@ struct Model {
   std::vector<Material> materials;
   std::vector<Image> textures;  // RGBA8
 };
+
+// The axis-aligned bounds of a model's vertices after their parts' transforms, metres: {min, max}. Both zero for a
+// model without vertices.
+std::pair<Eigen::Vector3f, Eigen::Vector3f> modelBounds(const Model& model);
 
 }  // namespace arsurf::core

@@ -16,8 +16,4 @@ namespace arsurf::io {
 // the part, never a crash; nothing is returned half-read.
 core::Result<core::Model> readGltf(const std::filesystem::path& path);
 
-// The axis-aligned bounds of a model's vertices after their parts' transforms, metres: {min, max}. Both zero for a
-// model without vertices.
-std::pair<Eigen::Vector3f, Eigen::Vector3f> modelBounds(const core::Model& model);
-
 }  // namespace arsurf::io
