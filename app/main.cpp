@@ -111,8 +111,10 @@ int main(int argc, char** argv) {
   std::string viewerInput = arsurf::app::kDefaultInput;
   arsurf::app::ScreenshotOptions shot;
   bool offscreen = false;
-  app.add_option("INPUT", viewerInput, "the viewer opens this cloud, depth image or builtin:NAME")
-      ->capture_default_str();
+  CLI::Option* inputOpt =
+      app.add_option("INPUT", viewerInput, "the viewer opens this cloud, depth image or builtin:NAME (without one: "
+                                           "the AR demo, builtin:room with a tower and a walker placed)")
+          ->capture_default_str();
   app.add_option("--screenshot", shot.path, "draw the whole app (panels included) and write it as PNG, then exit");
   app.add_option("--frames", shot.frames, "frames drawn before the screenshot")->capture_default_str();
   app.add_option("--width", shot.width, "window width, pixels")->capture_default_str();
@@ -242,6 +244,7 @@ int main(int argc, char** argv) {
     vo.configDir = shot.path.empty() ? arsurf::app::defaultConfigDir() : std::string();
     vo.ignoreMouse = !shot.path.empty() && !scripted;
     vo.placeModel = placeModel;
+    vo.demo = inputOpt->count() == 0 && placeModel.empty();
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (!shot.path.empty() && (offscreen || !display)) return arsurf::app::runOffscreen(vo, shot);
     return arsurf::app::runWindow(vo, shot);

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 
 #include "arsurf/ar/placement.h"
@@ -89,6 +90,7 @@ struct Viewer::State {
   bool boxDragging = false;
   ImVec2 pressPos{0, 0};
   bool cameraPending = false;
+  bool demoPending = false;  // options.demo, until the first scene has its camera
 
   char openPath[1024] = "";
   char exportStem[1024] = "arsurf-scene";
@@ -100,6 +102,7 @@ struct Viewer::State {
     loadRecent();
     std::snprintf(openPath, sizeof openPath, "%s", wanted.input.c_str());
     if (!options.placeModel.empty()) placeWhat = options.placeModel, placeMode = true;
+    demoPending = options.demo;
   }
 
   std::filesystem::path recentFile() const { return std::filesystem::path(options.configDir) / "recent.txt"; }
@@ -174,6 +177,9 @@ struct Viewer::State {
       selection.clear();
       message.clear();
       history = History(DocumentState{history.current().params, {}});  // edits and their undo belong to the old cloud
+      placed.clear();  // so do the models standing on it
+      placedSelected = -1;
+      scene.overlays = nullptr;
     }
     applyEdits();
   }
@@ -674,6 +680,46 @@ struct Viewer::State {
     }
   }
 
+  // The AR demo (the viewer opened without an input): the tower, 0.3 m tall, on the largest horizontal-up surface
+  // that is not the floor (on builtin:room, the table), and the walker, 0.3 m tall and facing the camera, on the
+  // floor. Each stands where its surface is nearest the middle of the view (so it is in sight), pulled 10 cm toward
+  // the surface's centre (so it is not on an edge). A scene without such surfaces gets none: the demo is a courtesy,
+  // never an error.
+  void placeDemo() {
+    const core::Segmentation& seg = *scene.segmentation;
+    const core::Cloud& cloud = *scene.cloud;
+    const std::uint32_t floor = ar::largestHorizontalSurface(seg);
+    std::uint32_t raised = 0;
+    for (const core::Surface& f : seg.surfaces)
+      if (f.id != floor && f.type == core::SurfaceType::Plane && f.orientation == core::Orientation::HorizontalUp &&
+          (raised == 0 || f.pointCount > seg.surfaces[raised - 1].pointCount))
+        raised = f.id;
+    const Eigen::Vector3f eye = camera.eye(), ahead = (camera.target() - eye).normalized();
+    auto spot = [&](std::uint32_t id) {
+      float best = std::numeric_limits<float>::max();
+      Eigen::Vector3f at = Eigen::Vector3f::Zero();
+      for (std::size_t i = 0; i < cloud.positions.size(); ++i) {
+        if (seg.labels[i] != id) continue;
+        const Eigen::Vector3f d = cloud.positions[i] - eye;
+        const float offAxis = (d - d.dot(ahead) * ahead).squaredNorm();
+        if (offAxis < best) best = offAxis, at = cloud.positions[i];
+      }
+      const Eigen::Vector3f toCentre = seg.surfaces[id - 1].centroid - at;
+      return Eigen::Vector3f(at + std::min(0.1f, toCentre.norm()) * toCentre.normalized());
+    };
+    auto stand = [&](std::uint32_t id, const char* what, float heightM, float yawDeg) {
+      if (id == 0) return;
+      auto fit = ar::placeOnSurface(cloud, seg, id, spot(id), eye);
+      auto model = loadModel(what);
+      if (!fit || !model) return;
+      placed.push_back({what, std::make_shared<const core::Model>(std::move(model.value())), fit.value(), id, heightM,
+                        yawDeg});
+    };
+    stand(raised, "builtin:tower", 0.3f, 0.0f);
+    stand(floor, "builtin:walker", 0.3f, 180.0f);
+    updateOverlays();
+  }
+
   void updateOverlays() {
     auto o = std::make_shared<render::Overlays>();
     for (const Placed& p : placed)
@@ -832,6 +878,7 @@ void Viewer::frame(int width, int height) {
   if (s.cameraPending) {
     s.resetCamera();
     s.cameraPending = false;
+    if (s.demoPending) s.placeDemo(), s.demoPending = false;
   }
   s.handleMouse();
   s.handleKeys();

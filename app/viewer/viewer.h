@@ -19,6 +19,8 @@ struct ViewerOptions {
   std::string configDir;  // where the layout (imgui.ini) and recent files persist; empty = nothing persisted
   bool ignoreMouse = false;  // screenshots: the pointer's position (e.g. Xvfb's, mid-screen) must not hover
   std::string placeModel;    // start in place mode with this model (builtin:tower, a .glb): the first click places it
+  bool demo = false;         // the AR demo: once the first scene is detected, stand the built-in tower on the largest
+                             // raised horizontal surface (the table) and the walker on the floor (Viewer::placeDemo)
 };
 
 class Viewer {

@@ -30,7 +30,9 @@ core::Image offscreenApp(const std::filesystem::path& png) {
   shot.frames = 3;
   shot.width = kAppWidth;
   shot.height = kAppHeight;
-  EXPECT_EQ(app::runOffscreen(roomViewer(), shot), 0);
+  app::ViewerOptions o = roomViewer();
+  o.demo = true;  // as `arsurf` without an input opens
+  EXPECT_EQ(app::runOffscreen(o, shot), 0);
   auto img = io::readPng(png);
   EXPECT_TRUE(img.ok());
   return img.ok() ? img.value() : core::Image{};

@@ -1,10 +1,13 @@
 // .glb export: a scene written and read back gives the same model poses, geometry and textures; the cloud is a
-// POINTS primitive with colours and labels (checked in the file's own JSON chunk).
+// POINTS primitive with colours and labels (checked in the file's own JSON chunk). A second, independent glTF reader
+// (Assimp's command line, Debian's assimp-utils) opens the same scene and finds the model where it was placed.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
@@ -90,6 +93,58 @@ TEST(GltfWriter, TheCloudIsAPointPrimitiveWithColoursAndLabels) {
   EXPECT_EQ(j["accessors"][attrs["POSITION"].get<int>()]["count"], 2) << "the valid points only";
   EXPECT_EQ(j["accessors"][attrs["_LABEL"].get<int>()]["count"], 2);
   EXPECT_FALSE(readGltf(dir / "cloud.glb").ok()) << "a cloud alone has no triangles to load as a model";
+}
+
+// Runs a shell command and returns what it printed (stdout and stderr) and its exit status.
+std::pair<std::string, int> capture(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return {out, -1};
+  char buffer[4096];
+  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  return {out, pclose(pipe)};
+}
+
+// The numbers inside the first "LABEL:[a b c]" after `from` in Assimp's verbose node listing.
+Eigen::Vector3f assimpVector(const std::string& info, std::size_t from, const std::string& label) {
+  const std::size_t at = info.find(label + ":[", from);
+  Eigen::Vector3f v = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+  if (at != std::string::npos) std::sscanf(info.c_str() + at + label.size() + 2, "%f %f %f", &v.x(), &v.y(), &v.z());
+  return v;
+}
+
+TEST(GltfWriter, AssimpOpensTheSceneWithTheModelWhereItWasPlaced) {
+  if (capture("command -v assimp").second != 0)
+    GTEST_SKIP() << "assimp (Debian's assimp-utils, installed by scripts/install-deps) is not on PATH";
+  const auto dir = test::scratchDir("gltf-writer-assimp");
+  core::Cloud c;
+  c.positions = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  c.colors = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+  core::Segmentation seg;
+  seg.labels = {1, 1, 2};
+  seg.curvature.assign(3, 0.0f);
+  const core::Model quad = texturedQuad();
+  Eigen::Affine3f pose = Eigen::Affine3f::Identity();
+  pose.translate(Eigen::Vector3f(0.2f, -1.0f, 2.5f));
+  pose.rotate(Eigen::AngleAxisf(0.7f, Eigen::Vector3f::UnitY()));
+  pose.scale(0.5f);
+  GlbScene scene{&c, &seg, {}};
+  scene.models.push_back({&quad, pose.matrix()});
+  ASSERT_TRUE(writeGlb(dir / "scene.glb", scene).ok());
+
+  const auto [info, status] = capture("assimp info \"" + (dir / "scene.glb").string() + "\" -v");
+  ASSERT_EQ(status, 0) << info;
+  EXPECT_NE(info.find("Meshes:             2"), std::string::npos) << "the cloud and the quad\n" << info;
+  EXPECT_NE(info.find("[3 / 0 / 3 | point]"), std::string::npos) << "the cloud: 3 points\n" << info;
+  EXPECT_NE(info.find("[4 / 0 / 2 | triangle]"), std::string::npos) << "the quad: 4 vertices, 2 triangles\n" << info;
+  EXPECT_NE(info.find("Textures (embed.):  1"), std::string::npos) << info;
+  // The model's node carries the pose: Assimp decomposes it into scale, rotation and translation.
+  const std::size_t node = info.find("\xe2\x94\x94\xe2\x95\xb4quad");  // "└╴quad" in the node tree
+  ASSERT_NE(node, std::string::npos) << info;
+  EXPECT_TRUE(assimpVector(info, node, "T").isApprox(Eigen::Vector3f(0.2f, -1.0f, 2.5f), 1e-5f)) << info;
+  EXPECT_TRUE(assimpVector(info, node, "R").isApprox(Eigen::Vector3f(0, 0.7f, 0), 1e-5f)) << "Euler angles, rad\n"
+                                                                                      << info;
+  EXPECT_TRUE(assimpVector(info, node, "S").isApprox(Eigen::Vector3f::Constant(0.5f), 1e-5f)) << info;
 }
 
 TEST(GltfWriter, RefusesAnEmptySceneOtherExtensionsAndMissingFolders) {
