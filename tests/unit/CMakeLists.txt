@@ -1,5 +1,5 @@
 # Unit tests, one folder per engine module (no GL; no files outside the repository).
-foreach(module core io segment scene eval ar render app)
+foreach(module core io segment scene eval ar nav render app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

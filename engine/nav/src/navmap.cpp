@@ -1,0 +1,227 @@
+#include "arsurf/nav/navmap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+namespace arsurf::nav {
+namespace {
+
+bool finite(float v) { return std::isfinite(v); }
+
+core::Status range(bool ok, const char* name, const char* valid, float value) {
+  if (ok) return {};
+  char got[32];
+  std::snprintf(got, sizeof got, "%g", double(value));
+  return core::Error{std::string(name) + " must be " + valid + ", got " + got};
+}
+
+}  // namespace
+
+core::Status validate(const NavParams& p) {
+  const core::Status checks[] = {
+      range(p.voxelM >= 0.002f && p.voxelM <= 10.0f, "voxel size", "in [0.002, 10] m", p.voxelM),
+      range(p.maxSlopeDeg >= 0.0f && p.maxSlopeDeg < 90.0f, "max slope", "in [0, 90) degrees", p.maxSlopeDeg),
+      range(p.agentHeightM >= 0.0f && p.agentHeightM <= 100.0f, "agent height", "in [0, 100] m",
+                   p.agentHeightM),
+      range(p.agentRadiusM >= 0.0f && p.agentRadiusM <= 100.0f, "agent radius", "in [0, 100] m",
+                   p.agentRadiusM),
+      range(p.stepHeightM >= 0.0f && p.stepHeightM <= 10.0f, "step height", "in [0, 10] m", p.stepHeightM),
+      range(p.slopePenalty >= 0.0f && p.slopePenalty <= 1000.0f, "slope penalty", "in [0, 1000]",
+                   p.slopePenalty),
+      range(p.supportRatio > 0.0f && p.supportRatio <= 1.0f, "support ratio", "in (0, 1]", p.supportRatio),
+      range(p.hough.triples >= 1 && p.hough.triples <= 100000, "Hough triples", "in [1, 100000]",
+                   float(p.hough.triples)),
+      range(p.hough.rotations >= 1 && p.hough.rotations <= 64, "Hough rotations", "in [1, 64]",
+                   float(p.hough.rotations)),
+      range(p.hough.rings >= 1 && p.hough.rings <= 90, "Hough rings", "in [1, 90]", float(p.hough.rings)),
+      range(p.hough.minPoints >= 3 && p.hough.minPoints <= 100000, "Hough min points", "in [3, 100000]",
+                   float(p.hough.minPoints)),
+  };
+  for (const core::Status& st : checks)
+    if (!st) return st;
+  if (p.up && !(p.up->allFinite() && p.up->norm() > 1e-6f)) return core::Error{"up must be a non-zero x,y,z direction"};
+  return {};
+}
+
+Up chooseUp(const core::Cloud& cloud, const core::Segmentation* seg, const NavParams& params) {
+  if (params.up) return {params.up->normalized(), "given"};
+  if (seg) {
+    const core::Surface* floor = nullptr;
+    for (const core::Surface& s : seg->surfaces)
+      if (s.type == core::SurfaceType::Plane && s.orientation == core::Orientation::HorizontalUp &&
+          (!floor || s.pointCount > floor->pointCount))
+        floor = &s;
+    if (floor) return {floor->normal.normalized(), "floor (surface #" + std::to_string(floor->id) + ")"};
+  }
+  if (cloud.up) return {cloud.up->normalized(), "the cloud's own"};
+  return {-Eigen::Vector3f::UnitY(), "the sensor's -y"};
+}
+
+std::optional<std::uint32_t> NavMap::nearestNode(const Eigen::Vector3f& p, float maxDistanceM) const {
+  std::optional<std::uint32_t> best;
+  float bestD2 = maxDistanceM * maxDistanceM;
+  for (std::uint32_t n = 0; n < graph.nodes(); ++n) {
+    const float d2 = (graph.position[n] - p).squaredNorm();
+    if (d2 <= bestD2) bestD2 = d2, best = n;
+  }
+  return best;
+}
+
+float NavMap::heightAbove(std::uint32_t n, const Eigen::Vector3f& p) const {
+  return up.direction.dot(p - graph.position[n]);
+}
+
+core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentation* seg, const NavParams& params,
+                                 const core::Progress* progress) {
+  if (auto st = validate(params); !st) return st.error();
+  if (seg && seg->labels.size() != cloud.size())
+    return core::Error{"the segmentation has " + std::to_string(seg->labels.size()) + " labels for " +
+                       std::to_string(cloud.size()) + " points"};
+  auto cancelled = [&](const char* stage, float f) {
+    if (!progress) return false;
+    progress->report(stage, f);
+    return progress->cancelled();
+  };
+  NavMap map;
+  map.params = params;
+  map.up = chooseUp(cloud, seg, params);
+  const Eigen::Vector3f up = map.up.direction;
+  auto grid = voxelize(cloud, params.voxelM, rotationTaking(up));
+  if (!grid) return grid.error();
+  map.grid = std::move(grid.value());
+  const VoxelGrid& g = map.grid;
+  if (cancelled("normals", 0.1f)) return core::Error{"cancelled"};
+  map.normals = houghNormals(cloud, g, params.hough, cloud.sensorOrigin());
+  if (cancelled("walkable", 0.6f)) return core::Error{"cancelled"};
+
+  // The surface of each voxel: the label most of its points carry.
+  map.surface.assign(g.size(), 0);
+  if (seg) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> counts;
+    for (std::uint32_t v = 0; v < g.size(); ++v) {
+      counts.clear();
+      for (std::uint32_t k = g.start[v]; k < g.start[v + 1]; ++k) {
+        const std::uint32_t l = seg->labels[g.points[k]];
+        auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == l; });
+        if (it == counts.end()) counts.emplace_back(l, 1); else ++it->second;
+      }
+      map.surface[v] = std::max_element(counts.begin(), counts.end(), [](const auto& a, const auto& b) {
+                         return a.second < b.second;
+                       })->first;
+    }
+  }
+
+  const auto minPts = static_cast<std::uint32_t>(params.hough.minPoints);
+  const float cell = params.voxelM;
+  const int step = std::max(1, static_cast<int>(std::ceil(params.stepHeightM / cell - 1e-4f)));
+  const int above = static_cast<int>(std::ceil(params.agentHeightM / cell)) + 1;  // levels the agent may reach into
+  const float cosSlope = std::cos(params.maxSlopeDeg * std::numbers::pi_v<float> / 180.0f);
+  // Heights along up (the grid's z) of every point, in the grid's point order, and each voxel's mean height.
+  std::vector<float> z(g.points.size());
+  std::vector<float> height(g.size());
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    double sum = 0.0;
+    for (std::uint32_t k = g.start[v]; k < g.start[v + 1]; ++k) {
+      z[k] = (g.toGrid * cloud.positions[g.points[k]]).z();
+      sum += double(z[k]);
+    }
+    height[v] = float(sum / double(g.count(v)));
+  }
+  // Is something in the way in column c between the heights lo and hi? At least minPoints points there (fewer are
+  // stray measurements).
+  auto obstructed = [&](const Eigen::Vector3i& c, int fromLevel, int toLevel, float lo, float hi) {
+    std::uint32_t n = 0;
+    for (int k = fromLevel; k <= toLevel; ++k) {
+      const auto u = g.find({c.x(), c.y(), k});
+      if (!u) continue;
+      for (std::uint32_t i = g.start[*u]; i < g.start[*u + 1]; ++i) n += (z[i] > lo && z[i] <= hi) ? 1 : 0;
+      if (n >= minPts) return true;
+    }
+    return false;
+  };
+
+  // Ground: a surface voxel facing up. Where noise spreads a surface over two levels, only the upper counts.
+  std::vector<std::uint8_t> ground(g.size(), 0);
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    const Eigen::Vector3f& n = map.normals[v];
+    if (!finite(n.x()) || n.dot(up) < cosSlope) continue;
+    if (params.onSurfacesOnly && seg && map.surface[v] == 0) continue;
+    ground[v] = 1;
+  }
+  // Standable: ground, the top of its surface, and nothing between a step above it and the agent's height.
+  std::vector<std::uint8_t> standable(g.size(), 0);
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    if (!ground[v]) continue;
+    const Eigen::Vector3i c = g.coords[v];
+    const auto up1 = g.find(c + Eigen::Vector3i(0, 0, 1));
+    if (up1 && ground[*up1]) continue;
+    const float h = height[v];
+    standable[v] = obstructed(c, c.z(), c.z() + above, h + params.stepHeightM, h + params.agentHeightM) ? 0 : 1;
+  }
+
+  // Walkable: standable, with standable ground within a step under the agent's footprint (all of it but holes in
+  // the data, up to 1 − supportRatio), and nothing in the footprint's columns between a step above the ground and
+  // the agent's height.
+  const int reach = static_cast<int>(std::floor(params.agentRadiusM / cell + 1e-4f));
+  std::vector<Eigen::Vector2i> footprint;
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= reach; ++j)
+      if (float(i * i + j * j) * cell * cell <= params.agentRadiusM * params.agentRadiusM + 1e-9f)
+        footprint.emplace_back(i, j);
+  const float maxRise = params.stepHeightM + 0.5f * cell;  // a step, plus the heights' quantization
+  std::vector<std::int32_t> nodeOf(g.size(), -1);
+  for (std::uint32_t v = 0; v < g.size(); ++v) {
+    if (!standable[v]) continue;
+    const Eigen::Vector3i c = g.coords[v];
+    const float h = height[v];
+    std::size_t supported = 0;
+    bool blocked = false;
+    for (const Eigen::Vector2i& f : footprint) {
+      const Eigen::Vector3i col = c + Eigen::Vector3i(f.x(), f.y(), 0);
+      bool support = false;
+      for (int k = -step; k <= step && !support; ++k) {
+        const auto u = g.find(col + Eigen::Vector3i(0, 0, k));
+        support = u && standable[*u] && std::abs(height[*u] - h) <= maxRise;
+      }
+      supported += support ? 1 : 0;
+      if (obstructed(col, c.z() - step, c.z() + above, h + params.stepHeightM, h + params.agentHeightM)) {
+        blocked = true;
+        break;
+      }
+    }
+    if (blocked || float(supported) < params.supportRatio * float(footprint.size()) - 1e-4f) continue;
+    nodeOf[v] = static_cast<std::int32_t>(map.nodeVoxel.size());
+    map.nodeVoxel.push_back(v);
+    Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+    for (std::uint32_t k = g.start[v]; k < g.start[v + 1]; ++k) mean += cloud.positions[g.points[k]];
+    map.graph.position.push_back(mean / float(g.count(v)));
+  }
+  if (cancelled("graph", 0.9f)) return core::Error{"cancelled"};
+
+  // Edges: the eight neighbouring columns, within a step up or down.
+  WalkGraph& wg = map.graph;
+  wg.edgeStart.assign(1, 0);
+  for (std::uint32_t n = 0; n < wg.nodes(); ++n) {
+    const Eigen::Vector3i c = g.coords[map.nodeVoxel[n]];
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j) {
+        if (i == 0 && j == 0) continue;
+        for (int k = -step; k <= step; ++k) {
+          const auto v = g.find(c + Eigen::Vector3i(i, j, k));
+          if (!v || nodeOf[*v] < 0) continue;
+          const auto m = static_cast<std::uint32_t>(nodeOf[*v]);
+          const Eigen::Vector3f d = wg.position[m] - wg.position[n];
+          const float rise = std::abs(up.dot(d)), len = d.norm();
+          if (rise > maxRise || len <= 0.0f) continue;
+          wg.edges.push_back({m, len * (1.0f + params.slopePenalty * rise / len)});
+        }
+      }
+    wg.edgeStart.push_back(static_cast<std::uint32_t>(wg.edges.size()));
+  }
+  return map;
+}
+
+}  // namespace arsurf::nav
