@@ -12,15 +12,16 @@ target_compile_options(arsurf_imgui_gl PRIVATE -include glad/gl.h)
 target_link_libraries(arsurf_imgui_gl PUBLIC PkgConfig::IMGUI arsurf_glad)
 
 # The viewer without main(): the worker and panels, linked by the executable and by the viewer tests.
-add_library(arsurf_viewer STATIC input.cpp viewer/detection_worker.cpp viewer/history.cpp viewer/viewer.cpp
-                                 viewer/window.cpp)
+add_library(arsurf_viewer STATIC input.cpp viewer/detection_worker.cpp viewer/history.cpp
+                                 viewer/viewer.cpp viewer/window.cpp)
 target_include_directories(arsurf_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(arsurf_viewer PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::ar arsurf::render
+target_link_libraries(arsurf_viewer PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::ar arsurf::nav arsurf::render
                                     PRIVATE arsurf_imgui_gl PkgConfig::GLFW)
 find_package(Threads REQUIRED)
 target_link_libraries(arsurf_viewer PUBLIC Threads::Threads)
 arsurf_warnings(arsurf_viewer)
 
-add_executable(arsurf main.cpp detect_command.cpp eval_command.cpp render_command.cpp place_command.cpp)
-target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval CLI11::CLI11)
+add_executable(arsurf main.cpp detect_command.cpp eval_command.cpp render_command.cpp place_command.cpp
+                      path_command.cpp)
+target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval CLI11::CLI11 nlohmann_json::nlohmann_json)
 arsurf_warnings(arsurf)

@@ -4,9 +4,11 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "arsurf/core/params.h"
 #include "arsurf/io/cloud_io.h"
+#include "arsurf/nav/navmap.h"
 #include "arsurf/render/camera.h"
 #include "arsurf/render/scene.h"
 #include "arsurf/render/view.h"
@@ -60,6 +62,20 @@ struct PlaceOptions {
 };
 int runPlace(const PlaceOptions& o);
 
+struct PathOptions {
+  DetectOptions detect;                // input, RGB-D options and detection parameters (the floor gives "up")
+  std::string from, to;                // "x,y,z" in the cloud's frame (m), snapped to the nearest walkable voxel
+  std::vector<std::string> obstacles;  // "x,y,z,r": towers standing at x,y,z blocking r metres around
+  float snapM = 0.5f;                  // --from/--to farther than this from walkable ground are refused
+  nav::NavParams nav;
+  std::string json;                    // the path as JSON; empty = none
+  std::string screenshot;              // PNG: the walkable ground, the path, the obstacles; empty = none
+  std::string camera = "auto";
+  int width = 1024, height = 768;
+};
+// Exit 0 with a path, 1 when there is none (or on an error).
+int runPath(const PathOptions& o);
+
 // Prints "arsurf: error: <message>" to stderr and returns 1.
 int fail(const std::string& message);
 
@@ -71,8 +87,20 @@ core::Result<render::Camera> chooseCamera(const std::string& spec, const core::C
 // name o.input.
 core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud, const DetectOptions& o);
 
+// Loads o.input, picks the camera `cameraSpec` names for it and detects its surfaces: what `place` and `path` start
+// from. Errors name the input.
+struct LoadedScene {
+  render::Scene scene;  // cloud, supervoxels, segmentation
+  render::Camera camera;
+};
+core::Result<LoadedScene> loadAndDetect(const DetectOptions& o, const std::string& cameraSpec);
+
 // Draws `scene` off screen (OSMesa) and writes the picture to `png`.
 core::Status drawOffscreen(const render::Scene& scene, const render::Camera& camera, const render::ViewOptions& view,
                            int width, int height, const std::string& png);
+
+// An AR screenshot: `scene` with `overlays` on top, in the cloud's colours (labels when it has none), no legend.
+core::Status drawAugmented(render::Scene scene, std::shared_ptr<const render::Overlays> overlays,
+                           const render::Camera& camera, int width, int height, const std::string& png);
 
 }  // namespace arsurf::app

@@ -191,6 +191,34 @@ int main(int argc, char** argv) {
   placeCmd->add_option("--height", place.height, "screenshot pixels")->capture_default_str();
   placeCmd->footer(builtinList());
 
+  arsurf::app::PathOptions path;
+  DetectArgs pathArgs;
+  CLI::App* pathCmd = app.add_subcommand(
+      "path", "detect, find the walkable ground and the path between two points around obstacles (A*)");
+  addDetectOptions(*pathCmd, path.detect, pathArgs);
+  pathCmd->add_option("--from", path.from, "start, x,y,z in metres in the cloud's frame")->required();
+  pathCmd->add_option("--to", path.to, "goal, x,y,z in metres")->required();
+  pathCmd->add_option("--obstacle", path.obstacles, "a tower at x,y,z blocking r metres around it: x,y,z,r "
+                                                    "(repeatable)");
+  pathCmd->add_option("--snap", path.snapM, "--from/--to must be within this of walkable ground, m")
+      ->capture_default_str();
+  pathCmd->add_option("--nav-voxel", path.nav.voxelM, "navigation voxel size, m")->capture_default_str();
+  pathCmd->add_option("--max-slope", path.nav.maxSlopeDeg, "steepest walkable ground, degrees")->capture_default_str();
+  pathCmd->add_option("--agent-height", path.nav.agentHeightM, "free space the walker needs above the ground, m")
+      ->capture_default_str();
+  pathCmd->add_option("--agent-radius", path.nav.agentRadiusM, "clearance the walker needs around it, m")
+      ->capture_default_str();
+  pathCmd->add_option("--step-height", path.nav.stepHeightM, "largest step up or down between neighbours, m")
+      ->capture_default_str();
+  pathCmd->add_option("--slope-penalty", path.nav.slopePenalty, "extra cost of climbing: length × (1 + k·sin slope)")
+      ->capture_default_str();
+  pathCmd->add_option("--json", path.json, "the path as JSON: points, length, obstacles, parameters");
+  pathCmd->add_option("--screenshot", path.screenshot, "draw the walkable ground, the path and the obstacles (PNG)");
+  pathCmd->add_option("--camera", path.camera, "as for render")->capture_default_str();
+  pathCmd->add_option("--width", path.width, "screenshot pixels")->capture_default_str();
+  pathCmd->add_option("--height", path.height, "screenshot pixels")->capture_default_str();
+  pathCmd->footer(builtinList());
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -254,6 +282,13 @@ int main(int argc, char** argv) {
     if (!(place.heightM >= 0.0f && place.heightM <= 100.0f)) return usage("--scale must be a height in (0, 100] m");
     if (auto bad = sizeError(place.width, place.height, 1)) return usage(*bad);
     return arsurf::app::runPlace(place);
+  }
+  if (pathCmd->parsed()) {
+    if (auto bad = applyDetectArgs(pathArgs, path.detect)) return usage(*bad);
+    if (auto bad = sizeError(path.width, path.height, 1)) return usage(*bad);
+    if (!(path.snapM > 0.0f && path.snapM <= 100.0f)) return usage("--snap must be in (0, 100] m");
+    if (auto st = arsurf::nav::validate(path.nav); !st) return usage(st.error().message);
+    return arsurf::app::runPath(path);
   }
   if (evalCmd->parsed()) {
     if (!(eval.tolerance > 0.5 && eval.tolerance <= 1.0)) return usage("--tolerance must be in (0.5, 1]");

@@ -22,15 +22,12 @@ int runPlace(const PlaceOptions& o) {
   }
   auto model = loadModel(o.model);  // before detection: a broken model fails fast
   if (!model) return fail(model.error().message);
-  auto loaded = loadInput(o.detect.input, o.detect.rgbd);
+  auto loaded = loadAndDetect(o.detect, o.camera);
   if (!loaded) return fail(loaded.error().message);
-  auto cloud = std::make_shared<const core::Cloud>(std::move(loaded.value()));
-  auto camera = chooseCamera(o.camera, *cloud);
-  if (!camera) return fail(camera.error().message);
-
-  auto detected = detectScene(cloud, o.detect);
-  if (!detected) return fail(detected.error().message);
-  const auto seg = detected->segmentation;
+  const auto cloud = loaded->scene.cloud;
+  const render::Camera& camera = loaded->camera;
+  const render::Scene& detected = loaded->scene;
+  const auto seg = detected.segmentation;
 
   std::uint32_t id = 0;
   if (o.surface == "largest-horizontal") {
@@ -43,7 +40,7 @@ int runPlace(const PlaceOptions& o) {
     id = static_cast<std::uint32_t>((*v)[0]);
   }
   // The viewer's eye: the sensor for camera clouds, else the render camera.
-  const Eigen::Vector3f eye = cloud->sensorOrigin() ? *cloud->sensorOrigin() : camera->eye();
+  const Eigen::Vector3f eye = cloud->sensorOrigin() ? *cloud->sensorOrigin() : camera.eye();
   auto placed = ar::placeOnSurface(*cloud, *seg, id, at, eye);
   if (!placed) return fail(o.detect.input + ": " + placed.error().message);
   const ar::Placement& p = placed.value();
@@ -89,13 +86,7 @@ int runPlace(const PlaceOptions& o) {
   if (!o.screenshot.empty()) {
     auto overlays = std::make_shared<render::Overlays>();
     overlays->models.push_back({std::make_shared<const core::Model>(std::move(model.value())), pose});
-    render::Scene scene = detected.value();
-    scene.overlays = overlays;
-    render::ViewOptions view;
-    view.color = cloud->hasColors() ? render::ColorMode::Rgb : render::ColorMode::Labels;
-    view.legend = false;
-    view.pointSizePx = 2.0f;
-    if (auto st = drawOffscreen(scene, camera.value(), view, o.width, o.height, o.screenshot); !st)
+    if (auto st = drawAugmented(detected, overlays, camera, o.width, o.height, o.screenshot); !st)
       return fail(st.error().message);
   }
   return 0;

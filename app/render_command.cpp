@@ -27,6 +27,27 @@ core::Result<render::Camera> chooseCamera(const std::string& spec, const core::C
   return c;
 }
 
+core::Result<LoadedScene> loadAndDetect(const DetectOptions& o, const std::string& cameraSpec) {
+  auto loaded = loadInput(o.input, o.rgbd);
+  if (!loaded) return loaded.error();
+  auto cloud = std::make_shared<const core::Cloud>(std::move(loaded.value()));
+  auto camera = chooseCamera(cameraSpec, *cloud);
+  if (!camera) return camera.error();
+  auto detected = detectScene(cloud, o);
+  if (!detected) return detected.error();
+  return LoadedScene{std::move(detected.value()), camera.value()};
+}
+
+core::Status drawAugmented(render::Scene scene, std::shared_ptr<const render::Overlays> overlays,
+                           const render::Camera& camera, int width, int height, const std::string& png) {
+  render::ViewOptions view;
+  view.color = scene.cloud && scene.cloud->hasColors() ? render::ColorMode::Rgb : render::ColorMode::Labels;
+  view.legend = false;
+  view.pointSizePx = 2.0f;
+  scene.overlays = std::move(overlays);
+  return drawOffscreen(scene, camera, view, width, height, png);
+}
+
 core::Status drawOffscreen(const render::Scene& scene, const render::Camera& camera, const render::ViewOptions& view,
                            int width, int height, const std::string& png) {
   auto context = render::HeadlessContext::create(width, height);

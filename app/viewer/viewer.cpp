@@ -18,6 +18,7 @@
 #include <numbers>
 
 #include "arsurf/ar/placement.h"
+#include "arsurf/core/parse.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
 #include "arsurf/io/surfaces_json.h"
@@ -36,11 +37,7 @@ constexpr std::size_t kMaxRecent = 8;
 
 ImVec4 toImVec(core::Rgb c) { return {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f}; }
 
-std::string formatVector(const Eigen::Vector3f& v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f, %.2f, %.2f", double(v.x()), double(v.y()), double(v.z()));
-  return buf;
-}
+using core::formatVector;
 
 }  // namespace
 

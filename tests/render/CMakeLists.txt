@@ -1,5 +1,5 @@
 # Render tests: OpenGL through OSMesa (off screen) and a GLFW window under Xvfb. `ctest -L golden` runs the goldens.
-set(_render_libs arsurf::render arsurf::scene arsurf::segment arsurf::io arsurf::ar arsurf_golden_support)
+set(_render_libs arsurf::render arsurf::scene arsurf::segment arsurf::io arsurf::ar arsurf::nav arsurf_golden_support)
 
 arsurf_test(render_golden_tests SOURCES golden_test.cpp LIBS ${_render_libs} LABELS golden render)
 arsurf_test(render_gl_tests SOURCES renderer_test.cpp LIBS ${_render_libs} LABELS render)

@@ -10,6 +10,7 @@
 #include "arsurf/ar/placement.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
+#include "arsurf/nav/display.h"
 #include "arsurf/segment/description.h"
 #include "arsurf_test/data.h"
 #include "arsurf/scene/models.h"
@@ -80,6 +81,42 @@ INSTANTIATE_TEST_SUITE_P(Views, RoomGolden,
 TEST(RoomGolden, OverlaysMatchGolden) {
   const core::Image image = renderOffscreen(overlayScene(), goldenCamera(), views("labels"));
   EXPECT_TRUE(matchesGolden(image, "render", "room_overlays"));
+}
+
+// Navigation on the built-in room: the walkable ground tinted, a tower put in the way of the enemies' path and the
+// path re-planned around it by D* Lite, from the sensor's view in the room's colours. Looked at: the tiles cover the
+// floor (and the tops of the table, box and cylinder, not joined to it), clear of the walls and furniture by the
+// walker's radius; the path runs from the right front around the tower to behind the cylinder.
+TEST(RoomGolden, NavigationMatchesGolden) {
+  const RoomFixture& f = room();
+  auto map = nav::buildNavMap(*f.scene.cloud, f.scene.segmentation.get(), nav::NavParams{});
+  ASSERT_TRUE(map.ok()) << map.error().message;
+  const auto s = map->nearestNode({0.88f, 0.578f, 2.03f}, 0.1f), t = map->nearestNode({-0.89f, -0.015f, 3.10f}, 0.1f);
+  ASSERT_TRUE(s && t);
+  nav::DStarLite planner(map->graph, *s, *t);
+  const auto before = planner.plan();
+  ASSERT_TRUE(before.has_value());
+  const nav::Obstacle tower{{0.135f, 0.544f, 2.077f}, 0.12f};  // a node of the first path, 1/3 of the way
+  std::vector<std::uint8_t> blocked(map->graph.nodes(), 0);
+  for (std::uint32_t n : nav::nodesBlockedBy(map.value(), tower)) blocked[n] = 1, planner.setBlocked(n, true);
+  const auto after = planner.plan();
+  ASSERT_TRUE(after.has_value());
+  EXPECT_GT(after->lengthM, before->lengthM) << "the way around is longer";
+
+  render::Scene scene = f.scene;
+  auto o = std::make_shared<render::Overlays>();
+  o->models.push_back({std::make_shared<const core::Model>(nav::walkableTiles(map.value(), blocked)),
+                       Eigen::Matrix4f::Identity()});
+  auto model = std::make_shared<const core::Model>(scene::builtinModel("tower").value());
+  o->models.push_back({model, nav::obstaclePose(*model, tower, map->up.direction)});
+  o->paths.push_back({nav::pathPoints(map.value(), *after), {255, 196, 36}, 5.0f});
+  o->markers.push_back({map->graph.position[*s], {80, 220, 255}, 16.0f});
+  o->markers.push_back({map->graph.position[*t], {255, 90, 60}, 16.0f});
+  scene.overlays = o;
+  render::ViewOptions v = views("cloud", 1.0f);
+  v.legend = false;
+  const core::Image image = renderOffscreen(scene, render::Camera::sensorView(*scene.cloud), v, 640, 480);
+  EXPECT_TRUE(matchesGolden(image, "render", "room_navigation"));
 }
 
 // The comparison can fail: a different μ (other surfaces, so other colours) and a camera moved by 2° each exceed

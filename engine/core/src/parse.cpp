@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace arsurf::core {
 
@@ -22,6 +23,18 @@ std::optional<std::vector<double>> parseNumbers(std::string_view text, std::size
   }
   if (out.size() != count) return std::nullopt;
   return out;
+}
+
+std::string formatVector(const Eigen::Vector3f& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.2f, %.2f, %.2f", double(v.x()), double(v.y()), double(v.z()));
+  return buf;
+}
+
+std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 }  // namespace arsurf::core

@@ -1,0 +1,119 @@
+// `arsurf path`: detect, build the walkable map, find the path between two points around the obstacles (A*), print
+// it, and write it as JSON and as a picture.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "arsurf/core/parse.h"
+#include "arsurf/io/cloud_io.h"
+#include "arsurf/nav/display.h"
+#include "arsurf/scene/models.h"
+#include "commands.h"
+#include "input.h"
+
+namespace arsurf::app {
+namespace {
+
+nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+int runPath(const PathOptions& o) {
+  auto point = [](const std::string& text, const char* what) -> core::Result<Eigen::Vector3f> {
+    const auto v = core::parseNumbers(text, 3);
+    if (!v) return core::Error{std::string(what) + " takes x,y,z in metres, got '" + text + "'"};
+    return Eigen::Vector3f(Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>());
+  };
+  auto from = point(o.from, "--from");
+  if (!from) return fail(from.error().message);
+  auto to = point(o.to, "--to");
+  if (!to) return fail(to.error().message);
+  std::vector<nav::Obstacle> obstacles;
+  for (const std::string& text : o.obstacles) {
+    const auto v = core::parseNumbers(text, 4);
+    if (!v || !((*v)[3] > 0.0))
+      return fail("--obstacle takes x,y,z,r in metres with r > 0, got '" + text + "'");
+    obstacles.push_back({Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>(), float((*v)[3])});
+  }
+  nav::NavParams params = o.nav;
+  if (o.detect.params.describe.up) params.up = o.detect.params.describe.up;
+  if (auto st = nav::validate(params); !st) return fail(st.error().message);
+
+  auto loaded = loadAndDetect(o.detect, o.camera);
+  if (!loaded) return fail(loaded.error().message);
+  const auto cloud = loaded->scene.cloud;
+  const render::Camera& camera = loaded->camera;
+  const render::Scene& detected = loaded->scene;
+  auto built = nav::buildNavMap(*cloud, detected.segmentation.get(), params);
+  if (!built) return fail(o.detect.input + ": " + built.error().message);
+  const nav::NavMap& map = built.value();
+  std::printf("%s: %zu walkable voxels of %zu (%.0f mm), up from %s\n", o.detect.input.c_str(), map.graph.nodes(),
+              map.grid.size(), 1000.0 * double(params.voxelM), map.up.source.c_str());
+
+  auto snap = [&](const Eigen::Vector3f& p, const char* what) -> core::Result<std::uint32_t> {
+    if (auto n = map.nearestNode(p, o.snapM)) return *n;
+    return core::Error{std::string(what) + " " + core::formatVector(p) + ": no walkable ground within " +
+                       core::formatNumber(o.snapM) + " m (the agent is " + core::formatNumber(params.agentHeightM) +
+                       " m tall, " + core::formatNumber(params.agentRadiusM) + " m in radius)"};
+  };
+  auto start = snap(*from, "--from");
+  if (!start) return fail(start.error().message);
+  auto goal = snap(*to, "--to");
+  if (!goal) return fail(goal.error().message);
+  std::vector<std::uint8_t> blocked(map.graph.nodes(), 0);
+  for (const nav::Obstacle& ob : obstacles)
+    for (std::uint32_t n : nav::nodesBlockedBy(map, ob)) blocked[n] = 1;
+  const bool startBlocked = blocked[*start] != 0, goalBlocked = blocked[*goal] != 0;
+  const auto path = nav::aStar(map.graph, *start, *goal, blocked);
+
+  if (path) {
+    std::printf("path: %zu points, %.3f m\n", path->nodes.size(), path->lengthM);
+  } else {
+    std::printf("no path from %s to %s%s\n", core::formatVector(*from).c_str(), core::formatVector(*to).c_str(),
+                startBlocked ? ": an obstacle stands on the start"
+                : goalBlocked ? ": an obstacle stands on the goal"
+                              : obstacles.empty() ? ": they are on ground that is not connected"
+                                                  : ": the obstacles block every way");
+  }
+  if (!o.json.empty()) {
+    nlohmann::json j;
+    j["input"] = o.detect.input;
+    j["found"] = path.has_value();
+    j["from"] = vec(*from), j["to"] = vec(*to);
+    j["start"] = vec(map.graph.position[*start]), j["goal"] = vec(map.graph.position[*goal]);
+    j["length_m"] = path ? path->lengthM : 0.0;
+    j["points"] = nlohmann::json::array();
+    if (path)
+      for (std::uint32_t n : path->nodes) j["points"].push_back(vec(map.graph.position[n]));
+    j["obstacles"] = nlohmann::json::array();
+    for (const auto& ob : obstacles) j["obstacles"].push_back({{"base", vec(ob.base)}, {"radius_m", ob.radiusM}});
+    j["up"] = vec(map.up.direction), j["up_source"] = map.up.source;
+    j["walkable_voxels"] = map.graph.nodes();
+    j["params"] = {{"voxel_m", params.voxelM}, {"max_slope_deg", params.maxSlopeDeg},
+                   {"agent_height_m", params.agentHeightM}, {"agent_radius_m", params.agentRadiusM},
+                   {"step_height_m", params.stepHeightM}, {"slope_penalty", params.slopePenalty}};
+    auto st = io::writeAtomically(o.json, [&](std::ostream& os) -> core::Status {
+      os << j.dump(1) << "\n";
+      return {};
+    }, false);
+    if (!st) return fail(st.error().message);
+    std::printf("wrote %s\n", o.json.c_str());
+  }
+  if (!o.screenshot.empty()) {
+    auto overlays = std::make_shared<render::Overlays>();
+    overlays->models.push_back(
+        {std::make_shared<const core::Model>(nav::walkableTiles(map, blocked)), Eigen::Matrix4f::Identity()});
+    if (!obstacles.empty()) {
+      auto tower = std::make_shared<const core::Model>(scene::builtinModel("tower").value());
+      for (const auto& ob : obstacles)
+        overlays->models.push_back({tower, nav::obstaclePose(*tower, ob, map.up.direction)});
+    }
+    if (path) overlays->paths.push_back({nav::pathPoints(map, *path), {255, 196, 36}, 5.0f});
+    overlays->markers.push_back({map.graph.position[*start], {80, 220, 255}, 16.0f});
+    overlays->markers.push_back({map.graph.position[*goal], path ? core::Rgb{255, 90, 60} : core::Rgb{255, 0, 0}, 16.0f});
+    if (auto st = drawAugmented(detected, overlays, camera, o.width, o.height, o.screenshot); !st)
+      return fail(st.error().message);
+  }
+  return path ? 0 : 1;
+}
+
+}  // namespace arsurf::app
