@@ -46,8 +46,10 @@ int runPath(const PathOptions& o) {
   auto built = nav::buildNavMap(*cloud, detected.segmentation.get(), params);
   if (!built) return fail(o.detect.input + ": " + built.error().message);
   const nav::NavMap& map = built.value();
-  std::printf("%s: %zu walkable voxels of %zu (%.0f mm), up from %s\n", o.detect.input.c_str(), map.graph.nodes(),
-              map.grid.size(), 1000.0 * double(params.voxelM), map.up.source.c_str());
+  const nav::NavStats& counts = map.stats;
+  std::printf("%s: %zu voxels of %.0f mm: %zu with a normal, %zu facing up, %zu with headroom, %zu walkable; up from "
+              "%s\n", o.detect.input.c_str(), counts.voxels, 1000.0 * double(params.voxelM), counts.withNormal, counts.ground,
+              counts.standable, counts.walkable, map.up.source.c_str());
 
   auto snap = [&](const Eigen::Vector3f& p, const char* what) -> core::Result<std::uint32_t> {
     if (auto n = map.nearestNode(p, o.snapM)) return *n;

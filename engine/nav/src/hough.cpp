@@ -108,13 +108,19 @@ std::vector<Eigen::Vector3f> houghNormals(const core::Cloud& cloud, const VoxelG
   const Eigen::Vector3f gridUp = grid.toGrid.transpose() * Eigen::Vector3f::UnitZ();
   for (std::uint32_t v = 0; v < grid.size(); ++v) {
     if (grid.count(v) < static_cast<std::uint32_t>(std::max(3, params.minPoints))) continue;
-    pts.clear();
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-    for (std::uint32_t k = grid.start[v]; k < grid.start[v + 1]; ++k) {
-      pts.push_back(cloud.positions[grid.points[k]]);
-      mean += pts.back();
-    }
-    mean /= float(pts.size());
+    for (std::uint32_t k = grid.start[v]; k < grid.start[v + 1]; ++k) mean += cloud.positions[grid.points[k]];
+    mean /= float(grid.count(v));
+    // The neighbourhood: the voxel and its neighbours within params.neighbourhood voxels (a 3×3×3 block by default).
+    pts.clear();
+    const int r = params.neighbourhood;
+    for (int dx = -r; dx <= r; ++dx)
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dz = -r; dz <= r; ++dz) {
+          const auto u = grid.find(grid.coords[v] + Eigen::Vector3i(dx, dy, dz));
+          if (!u) continue;
+          for (std::uint32_t k = grid.start[*u]; k < grid.start[*u + 1]; ++k) pts.push_back(cloud.positions[grid.points[k]]);
+        }
     core::Rng rng(params.seed * 0x9E3779B97F4A7C15ull + v);
     Eigen::Vector3f nrm = houghNormal(pts, params, rng, acc);
     if (!std::isfinite(nrm.x())) continue;

@@ -39,6 +39,8 @@ core::Status validate(const NavParams& p) {
       range(p.hough.rings >= 1 && p.hough.rings <= 90, "Hough rings", "in [1, 90]", float(p.hough.rings)),
       range(p.hough.minPoints >= 3 && p.hough.minPoints <= 100000, "Hough min points", "in [3, 100000]",
                    float(p.hough.minPoints)),
+      range(p.hough.neighbourhood >= 0 && p.hough.neighbourhood <= 3, "Hough neighbourhood", "in [0, 3] voxels",
+            float(p.hough.neighbourhood)),
   };
   for (const core::Status& st : checks)
     if (!st) return st;
@@ -150,6 +152,7 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
     if (!finite(n.x()) || n.dot(up) < cosSlope) continue;
     if (params.onSurfacesOnly && seg && map.surface[v] == 0) continue;
     ground[v] = 1;
+    ++map.stats.ground;
   }
   // Standable: ground, the top of its surface, and nothing between a step above it and the agent's height.
   std::vector<std::uint8_t> standable(g.size(), 0);
@@ -160,6 +163,7 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
     if (up1 && ground[*up1]) continue;
     const float h = height[v];
     standable[v] = obstructed(c, c.z(), c.z() + above, h + params.stepHeightM, h + params.agentHeightM) ? 0 : 1;
+    map.stats.standable += standable[v];
   }
 
   // Walkable: standable, with standable ground within a step under the agent's footprint (all of it but holes in
@@ -200,6 +204,11 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
     map.graph.position.push_back(mean / float(g.count(v)));
   }
   if (cancelled("graph", 0.9f)) return core::Error{"cancelled"};
+
+  map.stats.voxels = g.size();
+  map.stats.withNormal = static_cast<std::size_t>(
+      std::count_if(map.normals.begin(), map.normals.end(), [](const Eigen::Vector3f& n) { return finite(n.x()); }));
+  map.stats.walkable = map.graph.nodes();
 
   // Edges: the eight neighbouring columns, within a step up or down.
   WalkGraph& wg = map.graph;

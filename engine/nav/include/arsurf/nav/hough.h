@@ -37,6 +37,12 @@ struct HoughParams {
   int rotations = 3;     // accumulator rotations (1 = none)
   int rings = 8;         // accumulator rings over the hemisphere
   int minPoints = 6;     // voxels with fewer points get no normal
+  // Triples are drawn from the voxel and its neighbours this many voxels away (2: a 5 × 5 × 5 block, 25 cm at
+  // 5 cm voxels). A voxel alone is too small for real depth cameras: a Kinect quantizes depth into layers ~2.5 cm
+  // apart at 3.5 m, so most triples inside one 5 cm voxel lie on one layer and vote for the layer (facing the
+  // camera), not the floor. On PCL's office1 frame, each voxel alone gave 85 % of the floor's voxels a normal 80–90°
+  // from up (the layer's); a 3 × 3 × 3 block, 23 %; the 5 × 5 × 5 block, 14 %, with 57 % within 10° of up.
+  int neighbourhood = 2;
   std::uint64_t seed = 1;
   bool operator==(const HoughParams&) const = default;
 };
@@ -46,7 +52,7 @@ struct HoughParams {
 Eigen::Vector3f houghNormal(std::span<const Eigen::Vector3f> points, const HoughParams& params, core::Rng& rng,
                             const HemisphereAccumulator& accumulator);
 
-// One normal per voxel of `grid` (unit, in the cloud frame, turned toward `toward` when given — the sensor — else
+// One normal per voxel of `grid`, from the points of its neighbourhood (unit, in the cloud frame, turned toward `toward` when given — the sensor — else
 // toward the grid's +z); NaN for voxels with fewer than params.minPoints points. Deterministic for a seed: voxel v
 // draws from its own stream (seed, v).
 std::vector<Eigen::Vector3f> houghNormals(const core::Cloud& cloud, const VoxelGrid& grid, const HoughParams& params,

@@ -61,8 +61,14 @@ struct WalkGraph {
   }
 };
 
+// How many voxels passed each test, for telling a user why ground is missing.
+struct NavStats {
+  std::size_t voxels = 0, withNormal = 0, ground = 0, standable = 0, walkable = 0;
+};
+
 struct NavMap {
   NavParams params;
+  NavStats stats;
   Up up;
   VoxelGrid grid;
   std::vector<Eigen::Vector3f> normals;  // per voxel (NaN: too few points)

@@ -1,0 +1,4 @@
+arsurf_test(nav_data_tests
+  SOURCES office_test.cpp
+  LIBS arsurf::nav arsurf::segment arsurf::io
+  LABELS data)
