@@ -20,3 +20,11 @@ add_executable(arsurf_render_bench render_bench.cpp)
 target_link_libraries(arsurf_render_bench PRIVATE arsurf::render arsurf::scene arsurf::segment arsurf_glad
                                                   benchmark::benchmark)
 arsurf_warnings(arsurf_render_bench)
+
+# arsurf_nav_bench: voxelization and Hough normals per frame against PCL's VoxelGrid and PCA normals; D* Lite
+# re-planning against A* from scratch on a 100k-voxel floor (Google Benchmark). Not a test.
+add_executable(arsurf_nav_bench nav_bench.cpp)
+target_link_libraries(arsurf_nav_bench PRIVATE arsurf::nav arsurf::io arsurf::scene benchmark::benchmark)
+target_compile_definitions(arsurf_nav_bench PRIVATE ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}")
+arsurf_use_pcl(arsurf_nav_bench)
+arsurf_warnings(arsurf_nav_bench)

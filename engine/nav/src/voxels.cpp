@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "arsurf/nav/szudzik.h"
@@ -36,33 +37,45 @@ core::Result<VoxelGrid> voxelize(const core::Cloud& cloud, float sizeM, const Ei
   VoxelGrid g;
   g.sizeM = sizeM;
   g.toGrid = toGrid;
-  // Key every valid point, then group the points by key (a sort: one pass, no per-voxel allocation).
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
-  keyed.reserve(cloud.size());
+  // Key every valid point and give each new key the next voxel id. Neighbouring points (pixels of a row, points of
+  // a scan line) mostly share a voxel, so the hash is consulted only when the key changes. Then group the points by
+  // voxel with a counting sort: two passes, no per-voxel allocation.
+  std::vector<std::uint32_t> ids(cloud.size(), std::numeric_limits<std::uint32_t>::max());
+  std::vector<std::uint32_t> counts;
   const double limit = static_cast<double>(kSzudzikMaxCoord);
+  const float inv = 1.0f / sizeM;
+  std::uint64_t lastKey = std::numeric_limits<std::uint64_t>::max();
+  std::uint32_t lastId = 0;
+  std::size_t valid = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     if (!cloud.isValid(i)) continue;
-    const Eigen::Vector3f q = toGrid * cloud.positions[i] / sizeM;
-    const Eigen::Vector3d f(std::floor(double(q.x())), std::floor(double(q.y())), std::floor(double(q.z())));
-    if (!(f.cwiseAbs().maxCoeff() <= limit))
+    const Eigen::Vector3f q = toGrid * cloud.positions[i] * inv;
+    const double fx = std::floor(double(q.x())), fy = std::floor(double(q.y())), fz = std::floor(double(q.z()));
+    if (!(std::abs(fx) <= limit && std::abs(fy) <= limit && std::abs(fz) <= limit))
       return core::Error{"point " + std::to_string(i) + " is too far from the origin for " + std::to_string(sizeM) +
                          " m voxels: voxel coordinates are exact within ±" + std::to_string(kSzudzikMaxCoord)};
-    keyed.emplace_back(szudzik3(std::int64_t(f.x()), std::int64_t(f.y()), std::int64_t(f.z())),
-                       static_cast<std::uint32_t>(i));
-  }
-  if (keyed.empty()) return core::Error{"the cloud has no valid point to voxelize"};
-  std::sort(keyed.begin(), keyed.end());
-  g.points.reserve(keyed.size());
-  for (std::size_t k = 0; k < keyed.size(); ++k) {
-    if (k == 0 || keyed[k].first != keyed[k - 1].first) {
-      const auto c = unszudzik3(keyed[k].first);
-      g.index.emplace(keyed[k].first, static_cast<std::uint32_t>(g.coords.size()));
-      g.coords.emplace_back(static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z()));
-      g.start.push_back(static_cast<std::uint32_t>(k));
+    const auto x = static_cast<std::int64_t>(fx), y = static_cast<std::int64_t>(fy), z = static_cast<std::int64_t>(fz);
+    const std::uint64_t key = szudzik3(x, y, z);
+    if (key != lastKey) {
+      const auto [it, added] = g.index.try_emplace(key, static_cast<std::uint32_t>(g.coords.size()));
+      if (added) {
+        g.coords.emplace_back(static_cast<int>(x), static_cast<int>(y), static_cast<int>(z));
+        counts.push_back(0);
+      }
+      lastKey = key, lastId = it->second;
     }
-    g.points.push_back(keyed[k].second);
+    ids[i] = lastId;
+    ++counts[lastId];
+    ++valid;
   }
-  g.start.push_back(static_cast<std::uint32_t>(keyed.size()));
+  if (valid == 0) return core::Error{"the cloud has no valid point to voxelize"};
+  g.start.resize(g.coords.size() + 1);
+  g.start[0] = 0;
+  for (std::size_t v = 0; v < counts.size(); ++v) g.start[v + 1] = g.start[v] + counts[v];
+  g.points.resize(valid);
+  std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (ids[i] != std::numeric_limits<std::uint32_t>::max()) g.points[fill[ids[i]]++] = static_cast<std::uint32_t>(i);
   return g;
 }
 

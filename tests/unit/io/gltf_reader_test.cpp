@@ -63,7 +63,9 @@ class GltfReader : public ::testing::Test {
     std::ofstream(p, std::ios::binary) << text;
     return p;
   }
-  std::filesystem::path dir_ = test::scratchDir("gltf-reader");
+  // One folder per test: ctest runs tests in parallel, and a shared folder would be emptied under another test.
+  std::filesystem::path dir_ =
+      test::scratchDir(std::string("gltf-reader-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
 };
 
 TEST_F(GltfReader, ReadsATriangleWithItsTransformAndMaterial) {

@@ -72,7 +72,7 @@ TEST(HoughNormal, OnANoisyPlaneIsWithinAFewDegrees) {
   std::printf("noisy plane: mean error %.2f°, worst %.2f° over %d patches\n", double(sum / kPatches), double(worst),
               kPatches);
   EXPECT_LT(sum / kPatches, 3.0f);
-  EXPECT_LT(worst, 8.0f);  // measured: mean 2.5°, worst 6.1° (bins are 11° wide; the mean of a bin refines it)
+  EXPECT_LT(worst, 8.0f);  // measured: mean 2.65°, worst 5.7° (bins are 11° wide; the mean of a bin refines it)
 }
 
 TEST(HoughNormal, NearASharpEdgeFindsTheDominantSideWherePcaIsOff) {
@@ -88,7 +88,7 @@ TEST(HoughNormal, NearASharpEdgeFindsTheDominantSideWherePcaIsOff) {
   const float hough = angleDeg(houghNormal(c.positions, HoughParams{}, rng, acc), floorN);
   std::printf("edge voxel: PCA %.1f° off the floor's normal, Hough %.2f°\n", double(pca), double(hough));
   EXPECT_GT(pca, 20.0f);
-  EXPECT_LT(hough, 5.0f);  // measured: PCA 26°, Hough 3.4°
+  EXPECT_LT(hough, 5.0f);  // measured: PCA 26°, Hough 3.1°
 }
 
 TEST(HoughNormals, OnePerVoxelOrientedTowardTheSensorAndRepeatable) {

@@ -2,6 +2,7 @@
 // point triples of the voxel each vote their plane's normal into a spherical accumulator; the normal is the mean of
 // the votes in the most-voted bin. Cost O(T) per voxel, whatever its point count. Random rotations of the votes
 // (equivalent to rotating the points) reduce the binning effects; the estimate most rotations agree on wins.
+// Each voxel's triples come from a uniform sample of 64 points of its neighbourhood and are binned once per rotation.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,12 +29,13 @@ class HemisphereAccumulator {
   double area(int bin) const { return binArea_[static_cast<std::size_t>(bin)]; }  // steradians
 
  private:
-  std::vector<int> ringStart_;  // first bin of each ring; back() = bins()
+  std::vector<int> ringStart_;   // first bin of each ring; back() = bins()
+  std::vector<float> ringCos_;   // cos of each ring's polar angle at its pole side
   std::vector<double> binArea_;
 };
 
 struct HoughParams {
-  int triples = 100;     // T: triples drawn per rotation
+  int triples = 200;     // T: triples drawn (each rotation bins the same ones)
   int rotations = 3;     // accumulator rotations (1 = none)
   int rings = 8;         // accumulator rings over the hemisphere
   int minPoints = 6;     // voxels with fewer points get no normal

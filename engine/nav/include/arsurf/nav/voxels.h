@@ -17,9 +17,9 @@ namespace arsurf::nav {
 struct VoxelGrid {
   float sizeM = 0.05f;
   Eigen::Matrix3f toGrid = Eigen::Matrix3f::Identity();  // cloud frame → grid frame (a rotation; grid +z = up)
-  std::vector<Eigen::Vector3i> coords;                     // per voxel, in the grid frame
+  std::vector<Eigen::Vector3i> coords;                     // per voxel, in the grid frame (in first-seen order)
   std::vector<std::uint32_t> start;                        // voxel v's points: points[start[v] .. start[v + 1])
-  std::vector<std::uint32_t> points;                       // cloud point indices, grouped by voxel
+  std::vector<std::uint32_t> points;                       // cloud point indices, grouped by voxel, in cloud order
   std::unordered_map<std::uint64_t, std::uint32_t> index;  // szudzik3(coords) → voxel
 
   std::size_t size() const { return coords.size(); }
