@@ -129,6 +129,11 @@ int main(int argc, char** argv) {
   std::string placeModel;
   app.add_option("--place", placeModel, "start placing this model (builtin:tower, builtin:walker, a .glb): the first "
                                         "click on a surface places it");
+  bool walkable = false;
+  std::string spawn, goal;
+  app.add_flag("--walkable", walkable, "start with the navigation on, the walkable ground shown");
+  app.add_option("--spawn", spawn, "start with the enemies' spawn here, x,y,z in metres (navigation on)");
+  app.add_option("--goal", goal, "start with the enemies' goal here, x,y,z in metres (navigation on)");
   app.footer(builtinList());
 
   DetectOptions detect;
@@ -273,6 +278,13 @@ int main(int argc, char** argv) {
     vo.ignoreMouse = !shot.path.empty() && !scripted;
     vo.placeModel = placeModel;
     vo.demo = inputOpt->count() == 0 && placeModel.empty();
+    vo.walkable = walkable;
+    for (const auto& [text, slot, name] : {std::tuple{&spawn, &vo.spawn, "--spawn"}, std::tuple{&goal, &vo.goal, "--goal"}}) {
+      if (text->empty()) continue;
+      const auto v = arsurf::core::parseNumbers(*text, 3);
+      if (!v) return usage(std::string(name) + " takes x,y,z in metres, got '" + *text + "'");
+      *slot = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
+    }
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (!shot.path.empty() && (offscreen || !display)) return arsurf::app::runOffscreen(vo, shot);
     return arsurf::app::runWindow(vo, shot);

@@ -18,6 +18,8 @@
 #include <numbers>
 
 #include "arsurf/ar/placement.h"
+#include "arsurf/core/mesh.h"
+#include "arsurf/nav/navmap.h"
 #include "arsurf/core/parse.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
@@ -88,6 +90,10 @@ struct Viewer::State {
   ImVec2 pressPos{0, 0};
   bool cameraPending = false;
   bool demoPending = false;  // options.demo, until the first scene has its camera
+  Navigation navigation;
+  bool showWalkable = true;
+  enum class NavPick { None, Spawn, Goal } navPick = NavPick::None;
+  nav::NavParams navParams;  // as the sliders set it; applied when a slider is released
 
   char openPath[1024] = "";
   char exportStem[1024] = "arsurf-scene";
@@ -100,6 +106,9 @@ struct Viewer::State {
     std::snprintf(openPath, sizeof openPath, "%s", wanted.input.c_str());
     if (!options.placeModel.empty()) placeWhat = options.placeModel, placeMode = true;
     demoPending = options.demo;
+    if (options.walkable || options.spawn || options.goal) navigation.enable(true);
+    if (options.spawn) (void)navigation.setSpawn(*options.spawn);
+    if (options.goal) (void)navigation.setGoal(*options.goal);
   }
 
   std::filesystem::path recentFile() const { return std::filesystem::path(options.configDir) / "recent.txt"; }
@@ -199,6 +208,7 @@ struct Viewer::State {
     scene.segmentation = seg;
     hoverStale = true;
     std::erase_if(selection, [&](std::uint32_t id) { return id > seg->surfaces.size(); });
+    navigation.setScene(scene.cloud, scene.segmentation);
     renderer->setScene(scene);
   }
 
@@ -301,7 +311,8 @@ struct Viewer::State {
       const float dx = m.x - pressPos.x, dy = m.y - pressPos.y;
       if (dx * dx + dy * dy < 9.0f && scene.cloud && scene.segmentation) {  // a click, not a drag
         auto p = render::pickPoint(*scene.cloud, camera, sceneW, sceneH, m.x - float(sceneX), m.y);
-        if (placeMode || moveMode) placeAt(p);
+        if (navPick != NavPick::None) pickNavigation(p);
+        else if (placeMode || moveMode) placeAt(p);
         else select(p ? scene.segmentation->labels[*p] : 0, io.KeyCtrl);
       }
     }
@@ -717,12 +728,95 @@ struct Viewer::State {
     updateOverlays();
   }
 
+  // The towers the enemies go around: every placed model but the walkers, as a cylinder as wide as its footprint.
+  std::vector<nav::Obstacle> towers() const {
+    std::vector<nav::Obstacle> out;
+    for (const Placed& p : placed) {
+      if (p.name == "builtin:walker") continue;
+      const auto [lo, hi] = core::modelBounds(*p.model);
+      const float height = hi.y() - lo.y();
+      const float scale = p.heightM > 0.0f && height > 0.0f ? p.heightM / height : 1.0f;
+      out.push_back({p.placement.position, 0.5f * scale * std::max(hi.x() - lo.x(), hi.z() - lo.z())});
+    }
+    return out;
+  }
+
   void updateOverlays() {
+    navigation.setObstacles(towers());
     auto o = std::make_shared<render::Overlays>();
     for (const Placed& p : placed)
       o->models.push_back({p.model, ar::modelPose(*p.model, p.placement, p.heightM, p.yawDeg)});
-    scene.overlays = placed.empty() ? nullptr : o;
+    if (navigation.enabled()) navigation.addOverlays(*o, showWalkable);
+    scene.overlays = o->models.empty() && o->paths.empty() && o->markers.empty() ? nullptr : o;
     renderer->setScene(scene);
+  }
+
+  // A click while picking the spawn or the goal: the picked point, snapped to the walkable ground.
+  void pickNavigation(std::optional<std::uint32_t> point) {
+    const NavPick what = navPick;
+    navPick = NavPick::None;
+    if (!point) {
+      message = "click on the ground to set the " + std::string(what == NavPick::Spawn ? "spawn" : "goal");
+      messageIsError = true;
+      return;
+    }
+    const Eigen::Vector3f& p = scene.cloud->positions[*point];
+    auto st = what == NavPick::Spawn ? navigation.setSpawn(p) : navigation.setGoal(p);
+    message = st ? std::string() : st.error().message;
+    messageIsError = !st;
+    updateOverlays();
+  }
+
+  void navPanel() {
+    if (!ImGui::CollapsingHeader("Navigation")) return;
+    bool on = navigation.enabled();
+    if (ImGui::Checkbox("navigation", &on)) navigation.enable(on), updateOverlays();
+    ImGui::SameLine();
+    if (ImGui::Checkbox("walkable ground", &showWalkable)) updateOverlays();
+    ImGui::BeginDisabled(!hasScene);
+    if (ImGui::Button(navPick == NavPick::Spawn ? "Click the spawn..." : "Spawn"))
+      navPick = navPick == NavPick::Spawn ? NavPick::None : NavPick::Spawn, navigation.enable(true);
+    ImGui::SameLine();
+    if (ImGui::Button(navPick == NavPick::Goal ? "Click the goal..." : "Goal"))
+      navPick = navPick == NavPick::Goal ? NavPick::None : NavPick::Goal, navigation.enable(true);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("towers: the AR models");
+    bool rebuild = false;
+    ImGui::SliderFloat("agent height (m)", &navParams.agentHeightM, 0.05f, 2.0f, "%.2f");
+    rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SliderFloat("agent radius (m)", &navParams.agentRadiusM, 0.0f, 0.5f, "%.2f");
+    rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SliderFloat("max slope (deg)", &navParams.maxSlopeDeg, 0.0f, 60.0f, "%.0f");
+    rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SliderFloat("step (m)", &navParams.stepHeightM, 0.0f, 0.3f, "%.2f");
+    rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SliderFloat("voxel (m)", &navParams.voxelM, 0.02f, 0.2f, "%.3f");
+    rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+    if (rebuild) {
+      if (auto st = nav::validate(navParams); st) navigation.setParams(navParams);
+      else message = st.error().message, messageIsError = true;
+    }
+    const Navigation::Status st = navigation.status();
+    if (!navigation.enabled()) return;
+    if (st.building) {
+      ImGui::TextDisabled("finding the walkable ground...");
+    } else if (!st.error.empty()) {
+      ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s", st.error.c_str());
+    } else if (st.map) {
+      const nav::NavStats& n = st.map->stats;
+      ImGui::TextDisabled("%zu walkable voxels of %zu; up from %s", n.walkable, n.voxels, st.map->up.source.c_str());
+    }
+    if (st.hasEnds && st.map) {
+      if (st.path) {
+        ImGui::Text("path %.2f m, %zu steps; %zu re-plans (D* Lite)", st.path->lengthM, st.path->nodes.size(),
+                    st.replans);
+      } else {
+        ImGui::TextColored(ImVec4(1.0f, 0.25f, 0.2f, 1.0f), "NO PATH: the towers block every way to the goal");
+      }
+    } else if (st.map) {
+      ImGui::TextDisabled("pick a spawn and a goal on the ground");
+    }
   }
 
   void arPanel() {
@@ -841,10 +935,54 @@ void Viewer::setParams(const core::DetectParams& params) {
 }
 
 bool Viewer::settle(double timeoutSeconds) {
-  const bool idle = s_->worker.waitIdle(timeoutSeconds);
+  bool idle = s_->worker.waitIdle(timeoutSeconds);
   s_->takeNews();
+  if (s_->navigation.enabled()) {
+    idle = s_->navigation.waitIdle(timeoutSeconds) && idle;
+    s_->updateOverlays();
+  }
   return idle;
 }
+
+core::Status Viewer::setNavigation(const Eigen::Vector3f& spawn, const Eigen::Vector3f& goal) {
+  State& s = *s_;
+  s.navigation.enable(true);
+  s.navigation.waitIdle(600.0);
+  if (auto st = s.navigation.setSpawn(spawn); !st) return st;
+  if (auto st = s.navigation.setGoal(goal); !st) return st;
+  s.updateOverlays();
+  return {};
+}
+
+core::Status Viewer::placeModel(const std::string& model, const Eigen::Vector3f& at) {
+  State& s = *s_;
+  if (!s.scene.cloud) return core::Error{"no scene yet"};
+  std::optional<std::uint32_t> nearest;
+  float best = std::numeric_limits<float>::max();
+  for (std::uint32_t i = 0; i < s.scene.cloud->size(); ++i) {
+    if (!s.scene.cloud->isValid(i)) continue;
+    const float d = (s.scene.cloud->positions[i] - at).squaredNorm();
+    if (d < best) best = d, nearest = i;
+  }
+  s.placeWhat = model;
+  s.placeMode = true;
+  s.moveMode = false;
+  const std::size_t before = s.placed.size();
+  s.placeAt(nearest);
+  if (s.placed.size() == before) return core::Error{s.message};
+  return {};
+}
+
+bool Viewer::removeModel(std::size_t k) {
+  State& s = *s_;
+  if (k >= s.placed.size()) return false;
+  s.placed.erase(s.placed.begin() + static_cast<std::ptrdiff_t>(k));
+  s.placedSelected = -1;
+  s.updateOverlays();
+  return true;
+}
+
+Navigation::Status Viewer::navigation() const { return s_->navigation.status(); }
 
 void Viewer::frame(int width, int height) {
   State& s = *s_;
@@ -862,6 +1000,7 @@ void Viewer::frame(int width, int height) {
   s.viewPanel();
   s.scenePanel();
   s.arPanel();
+  s.navPanel();
   s.exportPanel();
   if (ImGui::CollapsingHeader("Help")) s.showHelp = true;
   ImGui::PopItemWidth();
@@ -879,6 +1018,10 @@ void Viewer::frame(int width, int height) {
   }
   s.handleMouse();
   s.handleKeys();
+  if (s.navigation.enabled()) {  // the walker walks: a pose change each frame, nothing uploaded again
+    s.navigation.update(double(ImGui::GetIO().DeltaTime));
+    s.updateOverlays();
+  }
 
   auto v = s.view;
   v.highlight = s.selection;

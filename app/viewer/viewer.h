@@ -3,7 +3,9 @@
 // feeds it frames, so the full app can be drawn and tested without a display.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include "arsurf/render/renderer.h"
 #include "arsurf/segment/edits.h"
 #include "detection_worker.h"
+#include "navigation.h"
 
 namespace arsurf::app {
 
@@ -19,6 +22,8 @@ struct ViewerOptions {
   std::string configDir;  // where the layout (imgui.ini) and recent files persist; empty = nothing persisted
   bool ignoreMouse = false;  // screenshots: the pointer's position (e.g. Xvfb's, mid-screen) must not hover
   std::string placeModel;    // start in place mode with this model (builtin:tower, a .glb): the first click places it
+  bool walkable = false;     // start with the navigation on: the walkable ground shown
+  std::optional<Eigen::Vector3f> spawn, goal;  // start with these enemy spawn and goal points (navigation on)
   bool demo = false;         // the AR demo: once the first scene is detected, stand the built-in tower on the largest
                              // raised horizontal surface (the table) and the walker on the floor (Viewer::placeDemo)
 };
@@ -52,6 +57,14 @@ class Viewer {
   bool redo();
   void setParams(const core::DetectParams& params);
   segment::Pipeline::RunCounts runCounts() const;
+
+  // Navigation, as its panel drives it: turn it on with a spawn and a goal (snapped to the walkable ground); stand
+  // a model at a point of the cloud as the AR panel's click does (any model but the walker is a tower the enemies
+  // go around); remove the k-th placed model; what the navigation shows now. settle() also waits for its map.
+  core::Status setNavigation(const Eigen::Vector3f& spawn, const Eigen::Vector3f& goal);
+  core::Status placeModel(const std::string& model, const Eigen::Vector3f& at);
+  bool removeModel(std::size_t k);
+  Navigation::Status navigation() const;
 
  private:
   struct State;

@@ -13,6 +13,8 @@ add_test(NAME app.golden COMMAND render_app_tests --gtest_filter=AppGolden.*)
 set_tests_properties(app.golden PROPERTIES LABELS "golden;render" TIMEOUT 300 ENVIRONMENT "DISPLAY=")
 add_test(NAME app.editing COMMAND render_app_tests --gtest_filter=AppEditing.*)
 set_tests_properties(app.editing PROPERTIES LABELS "render" TIMEOUT 300)
+add_test(NAME app.navigation COMMAND render_app_tests --gtest_filter=AppNavigation.*)
+set_tests_properties(app.navigation PROPERTIES LABELS "render" TIMEOUT 300)
 
 # Goldens change only through this target; review the new pictures in the diff before committing them.
 add_custom_target(update-goldens

@@ -1,6 +1,8 @@
 // The whole app, panels included: drawn off screen (a golden image, fixed size, no ini file, fixed frame time) and
 // in a real window under Xvfb (it opens the built-in room, shows its surfaces and exits cleanly).
 #include <gtest/gtest.h>
+
+#include <Eigen/Core>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -107,6 +109,44 @@ TEST(AppEditing, EditsUndoAndNewParametersWorkTogether) {
   ASSERT_TRUE(v.settle(120.0));
   EXPECT_EQ(v.runCounts(), (segment::Pipeline::RunCounts{1, 3, 3, 3}));
   EXPECT_EQ(v.shown()->surfaces.size(), n - 1);
+}
+
+// The viewer's navigation through the calls its panel makes, on the full-size room: a path from the spawn to the
+// goal; a tower put on it makes D* Lite re-plan around it; removing the tower brings the first path back; a tower on
+// the goal leaves no path; a spawn in the air is refused.
+TEST(AppNavigation, TowersMakeTheEnemiesPathReplanAndBlockingTheGoalLeavesNone) {
+  auto ctx = render::HeadlessContext::create(64, 64);
+  ASSERT_TRUE(ctx.ok());
+  app::Viewer v(roomViewer());
+  ASSERT_TRUE(v.init(render::HeadlessContext::procLoader()).ok());
+  ASSERT_TRUE(v.settle(120.0));
+  const Eigen::Vector3f spawn(0.88f, 0.578f, 2.03f), goal(-0.89f, -0.015f, 3.10f);
+  ASSERT_TRUE(v.setNavigation(spawn, goal).ok());
+  const auto open = v.navigation();
+  ASSERT_NE(open.map, nullptr);
+  ASSERT_TRUE(open.path.has_value());
+  const nav::Path first = *open.path;
+
+  const Eigen::Vector3f towerAt = open.map->graph.position[first.nodes[first.nodes.size() / 3]];
+  ASSERT_TRUE(v.placeModel("builtin:tower", towerAt).ok());
+  const auto around = v.navigation();
+  ASSERT_TRUE(around.path.has_value());
+  EXPECT_EQ(around.replans, 1u) << "one D* Lite re-plan";
+  EXPECT_GT(around.path->lengthM, first.lengthM);
+  const Eigen::Vector3f up = around.map->up.direction;
+  for (std::uint32_t n : around.path->nodes) {  // the built-in tower is 0.17 m across: 0.085 + the walker's 0.10
+    const Eigen::Vector3f d = around.map->graph.position[n] - towerAt;
+    EXPECT_GE((d - d.dot(up) * up).norm(), 0.085f + 0.10f - 0.03f) << "clear of the tower (3 cm: its fitted base)";
+  }
+
+  ASSERT_TRUE(v.removeModel(0));
+  const auto back = v.navigation();
+  ASSERT_TRUE(back.path.has_value());
+  EXPECT_NEAR(back.path->cost, first.cost, 1e-6 * first.cost) << "the first path, once the tower is gone";
+
+  ASSERT_TRUE(v.placeModel("builtin:tower", goal).ok());
+  EXPECT_FALSE(v.navigation().path.has_value()) << "a tower on the goal: no path";
+  EXPECT_FALSE(v.setNavigation(Eigen::Vector3f(0.0f, -2.0f, 2.0f), goal).ok()) << "a spawn in the air is refused";
 }
 
 }  // namespace

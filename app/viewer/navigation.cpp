@@ -1,0 +1,234 @@
+#include "navigation.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+
+#include "arsurf/nav/display.h"
+#include "arsurf/scene/models.h"
+
+namespace arsurf::app {
+namespace {
+
+constexpr float kSnapM = 0.5f;        // a spawn or goal farther than this from walkable ground is refused
+constexpr double kWalkerSpeed = 0.25;  // m/s: a small robot's pace
+
+}  // namespace
+
+Navigation::Navigation() {
+  if (auto w = scene::builtinModel("walker")) walker_ = std::make_shared<const core::Model>(std::move(w.value()));
+}
+
+Navigation::~Navigation() {
+  if (progress_) progress_->cancel();
+  if (thread_.joinable()) thread_.join();
+}
+
+void Navigation::enable(bool on) {
+  enabled_ = on;
+  if (on && !map_ && cloud_) {
+    std::lock_guard lock(mutex_);
+    if (building_) return;
+  }
+  if (on && !map_ && cloud_) startBuild();
+}
+
+void Navigation::setScene(std::shared_ptr<const core::Cloud> cloud, std::shared_ptr<const core::Segmentation> seg) {
+  if (cloud == cloud_ && seg == seg_) return;
+  const bool newCloud = cloud_ && cloud != cloud_;  // not the first scene: ends given before it still apply
+  cloud_ = std::move(cloud);
+  seg_ = std::move(seg);
+  map_.reset();
+  planner_.reset();
+  path_.reset();
+  tiles_.reset();
+  spawn_.reset(), goal_.reset();
+  if (newCloud) spawnAt_.reset(), goalAt_.reset(), obstacles_.clear();  // they belonged to the old cloud
+  if (enabled_ && cloud_) startBuild();
+}
+
+void Navigation::setParams(const nav::NavParams& params) {
+  if (params == params_) return;
+  params_ = params;
+  map_.reset();
+  planner_.reset();
+  path_.reset();
+  tiles_.reset();
+  if (enabled_ && cloud_) startBuild();
+}
+
+void Navigation::startBuild() {
+  if (progress_) progress_->cancel();
+  if (thread_.joinable()) thread_.join();  // a cancelled build stops at its next stage
+  auto progress = std::make_shared<core::Progress>();
+  {
+    std::lock_guard lock(mutex_);
+    building_ = true;
+    delivered_ = false;
+    built_.reset();
+    builtError_.clear();
+  }
+  progress_ = progress;
+  thread_ = std::thread([this, cloud = cloud_, seg = seg_, params = params_, progress] {
+    auto r = nav::buildNavMap(*cloud, seg.get(), params, progress.get());
+    std::lock_guard lock(mutex_);
+    building_ = false;
+    if (!progress->cancelled()) {
+      if (r) built_ = std::make_shared<const nav::NavMap>(std::move(r.value()));
+      else builtError_ = r.error().message;
+      delivered_ = true;
+    }
+    done_.notify_all();
+  });
+}
+
+void Navigation::takeBuilt() {
+  {
+    std::lock_guard lock(mutex_);
+    if (!delivered_) return;
+    delivered_ = false;
+    map_ = std::move(built_);
+    error_ = builtError_;
+  }
+  tiles_.reset();
+  spawn_ = spawnAt_ ? snap(*spawnAt_) : std::nullopt;
+  goal_ = goalAt_ ? snap(*goalAt_) : std::nullopt;
+  setObstacles(obstacles_);
+  replan(true);
+}
+
+bool Navigation::waitIdle(double timeoutSeconds) {
+  bool idle = false;
+  {
+    std::unique_lock lock(mutex_);
+    idle = done_.wait_for(lock, std::chrono::duration<double>(timeoutSeconds), [&] { return !building_; });
+  }
+  takeBuilt();
+  return idle;
+}
+
+std::optional<std::uint32_t> Navigation::snap(const Eigen::Vector3f& p) const {
+  return map_ ? map_->nearestNode(p, kSnapM) : std::nullopt;
+}
+
+core::Status Navigation::setEnd(bool spawn, const Eigen::Vector3f& p) {
+  const char* what = spawn ? "spawn" : "goal";
+  if (map_ && !snap(p)) return core::Error{std::string("no walkable ground within 0.5 m of that point for the ") + what};
+  (spawn ? spawnAt_ : goalAt_) = p;
+  (spawn ? spawn_ : goal_) = snap(p);
+  replan(true);
+  return {};
+}
+
+void Navigation::replan(bool fresh) {
+  if (!map_ || !spawn_ || !goal_) {
+    planner_.reset();
+    path_.reset();
+    return;
+  }
+  if (fresh || !planner_) {
+    planner_ = std::make_unique<nav::DStarLite>(map_->graph, *spawn_, *goal_);
+    for (std::uint32_t n = 0; n < blocked_.size(); ++n)
+      if (blocked_[n]) planner_->setBlocked(n, true);
+  }
+  path_ = planner_->plan();
+  walked_ = 0.0;
+}
+
+void Navigation::setObstacles(std::vector<nav::Obstacle> obstacles) {
+  obstacles_ = std::move(obstacles);
+  if (!map_) return;
+  std::vector<std::uint8_t> blocked(map_->graph.nodes(), 0);
+  for (const nav::Obstacle& o : obstacles_)
+    for (std::uint32_t n : nav::nodesBlockedBy(*map_, o)) blocked[n] = 1;
+  if (blocked == blocked_ && planner_) return;
+  if (planner_ && blocked_.size() == blocked.size()) {
+    // D* Lite: the walker goes on from the node it last passed; only the changed nodes are repaired.
+    std::uint32_t at = path_ && !path_->nodes.empty() ? path_->nodes.front() : *spawn_;
+    if (path_) {
+      double along = 0.0;
+      for (std::size_t k = 1; k < path_->nodes.size(); ++k) {
+        along += double((map_->graph.position[path_->nodes[k]] - map_->graph.position[path_->nodes[k - 1]]).norm());
+        if (along > walked_) break;
+        at = path_->nodes[k];
+      }
+    }
+    for (std::uint32_t n = 0; n < blocked.size(); ++n)
+      if (blocked[n] != blocked_[n]) planner_->setBlocked(n, blocked[n] != 0);
+    planner_->setStart(at);
+    blocked_ = std::move(blocked);
+    path_ = planner_->plan();
+    walked_ = 0.0;
+    ++replans_;
+  } else {
+    blocked_ = std::move(blocked);
+    replan(true);
+  }
+  tiles_.reset();
+}
+
+void Navigation::update(double dt) {
+  takeBuilt();
+  if (!path_ || path_->lengthM <= 0.0) return;
+  walked_ += kWalkerSpeed * dt;
+  if (walked_ >= path_->lengthM && planner_ && spawn_) {  // at the goal: the next enemy starts at the spawn
+    planner_->setStart(*spawn_);
+    path_ = planner_->plan();
+    walked_ = 0.0;
+  }
+}
+
+Navigation::Status Navigation::status() const {
+  Status s;
+  {
+    std::lock_guard lock(mutex_);
+    s.building = building_;
+  }
+  s.map = map_.get();
+  s.path = path_;
+  s.hasEnds = spawn_ && goal_;
+  s.error = error_;
+  s.replans = replans_;
+  s.expansions = planner_ ? planner_->expansions() : 0;
+  return s;
+}
+
+void Navigation::addOverlays(render::Overlays& o, bool showWalkable) const {
+  if (!map_) return;
+  if (showWalkable) {
+    if (!tiles_) tiles_ = std::make_shared<const core::Model>(nav::walkableTiles(*map_, blocked_));
+    o.models.push_back({tiles_, Eigen::Matrix4f::Identity()});
+  }
+  const auto& pos = map_->graph.position;
+  if (spawn_) o.markers.push_back({pos[*spawn_], {80, 220, 255}, 16.0f});
+  if (goal_) o.markers.push_back({pos[*goal_], path_ || !spawn_ ? core::Rgb{255, 90, 60} : core::Rgb{255, 0, 0}, 16.0f});
+  if (!path_ || path_->nodes.size() < 2) return;
+  o.paths.push_back({nav::pathPoints(*map_, *path_), {255, 196, 36}, 5.0f});
+  if (!walker_) return;
+  // The walker: walked_ metres along the path, facing the way it goes, standing on the ground.
+  double along = 0.0;
+  std::size_t k = 1;
+  for (; k + 1 < path_->nodes.size(); ++k) {
+    const double seg = double((pos[path_->nodes[k]] - pos[path_->nodes[k - 1]]).norm());
+    if (along + seg > walked_) break;
+    along += seg;
+  }
+  const Eigen::Vector3f a = pos[path_->nodes[k - 1]], b = pos[path_->nodes[k]];
+  const float segLen = (b - a).norm();
+  const float t = segLen > 0.0f ? std::clamp(float((walked_ - along) / double(segLen)), 0.0f, 1.0f) : 0.0f;
+  const Eigen::Vector3f at = a + t * (b - a), up = map_->up.direction;
+  Eigen::Vector3f dir = (b - a) - (b - a).dot(up) * up;
+  if (dir.norm() < 1e-6f) dir = up.unitOrthogonal();
+  dir.normalize();
+  const auto [lo, hi] = core::modelBounds(*walker_);
+  const float s = params_.agentHeightM / std::max(1e-6f, hi.y() - lo.y());
+  Eigen::Matrix3f r;
+  r.col(0) = up.cross(dir), r.col(1) = up, r.col(2) = dir;  // the walker faces +Z
+  const Eigen::Vector3f base(0.5f * (lo.x() + hi.x()), lo.y(), 0.5f * (lo.z() + hi.z()));
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.topLeftCorner<3, 3>() = s * r;
+  m.block<3, 1>(0, 3) = at - s * (r * base);
+  o.models.push_back({walker_, m});
+}
+
+}  // namespace arsurf::app

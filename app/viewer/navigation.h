@@ -1,0 +1,100 @@
+// The viewer's navigation: the walkable map of the shown scene built on a worker thread, a spawn and a goal, the
+// enemies' path re-planned by D* Lite whenever a tower (any placed model but a walker) is added, moved or removed,
+// and a walker that walks the path. Platform- and ImGui-free: the viewer's panel drives it and draws what it gives.
+#pragma once
+
+#include <Eigen/Core>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "arsurf/core/cloud.h"
+#include "arsurf/core/mesh.h"
+#include "arsurf/core/progress.h"
+#include "arsurf/core/segmentation.h"
+#include "arsurf/nav/navigation.h"
+#include "arsurf/render/scene.h"
+
+namespace arsurf::app {
+
+class Navigation {
+ public:
+  Navigation();
+  ~Navigation();  // cancels a build in progress and waits for its thread
+  Navigation(const Navigation&) = delete;
+  Navigation& operator=(const Navigation&) = delete;
+
+  // Turns the navigation on (the first use builds the map) or off.
+  void enable(bool on);
+  bool enabled() const { return enabled_; }
+  // The shown scene: when it changes (a new cloud, new surfaces), the map is rebuilt in the background and the
+  // spawn and goal snap again onto the new map.
+  void setScene(std::shared_ptr<const core::Cloud> cloud, std::shared_ptr<const core::Segmentation> seg);
+  void setParams(const nav::NavParams& params);
+  const nav::NavParams& params() const { return params_; }
+
+  // Spawn and goal, snapped to the nearest walkable voxel within 0.5 m; an error says when there is none.
+  core::Status setSpawn(const Eigen::Vector3f& p) { return setEnd(true, p); }
+  core::Status setGoal(const Eigen::Vector3f& p) { return setEnd(false, p); }
+  // The towers standing on the ground: the nodes they cover are blocked, the path re-planned (D* Lite).
+  void setObstacles(std::vector<nav::Obstacle> obstacles);
+
+  // Takes a finished map; moves the walker `dt` seconds along the path (it walks from the spawn to the goal and
+  // starts again; when the path changes it goes on from where it is).
+  void update(double dtSeconds);
+  // Waits for a build in progress (tests, screenshots).
+  bool waitIdle(double timeoutSeconds);
+
+  struct Status {
+    bool building = false;
+    const nav::NavMap* map = nullptr;  // null until built
+    std::optional<nav::Path> path;     // with a spawn and a goal: the path, or none ("no path")
+    bool hasEnds = false;              // spawn and goal both set
+    std::string error;                 // the last build's error
+    std::size_t replans = 0, expansions = 0;  // D* Lite re-plans and the nodes they expanded
+  };
+  Status status() const;
+
+  // The walkable tiles, the path, the spawn and goal markers and the walker.
+  void addOverlays(render::Overlays& o, bool showWalkable) const;
+
+ private:
+  core::Status setEnd(bool spawn, const Eigen::Vector3f& p);
+  void startBuild();
+  void takeBuilt();
+  void replan(bool fresh);
+  std::optional<std::uint32_t> snap(const Eigen::Vector3f& p) const;
+
+  bool enabled_ = false;
+  nav::NavParams params_;
+  std::shared_ptr<const core::Cloud> cloud_;
+  std::shared_ptr<const core::Segmentation> seg_;
+  std::shared_ptr<const nav::NavMap> map_;
+  std::string error_;
+
+  // The background build: one at a time; a newer request cancels the older one.
+  mutable std::mutex mutex_;
+  std::condition_variable done_;
+  std::thread thread_;
+  std::shared_ptr<core::Progress> progress_;
+  std::shared_ptr<const nav::NavMap> built_;  // handed over by the thread
+  std::string builtError_;
+  bool building_ = false, delivered_ = false;
+
+  std::optional<Eigen::Vector3f> spawnAt_, goalAt_;  // as the user gave them (kept across rebuilds)
+  std::optional<std::uint32_t> spawn_, goal_;
+  std::vector<nav::Obstacle> obstacles_;
+  std::vector<std::uint8_t> blocked_;
+  std::unique_ptr<nav::DStarLite> planner_;
+  std::optional<nav::Path> path_;
+  std::size_t replans_ = 0;
+  mutable std::shared_ptr<const core::Model> tiles_;  // a cache of what map_ and blocked_ determine
+  std::shared_ptr<const core::Model> walker_;
+  double walked_ = 0.0;                 // metres along path_
+};
+
+}  // namespace arsurf::app
