@@ -66,9 +66,11 @@ int runPath(const PathOptions& o) {
     for (std::uint32_t n : nav::nodesBlockedBy(map, ob)) blocked[n] = 1;
   const bool startBlocked = blocked[*start] != 0, goalBlocked = blocked[*goal] != 0;
   const auto path = nav::aStar(map.graph, *start, *goal, blocked);
+  const std::optional<nav::Path> smooth = path ? std::optional(nav::smoothPath(map, *path, blocked)) : std::nullopt;
 
   if (path) {
-    std::printf("path: %zu points, %.3f m\n", path->nodes.size(), path->lengthM);
+    std::printf("path: %zu points, %.3f m; pulled straight: %zu corners, %.3f m\n", path->nodes.size(), path->lengthM,
+                smooth->nodes.size(), smooth->lengthM);
   } else {
     std::printf("no path from %s to %s%s\n", core::formatVector(*from).c_str(), core::formatVector(*to).c_str(),
                 startBlocked ? ": an obstacle stands on the start"
@@ -84,8 +86,12 @@ int runPath(const PathOptions& o) {
     j["start"] = vec(map.graph.position[*start]), j["goal"] = vec(map.graph.position[*goal]);
     j["length_m"] = path ? path->lengthM : 0.0;
     j["points"] = nlohmann::json::array();
-    if (path)
+    j["smooth_points"] = nlohmann::json::array();
+    j["smooth_length_m"] = smooth ? smooth->lengthM : 0.0;
+    if (path) {
       for (std::uint32_t n : path->nodes) j["points"].push_back(vec(map.graph.position[n]));
+      for (std::uint32_t n : smooth->nodes) j["smooth_points"].push_back(vec(map.graph.position[n]));
+    }
     j["obstacles"] = nlohmann::json::array();
     for (const auto& ob : obstacles) j["obstacles"].push_back({{"base", vec(ob.base)}, {"radius_m", ob.radiusM}});
     j["up"] = vec(map.up.direction), j["up_source"] = map.up.source;
@@ -109,7 +115,7 @@ int runPath(const PathOptions& o) {
       for (const auto& ob : obstacles)
         overlays->models.push_back({tower, nav::obstaclePose(*tower, ob, map.up.direction)});
     }
-    if (path) overlays->paths.push_back({nav::pathPoints(map, *path), {255, 196, 36}, 5.0f});
+    if (smooth) overlays->paths.push_back({nav::pathPoints(map, *smooth), {255, 196, 36}, 5.0f});
     overlays->markers.push_back({map.graph.position[*start], {80, 220, 255}, 16.0f});
     overlays->markers.push_back({map.graph.position[*goal], path ? core::Rgb{255, 90, 60} : core::Rgb{255, 0, 0}, 16.0f});
     if (auto st = drawAugmented(detected, overlays, camera, o.width, o.height, o.screenshot); !st)

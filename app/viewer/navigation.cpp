@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "arsurf/nav/display.h"
 #include "arsurf/scene/models.h"
@@ -123,7 +124,7 @@ core::Status Navigation::setEnd(bool spawn, const Eigen::Vector3f& p) {
 void Navigation::replan(bool fresh) {
   if (!map_ || !spawn_ || !goal_) {
     planner_.reset();
-    path_.reset();
+    path_.reset(), smooth_.reset();
     return;
   }
   if (fresh || !planner_) {
@@ -131,7 +132,12 @@ void Navigation::replan(bool fresh) {
     for (std::uint32_t n = 0; n < blocked_.size(); ++n)
       if (blocked_[n]) planner_->setBlocked(n, true);
   }
-  path_ = planner_->plan();
+  setPath(planner_->plan());
+}
+
+void Navigation::setPath(std::optional<nav::Path> p) {
+  path_ = std::move(p);
+  smooth_ = path_ ? std::optional(nav::smoothPath(*map_, *path_, blocked_)) : std::nullopt;
   walked_ = 0.0;
 }
 
@@ -143,22 +149,20 @@ void Navigation::setObstacles(std::vector<nav::Obstacle> obstacles) {
     for (std::uint32_t n : nav::nodesBlockedBy(*map_, o)) blocked[n] = 1;
   if (blocked == blocked_ && planner_) return;
   if (planner_ && blocked_.size() == blocked.size()) {
-    // D* Lite: the walker goes on from the node it last passed; only the changed nodes are repaired.
-    std::uint32_t at = path_ && !path_->nodes.empty() ? path_->nodes.front() : *spawn_;
-    if (path_) {
-      double along = 0.0;
-      for (std::size_t k = 1; k < path_->nodes.size(); ++k) {
-        along += double((map_->graph.position[path_->nodes[k]] - map_->graph.position[path_->nodes[k - 1]]).norm());
-        if (along > walked_) break;
-        at = path_->nodes[k];
-      }
+    // D* Lite: the walker goes on from the node of its path nearest to where it is; only the changed nodes are
+    // repaired.
+    std::uint32_t at = *spawn_;
+    if (path_ && smooth_) {
+      const Eigen::Vector3f here = walkerPosition().first;
+      float best = std::numeric_limits<float>::max();
+      for (std::uint32_t n : path_->nodes)
+        if (const float d = (map_->graph.position[n] - here).squaredNorm(); d < best) best = d, at = n;
     }
     for (std::uint32_t n = 0; n < blocked.size(); ++n)
       if (blocked[n] != blocked_[n]) planner_->setBlocked(n, blocked[n] != 0);
     planner_->setStart(at);
     blocked_ = std::move(blocked);
-    path_ = planner_->plan();
-    walked_ = 0.0;
+    setPath(planner_->plan());
     ++replans_;
   } else {
     blocked_ = std::move(blocked);
@@ -169,13 +173,32 @@ void Navigation::setObstacles(std::vector<nav::Obstacle> obstacles) {
 
 void Navigation::update(double dt) {
   takeBuilt();
-  if (!path_ || path_->lengthM <= 0.0) return;
+  if (!smooth_ || smooth_->lengthM <= 0.0) return;
   walked_ += kWalkerSpeed * dt;
-  if (walked_ >= path_->lengthM && planner_ && spawn_) {  // at the goal: the next enemy starts at the spawn
+  if (walked_ >= smooth_->lengthM && planner_ && spawn_) {  // at the goal: the next enemy starts at the spawn
     planner_->setStart(*spawn_);
-    path_ = planner_->plan();
-    walked_ = 0.0;
+    setPath(planner_->plan());
   }
+}
+
+// The walker: walked_ metres along the straightened path, and the way it is going (across up, unit).
+std::pair<Eigen::Vector3f, Eigen::Vector3f> Navigation::walkerPosition() const {
+  const auto& pos = map_->graph.position;
+  const auto& nodes = smooth_->nodes;
+  double along = 0.0;
+  std::size_t k = 1;
+  for (; k + 1 < nodes.size(); ++k) {
+    const double seg = double((pos[nodes[k]] - pos[nodes[k - 1]]).norm());
+    if (along + seg > walked_) break;
+    along += seg;
+  }
+  const Eigen::Vector3f a = pos[nodes[k - 1]], b = pos[nodes[k]];
+  const float segLen = (b - a).norm();
+  const float t = segLen > 0.0f ? std::clamp(float((walked_ - along) / double(segLen)), 0.0f, 1.0f) : 0.0f;
+  const Eigen::Vector3f up = map_->up.direction;
+  Eigen::Vector3f dir = (b - a) - (b - a).dot(up) * up;
+  if (dir.norm() < 1e-6f) dir = up.unitOrthogonal();
+  return {a + t * (b - a), dir.normalized()};
 }
 
 Navigation::Status Navigation::status() const {
@@ -186,6 +209,7 @@ Navigation::Status Navigation::status() const {
   }
   s.map = map_.get();
   s.path = path_;
+  s.walked = smooth_;
   s.hasEnds = spawn_ && goal_;
   s.error = error_;
   s.replans = replans_;
@@ -202,24 +226,11 @@ void Navigation::addOverlays(render::Overlays& o, bool showWalkable) const {
   const auto& pos = map_->graph.position;
   if (spawn_) o.markers.push_back({pos[*spawn_], {80, 220, 255}, 16.0f});
   if (goal_) o.markers.push_back({pos[*goal_], path_ || !spawn_ ? core::Rgb{255, 90, 60} : core::Rgb{255, 0, 0}, 16.0f});
-  if (!path_ || path_->nodes.size() < 2) return;
-  o.paths.push_back({nav::pathPoints(*map_, *path_), {255, 196, 36}, 5.0f});
+  if (!smooth_ || smooth_->nodes.size() < 2) return;
+  o.paths.push_back({nav::pathPoints(*map_, *smooth_), {255, 196, 36}, 5.0f});
   if (!walker_) return;
-  // The walker: walked_ metres along the path, facing the way it goes, standing on the ground.
-  double along = 0.0;
-  std::size_t k = 1;
-  for (; k + 1 < path_->nodes.size(); ++k) {
-    const double seg = double((pos[path_->nodes[k]] - pos[path_->nodes[k - 1]]).norm());
-    if (along + seg > walked_) break;
-    along += seg;
-  }
-  const Eigen::Vector3f a = pos[path_->nodes[k - 1]], b = pos[path_->nodes[k]];
-  const float segLen = (b - a).norm();
-  const float t = segLen > 0.0f ? std::clamp(float((walked_ - along) / double(segLen)), 0.0f, 1.0f) : 0.0f;
-  const Eigen::Vector3f at = a + t * (b - a), up = map_->up.direction;
-  Eigen::Vector3f dir = (b - a) - (b - a).dot(up) * up;
-  if (dir.norm() < 1e-6f) dir = up.unitOrthogonal();
-  dir.normalize();
+  const auto [at, dir] = walkerPosition();
+  const Eigen::Vector3f up = map_->up.direction;
   const auto [lo, hi] = core::modelBounds(*walker_);
   const float s = params_.agentHeightM / std::max(1e-6f, hi.y() - lo.y());
   Eigen::Matrix3f r;

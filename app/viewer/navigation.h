@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "arsurf/core/cloud.h"
@@ -53,6 +54,7 @@ class Navigation {
     bool building = false;
     const nav::NavMap* map = nullptr;  // null until built
     std::optional<nav::Path> path;     // with a spawn and a goal: the path, or none ("no path")
+    std::optional<nav::Path> walked;   // the path pulled straight: what the walker walks and the line shows
     bool hasEnds = false;              // spawn and goal both set
     std::string error;                 // the last build's error
     std::size_t replans = 0, expansions = 0;  // D* Lite re-plans and the nodes they expanded
@@ -68,6 +70,7 @@ class Navigation {
   void takeBuilt();
   void replan(bool fresh);
   std::optional<std::uint32_t> snap(const Eigen::Vector3f& p) const;
+  std::pair<Eigen::Vector3f, Eigen::Vector3f> walkerPosition() const;
 
   bool enabled_ = false;
   nav::NavParams params_;
@@ -90,11 +93,12 @@ class Navigation {
   std::vector<nav::Obstacle> obstacles_;
   std::vector<std::uint8_t> blocked_;
   std::unique_ptr<nav::DStarLite> planner_;
-  std::optional<nav::Path> path_;
+  std::optional<nav::Path> path_, smooth_;  // the graph's path and the one pulled straight
   std::size_t replans_ = 0;
   mutable std::shared_ptr<const core::Model> tiles_;  // a cache of what map_ and blocked_ determine
   std::shared_ptr<const core::Model> walker_;
-  double walked_ = 0.0;                 // metres along path_
+  void setPath(std::optional<nav::Path> p);
+  double walked_ = 0.0;                 // metres along smooth_
 };
 
 }  // namespace arsurf::app

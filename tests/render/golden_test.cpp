@@ -84,7 +84,7 @@ TEST(RoomGolden, OverlaysMatchGolden) {
 }
 
 // Navigation on the built-in room: the walkable ground tinted, a tower put in the way of the enemies' path and the
-// path re-planned around it by D* Lite, from the sensor's view in the room's colours. Looked at: the tiles cover the
+// path re-planned around it by D* Lite and pulled straight, from the sensor's view in the room's colours. Looked at: the tiles cover the
 // floor (and the tops of the table, box and cylinder, not joined to it), clear of the walls and furniture by the
 // walker's radius; the path runs from the right front around the tower to behind the cylinder.
 TEST(RoomGolden, NavigationMatchesGolden) {
@@ -109,7 +109,7 @@ TEST(RoomGolden, NavigationMatchesGolden) {
                        Eigen::Matrix4f::Identity()});
   auto model = std::make_shared<const core::Model>(scene::builtinModel("tower").value());
   o->models.push_back({model, nav::obstaclePose(*model, tower, map->up.direction)});
-  o->paths.push_back({nav::pathPoints(map.value(), *after), {255, 196, 36}, 5.0f});
+  o->paths.push_back({nav::pathPoints(map.value(), nav::smoothPath(map.value(), *after, blocked)), {255, 196, 36}, 5.0f});
   o->markers.push_back({map->graph.position[*s], {80, 220, 255}, 16.0f});
   o->markers.push_back({map->graph.position[*t], {255, 90, 60}, 16.0f});
   scene.overlays = o;

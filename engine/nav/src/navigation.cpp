@@ -59,6 +59,43 @@ std::optional<Path> aStar(const WalkGraph& g, std::uint32_t start, std::uint32_t
   return p;
 }
 
+Path smoothPath(const NavMap& map, const Path& path, const std::vector<std::uint8_t>& blocked) {
+  if (path.nodes.size() < 3) return path;
+  const WalkGraph& g = map.graph;
+  const VoxelGrid& grid = map.grid;
+  const float maxRise = map.params.stepHeightM + 0.5f * grid.sizeM;
+  const Eigen::Vector3f up = map.up.direction;
+  // Is the straight segment from node a to node b over walkable ground all along?
+  auto clear = [&](std::uint32_t a, std::uint32_t b) {
+    const Eigen::Vector3f pa = g.position[a], pb = g.position[b];
+    const int samples = std::max(1, static_cast<int>(std::ceil((pb - pa).norm() / (0.25f * grid.sizeM))));
+    for (int k = 1; k < samples; ++k) {
+      const Eigen::Vector3f q = pa + (pb - pa) * (float(k) / float(samples));
+      const Eigen::Vector3i c = grid.coordOf(q);
+      bool ground = false;
+      for (int dz = -1; dz <= 1 && !ground; ++dz) {
+        const auto v = grid.find(c + Eigen::Vector3i(0, 0, dz));
+        if (!v || map.voxelNode[*v] < 0) continue;
+        const auto n = static_cast<std::uint32_t>(map.voxelNode[*v]);
+        ground = (blocked.empty() || !blocked[n]) && std::abs(up.dot(g.position[n] - q)) <= maxRise;
+      }
+      if (!ground) return false;
+    }
+    return true;
+  };
+  Path out;
+  out.nodes.push_back(path.nodes.front());
+  for (std::size_t i = 0; i + 1 < path.nodes.size();) {
+    std::size_t j = i + 1;
+    while (j + 1 < path.nodes.size() && clear(path.nodes[i], path.nodes[j + 1])) ++j;
+    out.nodes.push_back(path.nodes[j]);
+    i = j;
+  }
+  finish(g, out);
+  out.cost = path.cost;  // the graph cost of the route it follows
+  return out;
+}
+
 std::vector<std::uint32_t> nodesBlockedBy(const NavMap& map, const Obstacle& o) {
   std::vector<std::uint32_t> out;
   const Eigen::Vector3f up = map.up.direction;

@@ -205,6 +205,7 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
   }
   if (cancelled("graph", 0.9f)) return core::Error{"cancelled"};
 
+  map.voxelNode = nodeOf;
   map.stats.voxels = g.size();
   map.stats.withNormal = static_cast<std::size_t>(
       std::count_if(map.normals.begin(), map.normals.end(), [](const Eigen::Vector3f& n) { return finite(n.x()); }));

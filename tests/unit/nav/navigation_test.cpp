@@ -88,6 +88,27 @@ TEST(Navigation, BlockingTheOnlyDoorGivesNoPathAndUnblockingItRestoresThePath) {
     EXPECT_GE(std::hypot(dxy.x(), dxy.y()), small.radiusM + map->params.agentRadiusM - 1e-4f);
   }
   EXPECT_GT(around->cost, open->cost);
+
+  // Pulled straight: the same ends, fewer corners, no longer, and every point of every segment still over
+  // unblocked ground: clear of the tower's reach to within the voxels' half-diagonal (the test is per voxel).
+  const Path straight = smoothPath(map.value(), *around, b2);
+  EXPECT_EQ(straight.nodes.front(), around->nodes.front());
+  EXPECT_EQ(straight.nodes.back(), around->nodes.back());
+  EXPECT_LT(straight.nodes.size(), around->nodes.size() / 2);
+  EXPECT_LE(straight.lengthM, around->lengthM + 1e-9);
+  EXPECT_GE(straight.lengthM, double((g.position[*t] - g.position[*s]).norm()));
+  const float slack = 0.5f * std::sqrt(2.0f) * map->params.voxelM;
+  for (std::size_t k = 1; k < straight.nodes.size(); ++k) {
+    const Eigen::Vector3f a = g.position[straight.nodes[k - 1]], b = g.position[straight.nodes[k]];
+    for (int i = 0; i <= 50; ++i) {
+      const Eigen::Vector3f q = a + (b - a) * (float(i) / 50.0f);
+      EXPECT_GE(std::hypot(q.x() - small.base.x(), q.y() - small.base.y()),
+                small.radiusM + map->params.agentRadiusM - slack);
+      EXPECT_TRUE(map->nearestNode(q, 0.05f).has_value()) << "over walkable ground: " << q.transpose();
+    }
+  }
+  std::printf("around the tower: %zu graph nodes, %.3f m; pulled straight: %zu corners, %.3f m\n",
+              around->nodes.size(), around->lengthM, straight.nodes.size(), straight.lengthM);
 }
 
 // A grid graph (8-connected, unit and √2 steps) with random walls: cheap enough for thousands of queries.

@@ -22,6 +22,12 @@ struct Path {
 std::optional<Path> aStar(const WalkGraph& g, std::uint32_t start, std::uint32_t goal,
                           const std::vector<std::uint8_t>& blocked = {});
 
+// The path pulled straight where the ground allows (string pulling): a subsequence of its nodes — the start, the
+// corners, the goal — such that each straight segment between them runs over walkable, unblocked voxels within a
+// step of the line's height all along (checked every quarter voxel). Never longer than the path; what an agent
+// walks and a viewer draws, where the graph path zigzags along the voxels' eight directions.
+Path smoothPath(const NavMap& map, const Path& path, const std::vector<std::uint8_t>& blocked = {});
+
 // An obstacle standing on the walkable ground: a vertical cylinder (along up) of `radiusM` whose base is at `base`.
 struct Obstacle {
   Eigen::Vector3f base = Eigen::Vector3f::Zero();

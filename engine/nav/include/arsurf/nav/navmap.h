@@ -74,6 +74,7 @@ struct NavMap {
   std::vector<Eigen::Vector3f> normals;  // per voxel (NaN: too few points)
   std::vector<std::uint32_t> surface;    // per voxel: the surface label most of its points carry (0 = none)
   std::vector<std::uint32_t> nodeVoxel;  // per walkable node: its voxel
+  std::vector<std::int32_t> voxelNode;   // per voxel: its walkable node, −1 when it is not walkable
   WalkGraph graph;
 
   // The walkable node nearest to p (cloud frame) within maxDistanceM, if any.
