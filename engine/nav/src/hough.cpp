@@ -147,12 +147,16 @@ Eigen::Vector3f houghNormal(std::span<const Eigen::Vector3f> pts, const HoughPar
 }
 
 std::vector<Eigen::Vector3f> houghNormals(const core::Cloud& cloud, const VoxelGrid& grid, const HoughParams& params,
-                                          const std::optional<Eigen::Vector3f>& toward) {
+                                          const std::optional<Eigen::Vector3f>& toward, const core::Progress* progress) {
   const HemisphereAccumulator acc(params.rings);
   std::vector<Eigen::Vector3f> normals(grid.size(), Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
   Scratch scratch;
   const Eigen::Vector3f gridUp = grid.toGrid.transpose() * Eigen::Vector3f::UnitZ();
   for (std::uint32_t v = 0; v < grid.size(); ++v) {
+    if (progress && v % 1024 == 0) {
+      if (progress->cancelled()) break;
+      progress->report("normals", float(v) / float(grid.size()));
+    }
     if (grid.count(v) < static_cast<std::uint32_t>(std::max(3, params.minPoints))) continue;
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();
     for (std::uint32_t k = grid.start[v]; k < grid.start[v + 1]; ++k) mean += cloud.positions[grid.points[k]];

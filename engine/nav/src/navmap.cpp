@@ -82,10 +82,11 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
   if (seg && seg->labels.size() != cloud.size())
     return core::Error{"the segmentation has " + std::to_string(seg->labels.size()) + " labels for " +
                        std::to_string(cloud.size()) + " points"};
-  auto cancelled = [&](const char* stage, float f) {
+  auto cancelled = [&](const char* stage, float f) {  // reports the next stage unless cancelled
     if (!progress) return false;
+    if (progress->cancelled()) return true;
     progress->report(stage, f);
-    return progress->cancelled();
+    return false;
   };
   NavMap map;
   map.params = params;
@@ -95,8 +96,8 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
   if (!grid) return grid.error();
   map.grid = std::move(grid.value());
   const VoxelGrid& g = map.grid;
-  if (cancelled("normals", 0.1f)) return core::Error{"cancelled"};
-  map.normals = houghNormals(cloud, g, params.hough, cloud.sensorOrigin());
+  if (cancelled("voxels", 0.05f)) return core::Error{"cancelled"};  // then houghNormals reports "normals", 0..1
+  map.normals = houghNormals(cloud, g, params.hough, cloud.sensorOrigin(), progress);
   if (cancelled("walkable", 0.6f)) return core::Error{"cancelled"};
 
   // The surface of each voxel: the label most of its points carry.

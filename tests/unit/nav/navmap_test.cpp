@@ -168,6 +168,27 @@ TEST(NavMap, RefusesParametersOutOfRangeNamingThem) {
   EXPECT_FALSE(buildNavMap(empty, nullptr, NavParams{}).ok());
 }
 
+// A viewer cancels a build when a newer scene arrives: cancelled at the normals' first progress report (1,024
+// voxels in, of about 3,500), the build stops there — no further normals report, no later stage — with
+// "cancelled".
+TEST(NavMap, ACancelledBuildStopsInTheNormals) {
+  const core::Cloud c = floorWithBoxAndWall();
+  std::vector<std::pair<std::string, float>> reports;
+  core::Progress* self = nullptr;
+  core::Progress progress([&](std::string_view stage, float fraction) {
+    reports.emplace_back(stage, fraction);
+    if (stage == "normals" && fraction > 0.0f) self->cancel();
+  });
+  self = &progress;
+  auto map = buildNavMap(c, nullptr, NavParams{}, &progress);
+  ASSERT_FALSE(map.ok());
+  EXPECT_EQ(map.error().message, "cancelled");
+  ASSERT_FALSE(reports.empty());
+  EXPECT_EQ(reports.back().first, "normals");
+  EXPECT_GT(reports.back().second, 0.0f);
+  EXPECT_LT(reports.back().second, 0.5f) << "the normals stopped at the first report after the cancel";
+}
+
 // The built-in room (a simulated Kinect, its depth noise growing with z²) through the real detector: "up" comes from
 // the detected floor, within 2° of the scene's true up, and the walkable ground is the floor — each walkable voxel
 // knows its surface.

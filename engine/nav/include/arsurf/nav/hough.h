@@ -7,10 +7,12 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "arsurf/core/cloud.h"
+#include "arsurf/core/progress.h"
 #include "arsurf/core/rng.h"
 #include "arsurf/nav/voxels.h"
 
@@ -57,7 +59,9 @@ Eigen::Vector3f houghNormal(std::span<const Eigen::Vector3f> points, const Hough
 // One normal per voxel of `grid`, from the points of its neighbourhood (unit, in the cloud frame, turned toward `toward` when given — the sensor — else
 // toward the grid's +z); NaN for voxels with fewer than params.minPoints points. Deterministic for a seed: voxel v
 // draws from its own stream (seed, v).
+// With `progress`, reports the share of voxels done and stops early when cancelled (the normals left are NaN).
 std::vector<Eigen::Vector3f> houghNormals(const core::Cloud& cloud, const VoxelGrid& grid, const HoughParams& params,
-                                          const std::optional<Eigen::Vector3f>& toward = std::nullopt);
+                                          const std::optional<Eigen::Vector3f>& toward = std::nullopt,
+                                          const core::Progress* progress = nullptr);
 
 }  // namespace arsurf::nav
