@@ -809,8 +809,11 @@ struct Viewer::State {
     }
     if (st.hasEnds && st.map) {
       if (st.path) {
-        ImGui::Text("path %.2f m, %zu steps; %zu re-plans (D* Lite)", st.path->lengthM, st.path->nodes.size(),
-                    st.replans);
+        ImGui::Text("path %.2f m (%.2f m pulled straight); %zu re-plans", st.path->lengthM,
+                    st.walked ? st.walked->lengthM : st.path->lengthM, st.replans);
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip("%zu voxels on the graph's path; D* Lite has expanded %zu nodes in all", st.path->nodes.size(),
+                            st.expansions);
       } else {
         ImGui::TextColored(ImVec4(1.0f, 0.25f, 0.2f, 1.0f), "NO PATH: the towers block every way to the goal");
       }
