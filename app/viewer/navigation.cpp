@@ -27,11 +27,19 @@ Navigation::~Navigation() {
 
 void Navigation::enable(bool on) {
   enabled_ = on;
-  if (on && !map_ && cloud_) {
+  if (!on || map_ || !cloud_) return;
+  {
     std::lock_guard lock(mutex_);
-    if (building_) return;
+    if (building_ || delivered_) return;  // a map is on its way
   }
-  if (on && !map_ && cloud_) startBuild();
+  startBuild();
+}
+
+void Navigation::clearMap() {
+  map_.reset();
+  planner_.reset();
+  path_.reset(), smooth_.reset();
+  tiles_.reset();
 }
 
 void Navigation::setScene(std::shared_ptr<const core::Cloud> cloud, std::shared_ptr<const core::Segmentation> seg) {
@@ -39,10 +47,7 @@ void Navigation::setScene(std::shared_ptr<const core::Cloud> cloud, std::shared_
   const bool newCloud = cloud_ && cloud != cloud_;  // not the first scene: ends given before it still apply
   cloud_ = std::move(cloud);
   seg_ = std::move(seg);
-  map_.reset();
-  planner_.reset();
-  path_.reset();
-  tiles_.reset();
+  clearMap();
   spawn_.reset(), goal_.reset();
   if (newCloud) spawnAt_.reset(), goalAt_.reset(), obstacles_.clear();  // they belonged to the old cloud
   if (enabled_ && cloud_) startBuild();
@@ -51,10 +56,7 @@ void Navigation::setScene(std::shared_ptr<const core::Cloud> cloud, std::shared_
 void Navigation::setParams(const nav::NavParams& params) {
   if (params == params_) return;
   params_ = params;
-  map_.reset();
-  planner_.reset();
-  path_.reset();
-  tiles_.reset();
+  clearMap();
   if (enabled_ && cloud_) startBuild();
 }
 

@@ -66,6 +66,7 @@ class Navigation {
 
  private:
   core::Status setEnd(bool spawn, const Eigen::Vector3f& p);
+  void clearMap();
   void startBuild();
   void takeBuilt();
   void replan(bool fresh);
