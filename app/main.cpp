@@ -23,7 +23,7 @@ using arsurf::app::RenderOptions;
 
 // The detection options' text forms, turned into parameters by applyDetectArgs once parsing is done.
 struct DetectArgs {
-  std::string up, intrinsics, cameraTransform = "auto";
+  std::string up, intrinsics, cameraTransform = "auto", supervoxels = "vccs";
 };
 
 std::string builtinList() {
@@ -49,6 +49,10 @@ void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args) {
   cmd.add_option("--color-weight", sv.colorWeight, "VCCS colour weight")->capture_default_str();
   cmd.add_option("--spatial-weight", sv.spatialWeight, "VCCS spatial weight")->capture_default_str();
   cmd.add_option("--normal-weight", sv.normalWeight, "VCCS normal weight")->capture_default_str();
+  cmd.add_option("--supervoxels", args.supervoxels,
+                 "supervoxel builder: vccs (PCL's VCCS, the paper's) or fast (image-space cells; organized clouds)")
+      ->check(CLI::IsMember({"vccs", "fast"}))
+      ->capture_default_str();
   cmd.add_option("--camera-transform", cameraTransform,
                  "VCCS single-camera transform: auto (on for organized clouds), on, off")
       ->check(CLI::IsMember({"auto", "on", "off"}))
@@ -90,6 +94,8 @@ std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions
   using CT = arsurf::core::SupervoxelParams::CameraTransform;
   o.params.supervoxels.cameraTransform =
       args.cameraTransform == "on" ? CT::On : args.cameraTransform == "off" ? CT::Off : CT::Auto;
+  using M = arsurf::core::SupervoxelParams::Method;
+  o.params.supervoxels.method = args.supervoxels == "fast" ? M::Fast : M::Vccs;
   if (auto bad = arsurf::core::validate(o.params)) return *bad;
   return std::nullopt;
 }

@@ -13,6 +13,10 @@ namespace arsurf::core {
 // Stage 1, supervoxels (VCCS, Papon et al. 2013; METHOD.md §1).
 struct SupervoxelParams {
   enum class CameraTransform { Auto, On, Off };
+  // Vccs: PCL's VCCS, the paper's supervoxels. Fast: image-space cells split where not planar (organized clouds
+  // only; an experiment toward the speed targets, not yet the default).
+  enum class Method { Vccs, Fast };
+  Method method = Method::Vccs;
   float voxelResolution = 0.015f;  // m, octree leaf size (in VCCS's camera space: ≈ 1.5 % of the depth)
   float seedResolution = 0.08f;    // m, spacing of the supervoxel seeds (camera space: ≈ 40 px apart)
   float colorWeight = 0.0f;       // the paper: 0, surfaces can be colourful

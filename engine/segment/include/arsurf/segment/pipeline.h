@@ -27,7 +27,7 @@ class Pipeline {
     bool operator==(const RunCounts&) const = default;
   };
 
-  explicit Pipeline(std::unique_ptr<SupervoxelBuilder> builder = makeVccsBuilder());
+  explicit Pipeline(std::unique_ptr<SupervoxelBuilder> builder = makeSupervoxelBuilder());
 
   // A new cloud: every stage is out of date.
   void setCloud(std::shared_ptr<const core::Cloud> cloud);

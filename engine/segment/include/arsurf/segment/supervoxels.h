@@ -29,4 +29,12 @@ bool usesCameraTransform(const core::Cloud& cloud, const core::SupervoxelParams&
 // VCCS (Papon et al. 2013) through pcl::SupervoxelClustering — the paper's supervoxels.
 std::unique_ptr<SupervoxelBuilder> makeVccsBuilder();
 
+// Organized clouds only: quadtree cells over the image (a cell, 16 px at the default seed resolution, is split in
+// four down to 4 px while its points are not on a plane within 2 σ of the sensor's noise), each cell's
+// depth-connected pixels one supervoxel, neighbours where they touch across continuous depth.
+std::unique_ptr<SupervoxelBuilder> makeFastBuilder();
+
+// The builder that SupervoxelParams::method names, chosen at each build.
+std::unique_ptr<SupervoxelBuilder> makeSupervoxelBuilder();
+
 }  // namespace arsurf::segment

@@ -1,0 +1,73 @@
+// The fast supervoxel builder on the built-in room (ground-truth labels per point): a well-formed graph, supervoxels
+// as pure as VCCS's (each supervoxel's points on one true surface), about as many, and clear refusals.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "arsurf/scene/builtin.h"
+#include "arsurf/segment/supervoxels.h"
+
+namespace arsurf::segment {
+namespace {
+
+// The share of points whose ground-truth label is their supervoxel's most common one (1 − under-segmentation).
+double purity(const SupervoxelGraph& g, const core::Cloud& c) {
+  std::size_t agree = 0, total = 0;
+  for (std::size_t s = 0; s < g.size(); ++s) {
+    std::map<std::uint32_t, std::size_t> counts;
+    for (std::uint32_t p : g.points(s)) ++counts[c.labels[p]];
+    std::size_t best = 0;
+    for (const auto& [label, n] : counts) best = std::max(best, n);
+    agree += best, total += g.pointCount(s);
+  }
+  return total ? double(agree) / double(total) : 0.0;
+}
+
+TEST(FastSupervoxels, OnTheRoomAreWellFormedAndAsPureAsVccs) {
+  auto room = scene::makeBuiltin("room");
+  ASSERT_TRUE(room.ok());
+  const core::Cloud& c = room->cloud;
+  core::SupervoxelParams params;
+  auto fast = makeFastBuilder()->build(c, params, core::Progress());
+  auto vccs = makeVccsBuilder()->build(c, params, core::Progress());
+  ASSERT_TRUE(fast.ok()) << fast.error().message;
+  ASSERT_TRUE(vccs.ok());
+  const SupervoxelGraph& g = fast.value();
+  for (std::size_t s = 0; s < g.size(); ++s) {
+    EXPECT_GE(g.pointCount(s), 3u);
+    EXPECT_NEAR(g.normals[s].norm(), 1.0f, 1e-4f);
+    for (std::uint32_t t : g.neighbours(s)) {
+      EXPECT_NE(t, s) << "no self loops";
+      const auto back = g.neighbours(t);
+      EXPECT_TRUE(std::find(back.begin(), back.end(), std::uint32_t(s)) != back.end()) << "symmetric";
+    }
+  }
+  std::size_t assigned = 0;
+  for (std::int32_t a : g.pointToSupervoxel) assigned += a >= 0 ? 1 : 0;
+  const double pf = purity(g, c), pv = purity(vccs.value(), c);
+  std::printf("fast: %zu supervoxels, purity %.4f, %.1f %% of valid points; VCCS: %zu, purity %.4f\n", g.size(), pf,
+              100.0 * double(assigned) / double(c.validCount()), vccs->size(), pv);
+  EXPECT_GE(pf, pv - 0.005) << "as pure as VCCS's, to half a percent";
+  EXPECT_GT(double(assigned), 0.99 * double(c.validCount())) << "nearly every valid point in a supervoxel";
+  EXPECT_GT(g.size(), vccs->size() / 2);
+  EXPECT_LT(g.size(), vccs->size() * 2);
+}
+
+TEST(FastSupervoxels, RefuseUnorganizedCloudsAndStopWhenCancelled) {
+  core::Cloud flat;
+  flat.positions = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  flat.width = 3;
+  auto r = makeFastBuilder()->build(flat, {}, core::Progress());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("organized"), std::string::npos) << r.error().message;
+  auto room = scene::makeBuiltin("room?width=160&height=120");
+  ASSERT_TRUE(room.ok());
+  core::Progress cancelled;
+  cancelled.cancel();
+  auto c = makeFastBuilder()->build(room->cloud, {}, cancelled);
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.error().message, "cancelled");
+}
+
+}  // namespace
+}  // namespace arsurf::segment
