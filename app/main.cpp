@@ -79,9 +79,9 @@ void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args) {
 // nothing when all is well.
 std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions& o) {
   if (!args.up.empty()) {
-    const auto v = arsurf::core::parseNumbers(args.up, 3);
+    const auto v = arsurf::core::parseVector3(args.up);
     if (!v) return "--up takes x,y,z (three numbers), got '" + args.up + "'";
-    o.params.describe.up = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
+    o.params.describe.up = *v;
   }
   if (!args.intrinsics.empty()) {
     if (const auto v = arsurf::core::parseNumbers(args.intrinsics, 4))
@@ -285,11 +285,11 @@ int main(int argc, char** argv) {
     vo.placeModel = placeModel;
     vo.demo = inputOpt->count() == 0 && placeModel.empty();
     vo.walkable = walkable;
-    for (const auto& [text, slot, name] : {std::tuple{&spawn, &vo.spawn, "--spawn"}, std::tuple{&goal, &vo.goal, "--goal"}}) {
+    for (const auto& [text, slot, name] :
+         {std::tuple{&spawn, &vo.spawn, "--spawn"}, std::tuple{&goal, &vo.goal, "--goal"}}) {
       if (text->empty()) continue;
-      const auto v = arsurf::core::parseNumbers(*text, 3);
-      if (!v) return usage(std::string(name) + " takes x,y,z in metres, got '" + *text + "'");
-      *slot = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
+      *slot = arsurf::core::parseVector3(*text);
+      if (!*slot) return usage(std::string(name) + " takes x,y,z in metres, got '" + *text + "'");
     }
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (!shot.path.empty() && (offscreen || !display)) return arsurf::app::runOffscreen(vo, shot);

@@ -19,9 +19,9 @@ nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 
 int runPath(const PathOptions& o) {
   auto point = [](const std::string& text, const char* what) -> core::Result<Eigen::Vector3f> {
-    const auto v = core::parseNumbers(text, 3);
+    const auto v = core::parseVector3(text);
     if (!v) return core::Error{std::string(what) + " takes x,y,z in metres, got '" + text + "'"};
-    return Eigen::Vector3f(Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>());
+    return *v;
   };
   auto from = point(o.from, "--from");
   if (!from) return fail(from.error().message);

@@ -16,9 +16,8 @@ namespace arsurf::app {
 int runPlace(const PlaceOptions& o) {
   std::optional<Eigen::Vector3f> at;
   if (!o.at.empty()) {
-    const auto v = core::parseNumbers(o.at, 3);
-    if (!v) return fail("--at takes x,y,z in metres, got '" + o.at + "'");
-    at = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
+    at = core::parseVector3(o.at);
+    if (!at) return fail("--at takes x,y,z in metres, got '" + o.at + "'");
   }
   auto model = loadModel(o.model);  // before detection: a broken model fails fast
   if (!model) return fail(model.error().message);

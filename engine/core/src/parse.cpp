@@ -25,6 +25,12 @@ std::optional<std::vector<double>> parseNumbers(std::string_view text, std::size
   return out;
 }
 
+std::optional<Eigen::Vector3f> parseVector3(std::string_view text) {
+  const auto v = parseNumbers(text, 3);
+  if (!v) return std::nullopt;
+  return Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
+}
+
 std::string formatVector(const Eigen::Vector3f& v) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%.2f, %.2f, %.2f", double(v.x()), double(v.y()), double(v.z()));

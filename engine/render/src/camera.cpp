@@ -21,10 +21,9 @@ constexpr float kMinPolar = 0.01f;
 constexpr float kMinDistance = 1e-3f;  // m
 
 bool parseVector(std::string_view text, Eigen::Vector3f& out) {
-  const auto v = core::parseNumbers(text, 3);
-  if (!v) return false;
-  out = Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]).cast<float>();
-  return true;
+  const auto v = core::parseVector3(text);
+  if (v) out = *v;
+  return v.has_value();
 }
 
 }  // namespace

@@ -20,5 +20,11 @@ TEST(ParseNumbers, RefusesAnythingButNumbers) {
     EXPECT_FALSE(parseNumbers(bad, 3)) << "'" << bad << "'";
 }
 
+TEST(ParseVector3, ThreeNumbersAsAVectorOrNothing) {
+  EXPECT_EQ(parseVector3("0.5,-1,2"), Eigen::Vector3f(0.5f, -1.0f, 2.0f));
+  EXPECT_FALSE(parseVector3("1,2"));
+  EXPECT_FALSE(parseVector3("1,2,nan"));
+}
+
 }  // namespace
 }  // namespace arsurf::core
