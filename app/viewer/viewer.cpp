@@ -741,8 +741,14 @@ struct Viewer::State {
     return out;
   }
 
+  // The placed models changed: they are the navigation's towers too. Then draw.
   void updateOverlays() {
     navigation.setObstacles(towers());
+    drawOverlays();
+  }
+
+  // The overlays as they are now (the walker moves every frame; the towers have not changed).
+  void drawOverlays() {
     auto o = std::make_shared<render::Overlays>();
     for (const Placed& p : placed)
       o->models.push_back({p.model, ar::modelPose(*p.model, p.placement, p.heightM, p.yawDeg)});
@@ -764,15 +770,15 @@ struct Viewer::State {
     auto st = what == NavPick::Spawn ? navigation.setSpawn(p) : navigation.setGoal(p);
     message = st ? std::string() : st.error().message;
     messageIsError = !st;
-    updateOverlays();
+    drawOverlays();
   }
 
   void navPanel() {
     if (!ImGui::CollapsingHeader("Navigation")) return;
     bool on = navigation.enabled();
-    if (ImGui::Checkbox("navigation", &on)) navigation.enable(on), updateOverlays();
+    if (ImGui::Checkbox("navigation", &on)) navigation.enable(on), drawOverlays();
     ImGui::SameLine();
-    if (ImGui::Checkbox("walkable ground", &showWalkable)) updateOverlays();
+    if (ImGui::Checkbox("walkable ground", &showWalkable)) drawOverlays();
     ImGui::BeginDisabled(!hasScene);
     if (ImGui::Button(navPick == NavPick::Spawn ? "Click the spawn..." : "Spawn"))
       navPick = navPick == NavPick::Spawn ? NavPick::None : NavPick::Spawn, navigation.enable(true);
@@ -942,7 +948,7 @@ bool Viewer::settle(double timeoutSeconds) {
   s_->takeNews();
   if (s_->navigation.enabled()) {
     idle = s_->navigation.waitIdle(timeoutSeconds) && idle;
-    s_->updateOverlays();
+    s_->drawOverlays();
   }
   return idle;
 }
@@ -953,7 +959,7 @@ core::Status Viewer::setNavigation(const Eigen::Vector3f& spawn, const Eigen::Ve
   s.navigation.waitIdle(600.0);
   if (auto st = s.navigation.setSpawn(spawn); !st) return st;
   if (auto st = s.navigation.setGoal(goal); !st) return st;
-  s.updateOverlays();
+  s.drawOverlays();
   return {};
 }
 
@@ -1023,7 +1029,7 @@ void Viewer::frame(int width, int height) {
   s.handleKeys();
   if (s.navigation.enabled()) {  // the walker walks: a pose change each frame, nothing uploaded again
     s.navigation.update(double(ImGui::GetIO().DeltaTime));
-    s.updateOverlays();
+    s.drawOverlays();
   }
 
   auto v = s.view;
