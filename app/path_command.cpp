@@ -61,9 +61,7 @@ int runPath(const PathOptions& o) {
   if (!start) return fail(start.error().message);
   auto goal = snap(*to, "--to");
   if (!goal) return fail(goal.error().message);
-  std::vector<std::uint8_t> blocked(map.graph.nodes(), 0);
-  for (const nav::Obstacle& ob : obstacles)
-    for (std::uint32_t n : nav::nodesBlockedBy(map, ob)) blocked[n] = 1;
+  const std::vector<std::uint8_t> blocked = nav::blockedMask(map, obstacles);
   const bool startBlocked = blocked[*start] != 0, goalBlocked = blocked[*goal] != 0;
   const auto path = nav::aStar(map.graph, *start, *goal, blocked);
   const std::optional<nav::Path> smooth = path ? std::optional(nav::smoothPath(map, *path, blocked)) : std::nullopt;

@@ -96,8 +96,12 @@ void Navigation::takeBuilt() {
   tiles_.reset();
   spawn_ = spawnAt_ ? snap(*spawnAt_) : std::nullopt;
   goal_ = goalAt_ ? snap(*goalAt_) : std::nullopt;
-  setObstacles(obstacles_);
-  replan(true);
+  blocked_ = blockedBy(obstacles_);
+  replan(true);  // one plan on the new map, with the towers already blocked
+}
+
+std::vector<std::uint8_t> Navigation::blockedBy(const std::vector<nav::Obstacle>& obstacles) const {
+  return map_ ? nav::blockedMask(*map_, obstacles) : std::vector<std::uint8_t>{};
 }
 
 bool Navigation::waitIdle(double timeoutSeconds) {
@@ -146,9 +150,7 @@ void Navigation::setPath(std::optional<nav::Path> p) {
 void Navigation::setObstacles(std::vector<nav::Obstacle> obstacles) {
   obstacles_ = std::move(obstacles);
   if (!map_) return;
-  std::vector<std::uint8_t> blocked(map_->graph.nodes(), 0);
-  for (const nav::Obstacle& o : obstacles_)
-    for (std::uint32_t n : nav::nodesBlockedBy(*map_, o)) blocked[n] = 1;
+  std::vector<std::uint8_t> blocked = blockedBy(obstacles_);
   if (blocked == blocked_ && planner_) return;
   if (planner_ && blocked_.size() == blocked.size()) {
     // D* Lite: the walker goes on from the node of its path nearest to where it is; only the changed nodes are

@@ -67,6 +67,7 @@ class Navigation {
  private:
   core::Status setEnd(bool spawn, const Eigen::Vector3f& p);
   void clearMap();
+  std::vector<std::uint8_t> blockedBy(const std::vector<nav::Obstacle>& obstacles) const;  // per node of map_
   void startBuild();
   void takeBuilt();
   void replan(bool fresh);

@@ -109,6 +109,13 @@ std::vector<std::uint32_t> nodesBlockedBy(const NavMap& map, const Obstacle& o) 
   return out;
 }
 
+std::vector<std::uint8_t> blockedMask(const NavMap& map, const std::vector<Obstacle>& obstacles) {
+  std::vector<std::uint8_t> blocked(map.graph.nodes(), 0);
+  for (const Obstacle& o : obstacles)
+    for (std::uint32_t n : nodesBlockedBy(map, o)) blocked[n] = 1;
+  return blocked;
+}
+
 // ---- D* Lite (Koenig & Likhachev 2002, Fig. 4): g and rhs are distances to the goal; the queue holds the
 // inconsistent nodes (g ≠ rhs); km keeps old keys valid as the start moves.
 

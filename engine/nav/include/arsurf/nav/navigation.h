@@ -38,6 +38,9 @@ struct Obstacle {
 // within the agent's height of its base along up.
 std::vector<std::uint32_t> nodesBlockedBy(const NavMap& map, const Obstacle& o);
 
+// All the obstacles' nodes as a mask over the map's nodes (1 = blocked), as aStar and smoothPath take it.
+std::vector<std::uint8_t> blockedMask(const NavMap& map, const std::vector<Obstacle>& obstacles);
+
 // D* Lite: plans from the goal back, so that when the agent moves (setStart) and nodes are blocked or unblocked
 // (setBlocked) only the affected part of the search is repaired by plan().
 class DStarLite {
