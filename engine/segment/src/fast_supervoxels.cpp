@@ -29,9 +29,11 @@ class FastBuilder final : public SupervoxelBuilder {
     const int w = static_cast<int>(cloud.width), h = static_cast<int>(cloud.height);
     const double fx = cloud.intrinsics ? cloud.intrinsics->fx : core::Intrinsics{}.fx;
     // The cell: VCCS's seed spacing in its camera space (radians) as pixels, over 2.5 — calibrated so that the
-    // built-in room gets about as many supervoxels as VCCS gives it. Quadtree sizes: a power of two, 4..64 px.
+    // built-in room gets about as many supervoxels as VCCS gives it (16.8 px at the defaults) — as the largest
+    // power of two not above 1.5 times that, within 4..64 px (quadtree sizes): 16 px at the defaults.
+    const double target = double(params.seedResolution) * fx / 2.5;
     int cell = 4;
-    while (cell < 64 && double(cell) * 2.0 <= double(params.seedResolution) * fx / 2.5 * 1.5) cell *= 2;
+    while (cell < 64 && 2.0 * cell <= 1.5 * target) cell *= 2;
     const core::DepthNoise noise;
 
     std::vector<std::int32_t> assignment(cloud.size(), -1);
