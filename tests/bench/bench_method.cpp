@@ -10,6 +10,8 @@ namespace {
 
 class Ours final : public Method {
  public:
+  explicit Ours(core::SupervoxelParams::Method supervoxels) { params_.supervoxels.method = supervoxels; }
+
   core::Status prepare(const core::Cloud& cloud) override {
     cloud_ = &cloud;
     return {};
@@ -17,7 +19,7 @@ class Ours final : public Method {
 
   core::Result<MethodRun> run() override {
     // detectSurfaces builds a fresh Pipeline, so nothing is cached from an earlier repeat.
-    auto seg = segment::detectSurfaces(*cloud_, core::DetectParams{});
+    auto seg = segment::detectSurfaces(*cloud_, params_);
     if (!seg) return seg.error();
     MethodRun out;
     for (const auto& t : seg->timings) out.stages.push_back({t.stage, t.ms});
@@ -32,6 +34,7 @@ class Ours final : public Method {
   }
 
  private:
+  core::DetectParams params_;
   const core::Cloud* cloud_ = nullptr;
 };
 
@@ -39,7 +42,8 @@ class Ours final : public Method {
 
 const std::vector<MethodInfo>& methodCatalogue() {
   static const std::vector<MethodInfo> kMethods = {
-      {"ours", "ours", false},
+      {"ours", "ours (VCCS)", false},
+      {"fast", "ours (fast)", true},
       {"lccp", "VCCS+LCCP", false},
       {"omps", "OrganizedMultiPlane", true},
       {"rg", "RegionGrowing", false},
@@ -53,12 +57,13 @@ const MethodInfo* findMethod(std::string_view key) {
   return nullptr;
 }
 
-std::unique_ptr<Method> makeOurs() {
-  return std::make_unique<Ours>();
+std::unique_ptr<Method> makeOurs(core::SupervoxelParams::Method supervoxels) {
+  return std::make_unique<Ours>(supervoxels);
 }
 
 std::unique_ptr<Method> makeMethod(std::string_view key) {
-  if (key == "ours") return makeOurs();
+  if (key == "ours") return makeOurs(core::SupervoxelParams::Method::Vccs);
+  if (key == "fast") return makeOurs(core::SupervoxelParams::Method::Fast);
   if (key == "lccp") return makeVccsLccp(core::DetectParams{}.supervoxels);
   if (key == "omps") return makeOrganizedMultiPlane();
   if (key == "rg") return makeRegionGrowing();

@@ -45,8 +45,8 @@ struct MethodInfo {
 const std::vector<MethodInfo>& methodCatalogue();
 const MethodInfo* findMethod(std::string_view key);
 
-// The arsurf pipeline at default parameters (core::DetectParams{}).
-std::unique_ptr<Method> makeOurs();
+// The arsurf pipeline at default parameters (core::DetectParams{}) but for the supervoxel builder.
+std::unique_ptr<Method> makeOurs(core::SupervoxelParams::Method supervoxels);
 // PCL's VCCS with `supervoxels` (ours' defaults, so both start from the same over-segmentation), then
 // pcl::LCCPSegmentation (Stein et al. 2014) with the PCL tutorial's settings.
 std::unique_ptr<Method> makeVccsLccp(const core::SupervoxelParams& supervoxels);

@@ -42,12 +42,16 @@ std::string loadAverage() {
   return (f >> one) ? one : "unknown";
 }
 
-// The ours measurement on the same cloud, when it ran: the denominator of every ratio.
+// The denominator of every ratio: ours with the fast supervoxels when that ran on the cloud (it runs on organized
+// clouds only), else ours with VCCS.
 const Measurement* oursOf(const CloudResult& r) {
-  for (const auto& m : r.methods)
-    if (m.method.key == "ours" && m.measurement.ok()) return &m.measurement;
+  for (const char* key : {"fast", "ours"})
+    for (const auto& m : r.methods)
+      if (m.method.key == key && m.measurement.ok()) return &m.measurement;
   return nullptr;
 }
+
+bool isReference(const CloudResult& r, const Measurement& m) { return oursOf(r) == &m; }
 
 std::string ratioText(const Measurement& m, const Measurement* ours) {
   if (!ours || ours->totalMs <= 0.0) return "";
@@ -123,7 +127,7 @@ void printCloudBlock(std::ostream& out, const CloudResult& r) {
     out << stagesText(m, " | ", " ms") << "\n";
     out << fmt("  %-22s", "")
         << fmt("total %.3f s (runs %.3f–%.3f s)", m.totalMs / 1000.0, m.fastestMs / 1000.0, m.slowestMs / 1000.0);
-    if (method.key != "ours" && ours) out << "  = " << ratioText(m, ours) << " ours";
+    if (!isReference(r, m) && ours) out << "  = " << ratioText(m, ours) << " ours";
     out << "\n";
     out << fmt("  %-22s", "")
         << fmt("peak %.1f MB, %.1f MB above the loaded cloud%s", m.peakMb, m.peakAboveCloudMb(),
@@ -141,7 +145,7 @@ void printCloudBlock(std::ostream& out, const CloudResult& r) {
   if (ours) {
     // The line the README quotes: each PCL method's time against ours.
     for (const auto& [method, m] : r.methods)
-      if (method.key != "ours" && m.ok())
+      if (!isReference(r, m) && m.ok())
         out << fmt("    %s %.3f s = %s ours (%.3f s)\n", method.label.c_str(), m.totalMs / 1000.0,
                    ratioText(m, ours).c_str(), ours->totalMs / 1000.0);
   }
@@ -164,7 +168,7 @@ std::string markdownTable(const std::vector<CloudResult>& results, const std::ve
         md << "| " << cloud << " | " << method.label << " | not run: " << m.error << " | | | | | | | | |\n";
         continue;
       }
-      const std::string ratio = method.key == "ours" ? "1×" : ratioText(m, ours);
+      const std::string ratio = isReference(r, m) ? "1×" : ratioText(m, ours);
       std::string hoover = "–", f1 = "–", table = "–";
       if (m.quality) {
         hoover = fmt("%d/%d", m.quality->correct, m.quality->groundTruthRegions);
@@ -178,7 +182,7 @@ std::string markdownTable(const std::vector<CloudResult>& results, const std::ve
     }
   }
   md << "\nTimes: wall clock, median over the runs; \"× ours\" = the method's total / ours' total on the same "
-        "cloud. Peak MB: ru_maxrss of the process running the method (its high-water mark reset once the cloud "
+        "cloud (ours with the fast supervoxels where they ran, else with VCCS). Peak MB: ru_maxrss of the process running the method (its high-water mark reset once the cloud "
         "was loaded); above cloud = peak − VmRSS after loading. Quality against the per-point ground truth "
         "(built-in scenes: surfaces; mOSD: objects, parts merged, so a surface detector splitting a box into "
         "faces over-segments it): Hoover correct detections / ground-truth regions, IoU-matched F1, and the "

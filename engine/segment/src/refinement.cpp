@@ -30,45 +30,41 @@ class NoiseAt {
   std::optional<Eigen::Vector3f> origin_;
 };
 
-void classify(const core::Cloud& cloud, const SupervoxelGraph& graph, const core::RefineParams& params,
-              const NoiseAt& sigmaAt, RefinedSurface& s) {
-  const core::Plane plane = s.fit.plane();
-  // The robust spread of the points about their least-squares plane, in units of the sensor's σ: 1.4826 × the
-  // median |distance| / σ (the MAD estimate of a standard deviation). Robust, so that a table which absorbed the
-  // foot of an object at its border is still a plane, while a cylinder or a sphere — whose points depart from any
-  // plane everywhere — is not.
-  std::vector<float> r;
-  r.reserve(s.fit.count);
-  for (std::uint32_t sv : s.supervoxels)
-    for (std::uint32_t p : graph.points(sv)) {
-      const Eigen::Vector3f& x = cloud.positions[p];
-      r.push_back(static_cast<float>(std::abs(static_cast<double>(plane.signedDistance(x))) / sigmaAt(x)));
-    }
-  if (!r.empty()) {
-    std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
-    s.normalizedRms = 1.4826f * r[r.size() / 2];
+// The point-weighted q-quantile of (value, points) pairs; sorts them. 0 when empty.
+float weightedQuantile(std::vector<std::pair<float, std::uint32_t>>& v, std::uint64_t num, std::uint64_t den) {
+  if (v.empty()) return 0.0f;
+  std::sort(v.begin(), v.end());
+  std::uint64_t total = 0, acc = 0;
+  for (const auto& [value, points] : v) total += points;
+  for (const auto& [value, points] : v) {
+    acc += points;
+    if (acc * den >= total * num) return value;
   }
+  return v.back().first;
+}
+
+void classify(const SupervoxelGraph& graph, const core::RefineParams& params, const NoiseAt& sigmaAt,
+              RefinedSurface& s, std::vector<std::pair<float, std::uint32_t>>& scratch) {
+  const core::Plane plane = s.fit.plane();
+  // The spread of the points about their least-squares plane, in units of the sensor's σ: the point-weighted
+  // median, over the surface's supervoxels, of each one's RMS distance to the plane (exact from its moments) over
+  // σ at its centroid. A median, so that a table which absorbed the foot of an object at its border is still a
+  // plane, while a cylinder or a sphere — whose supervoxels depart from any plane everywhere — is not; over
+  // supervoxels, not points, so that it costs the surface's supervoxels, not its points.
+  scratch.clear();
+  for (std::uint32_t sv : s.supervoxels) {
+    const double rms = std::sqrt(graph.moments[sv].meanSquaredDistance(plane));
+    scratch.emplace_back(static_cast<float>(rms / sigmaAt(graph.centroids[sv])), graph.pointCount(sv));
+  }
+  s.normalizedRms = weightedQuantile(scratch, 1, 2);
 
   // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
   // slivers at depth edges have few points and noisy normals, and must not make a wall "curved".
-  std::vector<std::pair<float, std::uint32_t>> angles;  // (degrees, points)
-  angles.reserve(s.supervoxels.size());
-  std::uint64_t total = 0;
-  for (std::uint32_t sv : s.supervoxels) {
-    const auto deg = static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal)));
-    angles.emplace_back(deg, graph.pointCount(sv));
-    total += graph.pointCount(sv);
-  }
-  std::sort(angles.begin(), angles.end());
-  std::uint64_t acc = 0;
-  s.normalSpreadDeg = angles.empty() ? 0.0f : angles.back().first;
-  for (const auto& [deg, points] : angles) {
-    acc += points;
-    if (acc * 10 >= total * 9) {
-      s.normalSpreadDeg = deg;
-      break;
-    }
-  }
+  scratch.clear();
+  for (std::uint32_t sv : s.supervoxels)
+    scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
+                         graph.pointCount(sv));
+  s.normalSpreadDeg = weightedQuantile(scratch, 9, 10);
 
   const bool flat = s.normalizedRms <= params.planeRmsSigmas && s.normalSpreadDeg <= params.planeNormalSpreadDeg;
   s.type = flat ? core::SurfaceType::Plane : core::SurfaceType::Curved;
@@ -105,7 +101,8 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
 
   // 2. Plane or curved.
   const NoiseAt sigmaAt(cloud, params);
-  for (RefinedSurface& s : surfaces) classify(cloud, graph, params, sigmaAt, s);
+  std::vector<std::pair<float, std::uint32_t>> scratch;
+  for (RefinedSurface& s : surfaces) classify(graph, params, sigmaAt, s, scratch);
 
   // 3. Planar recombination, largest first: each plane joins the first (largest) plane group whose current
   // least-squares plane it matches — normals within mergeAngle, and each centroid within mergeDistance of the
@@ -144,7 +141,7 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   }
   // Recombined planes: measure again (the type stays plane: only planes were joined, on their planes' terms).
   for (std::size_t gi : planeGroups) {
-    classify(cloud, graph, params, sigmaAt, merged[gi]);
+    classify(graph, params, sigmaAt, merged[gi], scratch);
     merged[gi].type = core::SurfaceType::Plane;
   }
 

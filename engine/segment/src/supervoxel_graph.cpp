@@ -40,40 +40,48 @@ SupervoxelGraph buildSupervoxelGraph(const core::Cloud& cloud, std::vector<std::
   for (std::size_t i = 0; i < n; ++i)
     if (assignment[i] >= 0) g.pointIndices[fill[static_cast<std::size_t>(assignment[i])]++] = static_cast<std::uint32_t>(i);
 
-  // Moments, centroid and PCA normal of each supervoxel's own points.
   g.moments.resize(m);
+  for (std::size_t sv = 0; sv < m; ++sv)
+    for (std::uint32_t p : g.points(sv)) g.moments[sv].add(cloud.positions[p]);
+
+  // Adjacency in the dense numbering: drop edges to dropped supervoxels.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> e;
+  e.reserve(edges.size());
+  for (auto [a, b] : edges) {
+    if (a >= remap.size() || b >= remap.size()) continue;
+    const std::int32_t ra = remap[a], rb = remap[b];
+    if (ra < 0 || rb < 0) continue;
+    e.emplace_back(static_cast<std::uint32_t>(ra), static_cast<std::uint32_t>(rb));
+  }
+  g.pointToSupervoxel = std::move(assignment);
+  finishSupervoxelGraph(cloud, g, std::move(e));
+  return g;
+}
+
+void finishSupervoxelGraph(const core::Cloud& cloud, SupervoxelGraph& g,
+                           std::vector<std::pair<std::uint32_t, std::uint32_t>> edges) {
+  const std::size_t m = g.moments.size();
   g.centroids.resize(m);
   g.normals.resize(m);
   const auto origin = cloud.sensorOrigin();
   g.orientedNormals = origin.has_value();
   for (std::size_t s = 0; s < m; ++s) {
-    core::Moments& mo = g.moments[s];
-    for (std::uint32_t p : g.points(s)) mo.add(cloud.positions[p]);
-    const core::PcaFit fit = mo.pca();
+    const core::PcaFit fit = g.moments[s].pca();
     g.centroids[s] = fit.centroid;
     g.normals[s] = origin ? core::orientToward(fit.normal, fit.centroid, *origin) : fit.normal;
   }
 
-  // Adjacency: remap, drop self loops and dropped supervoxels, symmetrize, sort, deduplicate.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> e;
-  e.reserve(edges.size() * 2);
-  for (auto [a, b] : edges) {
-    if (a >= remap.size() || b >= remap.size()) continue;
-    const std::int32_t ra = remap[a], rb = remap[b];
-    if (ra < 0 || rb < 0 || ra == rb) continue;
-    e.emplace_back(static_cast<std::uint32_t>(ra), static_cast<std::uint32_t>(rb));
-    e.emplace_back(static_cast<std::uint32_t>(rb), static_cast<std::uint32_t>(ra));
-  }
-  std::sort(e.begin(), e.end());
-  e.erase(std::unique(e.begin(), e.end()), e.end());
+  // Adjacency: drop self loops and out-of-range ends, symmetrize, sort, deduplicate.
+  const std::size_t n = edges.size();
+  for (std::size_t i = 0; i < n; ++i) edges.emplace_back(edges[i].second, edges[i].first);
+  std::erase_if(edges, [m](const auto& e) { return e.first == e.second || e.first >= m || e.second >= m; });
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   g.adjOffsets.assign(m + 1, 0);
-  for (auto [a, b] : e) ++g.adjOffsets[a + 1];
+  for (auto [a, b] : edges) ++g.adjOffsets[a + 1];
   for (std::size_t i = 0; i < m; ++i) g.adjOffsets[i + 1] += g.adjOffsets[i];
-  g.adjIndices.resize(e.size());
-  for (std::size_t i = 0; i < e.size(); ++i) g.adjIndices[i] = e[i].second;  // e is sorted by first, then second
-
-  g.pointToSupervoxel = std::move(assignment);
-  return g;
+  g.adjIndices.resize(edges.size());
+  for (std::size_t i = 0; i < edges.size(); ++i) g.adjIndices[i] = edges[i].second;  // sorted by first, then second
 }
 
 }  // namespace arsurf::segment

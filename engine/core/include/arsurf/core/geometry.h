@@ -58,12 +58,23 @@ class Moments {
     ss_ += weight * q * q.transpose();
   }
   void merge(const Moments& o);
+  // Moments given as sums about `ref`: weight n, Σ(p − ref) and Σ(p − ref)(p − ref)ᵀ (from an accumulator of
+  // its own, such as a per-cell one in float).
+  static Moments fromSums(const Eigen::Vector3d& ref, double n, const Eigen::Vector3d& s, const Eigen::Matrix3d& ss) {
+    Moments m;
+    m.ref_ = ref, m.n_ = n, m.s_ = s, m.ss_ = ss;
+    return m;
+  }
 
   double weight() const { return n_; }
   bool empty() const { return n_ <= 0.0; }
   Eigen::Vector3f mean() const { return (ref_ + s_ / n_).cast<float>(); }
   Eigen::Matrix3d covariance() const;  // population covariance, m²
   PcaFit pca() const;
+  // The smallest eigenvalue of the covariance (m²): the mean squared distance to the least-squares plane.
+  double planeVariance() const;
+  // The mean squared distance of the points to a plane (m²), exactly, from the moments: nᵀΣn + (n·mean + d)².
+  double meanSquaredDistance(const Plane& plane) const;
 
  private:
   Eigen::Vector3d ref_ = Eigen::Vector3d::Zero();

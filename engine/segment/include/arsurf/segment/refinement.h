@@ -16,7 +16,7 @@ namespace arsurf::segment {
 struct RefinedSurface {
   core::SurfaceType type = core::SurfaceType::Plane;
   core::PcaFit fit;                      // least-squares plane of the surface's points
-  float normalizedRms = 0.0f;            // robust (MAD) spread of distance to the plane / σ at the point's depth
+  float normalizedRms = 0.0f;            // point-weighted median over supervoxels of RMS distance to the plane / σ
   float normalSpreadDeg = 0.0f;          // point-weighted 90th percentile angle, supervoxel normals to the plane normal
   std::vector<std::uint32_t> supervoxels;
 };

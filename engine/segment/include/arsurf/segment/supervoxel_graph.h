@@ -43,4 +43,10 @@ SupervoxelGraph buildSupervoxelGraph(const core::Cloud& cloud, std::vector<std::
                                      std::span<const std::pair<std::uint32_t, std::uint32_t>> edges,
                                      std::uint32_t minPoints = 3);
 
+// The last step of every builder: given g's points and moments, fits each supervoxel's centroid and normal
+// (oriented toward the cloud's sensor origin when it has one) and builds the adjacency from an edge list over g's
+// supervoxel indices (any order, duplicates and both directions allowed; self loops dropped).
+void finishSupervoxelGraph(const core::Cloud& cloud, SupervoxelGraph& g,
+                           std::vector<std::pair<std::uint32_t, std::uint32_t>> edges);
+
 }  // namespace arsurf::segment
