@@ -48,22 +48,29 @@ Orientation orientationOf(const Eigen::Vector3f& normal, const Eigen::Vector3f& 
   return Orientation::Sloped;
 }
 
-// Area of an organized surface: the sum of the triangles of its grid cells (pixel quads whose four corners all
-// belong to the surface), so it is exact for a noise-free plane and needs no intrinsics.
-void organizedArea(const core::Cloud& cloud, const std::vector<std::uint32_t>& labels, std::vector<double>& area) {
-  const std::uint32_t w = cloud.width, h = cloud.height;
-  for (std::uint32_t v = 0; v + 1 < h; ++v) {
-    for (std::uint32_t u = 0; u + 1 < w; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
-      const std::uint32_t l = labels[i];
-      if (l == 0 || labels[i + 1] != l || labels[i + w] != l || labels[i + w + 1] != l) continue;
-      const Eigen::Vector3f& p00 = cloud.positions[i];
-      const Eigen::Vector3f& p10 = cloud.positions[i + 1];
-      const Eigen::Vector3f& p01 = cloud.positions[i + w];
-      const Eigen::Vector3f& p11 = cloud.positions[i + w + 1];
-      area[l] += 0.5 * static_cast<double>((p10 - p00).cross(p01 - p00).norm() + (p10 - p11).cross(p01 - p11).norm());
-    }
+// Area of an organized surface: the sum of its grid cells (pixel quads whose four corners all belong to the
+// surface), each ½‖(p11 − p00) × (p01 − p10)‖ — half the cross product of its diagonals, its vector area. Exact
+// for a noise-free plane, with no intrinsics needed; on a noisy one it does not add the noise's roughness to the
+// area as the sum of the quad's two triangles would; and it is one cross product a cell.
+void addQuadArea(const core::Cloud& cloud, const std::vector<std::uint32_t>& labels, std::uint32_t v,
+                 std::vector<double>& area) {
+  const std::uint32_t w = cloud.width;
+  const std::uint32_t* l0 = labels.data() + std::size_t(v) * w;
+  const std::uint32_t* l1 = l0 + w;
+  const Eigen::Vector3f* p0 = cloud.positions.data() + std::size_t(v) * w;
+  const Eigen::Vector3f* p1 = p0 + w;
+  for (std::uint32_t u = 0; u + 1 < w; ++u) {
+    const std::uint32_t l = l0[u];
+    if (l == 0 || l0[u + 1] != l || l1[u] != l || l1[u + 1] != l) continue;
+    const float ax = p1[u + 1].x() - p0[u].x(), ay = p1[u + 1].y() - p0[u].y(), az = p1[u + 1].z() - p0[u].z();
+    const float bx = p1[u].x() - p0[u + 1].x(), by = p1[u].y() - p0[u + 1].y(), bz = p1[u].z() - p0[u + 1].z();
+    const float cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+    area[l] += 0.5 * double(std::sqrt(cx * cx + cy * cy + cz * cz));
   }
+}
+
+void organizedArea(const core::Cloud& cloud, const std::vector<std::uint32_t>& labels, std::vector<double>& area) {
+  for (std::uint32_t v = 0; v + 1 < cloud.height; ++v) addQuadArea(cloud, labels, v, area);
 }
 
 // Area of an unorganized surface: each supervoxel's points projected on its own tangent plane, counted in square
@@ -119,17 +126,39 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   const std::size_t m = refined.surfaces.size();
   const std::vector<float> svCurv = supervoxelCurvature(graph, refined.labelOf);
 
-  out.labels.assign(n, 0);
-  out.curvature.assign(n, 0.0f);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!cloud.isValid(i)) {
-      out.curvature[i] = std::numeric_limits<float>::quiet_NaN();
-      continue;
+  // Labels, curvature and extent along the principal axes: one pass over the points.
+  out.labels.resize(n);
+  out.curvature.resize(n);
+  std::vector<Eigen::Vector3f> lo(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
+  std::vector<Eigen::Vector3f> hi(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
+  std::vector<Eigen::Matrix3f> axesT(m + 1, Eigen::Matrix3f::Identity());
+  std::vector<Eigen::Vector3f> origin(m + 1, Eigen::Vector3f::Zero());
+  for (std::size_t k = 0; k < m; ++k) {
+    axesT[k + 1] = refined.surfaces[k].fit.axes.transpose();
+    origin[k + 1] = refined.surfaces[k].fit.centroid;
+  }
+  // Row by row, so that an organized cloud's grid cells between a row and the one before are summed into the
+  // areas while both rows are in cache.
+  std::vector<double> area(m + 1, 0.0);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::size_t rowLength = cloud.organized() ? cloud.width : n;
+  for (std::size_t row = 0; row * rowLength < n; ++row) {
+    for (std::size_t i = row * rowLength, end = std::min(n, i + rowLength); i < end; ++i) {
+      const std::int32_t sv = graph.pointToSupervoxel[i];
+      if (sv < 0) {
+        out.labels[i] = 0;
+        out.curvature[i] = cloud.isValid(i) ? 0.0f : nan;
+        continue;
+      }
+      const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
+      out.labels[i] = l;
+      out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
+      if (l == 0) continue;
+      const Eigen::Vector3f q = axesT[l] * (cloud.positions[i] - origin[l]);
+      lo[l] = lo[l].cwiseMin(q);
+      hi[l] = hi[l].cwiseMax(q);
     }
-    const std::int32_t sv = graph.pointToSupervoxel[i];
-    if (sv < 0) continue;
-    out.labels[i] = refined.labelOf[static_cast<std::size_t>(sv)];
-    out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
+    if (cloud.organized() && row > 0) addQuadArea(cloud, out.labels, static_cast<std::uint32_t>(row - 1), area);
   }
 
   // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once).
@@ -147,10 +176,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     }
   }
 
-  std::vector<double> area(m + 1, 0.0);
-  if (cloud.organized()) {
-    organizedArea(cloud, out.labels, area);
-  } else {
+  if (!cloud.organized()) {
     for (std::size_t sv = 0; sv < graph.size(); ++sv)
       if (refined.labelOf[sv] != 0)
         area[refined.labelOf[sv]] += scatteredArea(cloud, graph, static_cast<std::uint32_t>(sv), kAreaCell);
@@ -181,19 +207,8 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     out.surfaces.push_back(s);
   }
 
-  // Extent along the principal axes: one pass over the labelled points.
-  std::vector<Eigen::Vector3f> lo(m, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
-  std::vector<Eigen::Vector3f> hi(m, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t l = out.labels[i];
-    if (l == 0) continue;
-    const core::PcaFit& f = refined.surfaces[l - 1].fit;
-    const Eigen::Vector3f q = f.axes.transpose() * (cloud.positions[i] - f.centroid);
-    lo[l - 1] = lo[l - 1].cwiseMin(q);
-    hi[l - 1] = hi[l - 1].cwiseMax(q);
-  }
   for (std::size_t k = 0; k < m; ++k)
-    if (out.surfaces[k].pointCount > 0) out.surfaces[k].extent = hi[k] - lo[k];
+    if (out.surfaces[k].pointCount > 0) out.surfaces[k].extent = hi[k + 1] - lo[k + 1];
 }
 
 }  // namespace arsurf::segment

@@ -1,5 +1,6 @@
 // Fast supervoxels for organized (depth-camera) clouds: image-space cells, split where they are not planar, cut
-// where the depth jumps. No PCL, no per-point allocation: a quadtree over the image grid and one labelling pass.
+// where the depth jumps. No PCL, no per-point allocation: three passes over the image grid (gather, partition,
+// connect) and a quadtree over 4×4-pixel blocks.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -18,35 +19,51 @@ constexpr float kDepthStep = 0.03f;
 constexpr int kBlock = 4;
 // Smaller pieces have no defined normal (as buildSupervoxelGraph's minPoints).
 constexpr std::uint32_t kMinPoints = 3;
-// assignment[] while building: an invalid pixel, and a valid one not yet in a supervoxel.
-constexpr std::int32_t kInvalid = -1, kUnassigned = -2;
+// assignment[] while building: an invalid pixel, and a valid one not yet in a supervoxel. Flood fills mark their
+// pieces −3, −4, … until the pieces are numbered.
+constexpr std::int32_t kInvalid = -1, kUnassigned = -2, kFirstPiece = -3;
 
 bool continuous(float za, float zb) { return std::abs(za - zb) <= kDepthStep * std::min(za, zb); }
 
-// One block's valid points: float sums about its first valid point (offsets of centimetres keep float exact
-// enough: the plane test needs variances of ~1e-6 m²), and its depth range.
-struct BlockSums {
-  float rx = 0, ry = 0, rz = 0;                          // reference: the first valid point
-  float sx = 0, sy = 0, sz = 0;                          // Σ q, q = p − ref
-  float sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;  // Σ q qᵀ
-  std::uint32_t n = 0;
-  // Depth breaks (neighbouring valid pixels not continuous) between two of the block's pixels, and across its
-  // left and its top border.
-  bool innerBreak = false, leftBreak = false, upBreak = false;
+// Sums of points: count, Σp and the upper triangle of Σppᵀ, in double about the camera origin. Organized clouds
+// are in the camera frame, within metres of the origin, where double keeps the variances of a 64×64-pixel cell
+// (~1e-6 m² against Σz²/n ~ 10 m²) to 1e-9 of themselves. Merging is adding.
+struct Sums {
+  double n = 0, x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
 
   void add(const Eigen::Vector3f& p) {
-    if (n == 0) rx = p.x(), ry = p.y(), rz = p.z();
-    const float x = p.x() - rx, y = p.y() - ry, z = p.z() - rz;
-    sx += x, sy += y, sz += z;
-    sxx += x * x, sxy += x * y, sxz += x * z, syy += y * y, syz += y * z, szz += z * z;
-    ++n;
+    const double px = p.x(), py = p.y(), pz = p.z();
+    n += 1, x += px, y += py, z += pz;
+    xx += px * px, xy += px * py, xz += px * pz, yy += py * py, yz += py * pz, zz += pz * pz;
+  }
+  Sums& operator+=(const Sums& o) {
+    n += o.n, x += o.x, y += o.y, z += o.z;
+    xx += o.xx, xy += o.xy, xz += o.xz, yy += o.yy, yz += o.yz, zz += o.zz;
+    return *this;
+  }
+  // Whether the smallest eigenvalue of the covariance (the mean squared distance to the least-squares plane) is
+  // at most t: exactly when C − tI is not positive definite, which Sylvester's criterion (every leading principal
+  // minor positive) tells with a few products and no eigen-decomposition.
+  bool planeVarianceAtMost(double t) const {
+    const double mx = x / n, my = y / n, mz = z / n;
+    const double a = xx / n - mx * mx - t, b = xy / n - mx * my, c = xz / n - mx * mz;
+    const double d = yy / n - my * my - t, e = yz / n - my * mz, f = zz / n - mz * mz - t;
+    const double minor2 = a * d - b * b;
+    const double det = a * (d * f - e * e) - b * (b * f - c * e) + c * (b * e - c * d);
+    return !(a > 0.0 && minor2 > 0.0 && det > 0.0);
   }
   core::Moments moments() const {
-    if (n == 0) return {};
     Eigen::Matrix3d ss;
-    ss << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
-    return core::Moments::fromSums({rx, ry, rz}, double(n), {sx, sy, sz}, ss);
+    ss << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+    return core::Moments::fromSums(Eigen::Vector3d::Zero(), n, {x, y, z}, ss);
   }
+};
+
+// One 4×4 block: the sums of its valid points, and where depth breaks (neighbouring valid pixels whose depths are
+// not continuous) run: between two of its pixels, across its left border, across its top border.
+struct Block {
+  Sums sums;
+  bool innerBreak = false, leftBreak = false, upBreak = false;
 };
 
 class FastBuilder final : public SupervoxelBuilder {
@@ -67,9 +84,9 @@ class FastBuilder final : public SupervoxelBuilder {
   }
 
  private:
-  // One build's state. Passes: gather (every pixel once: validity, block sums), partition (the quadtree over the
-  // blocks; each leaf's pixels written once, to the assignment and the point lists), connect (the pixel pairs on
-  // block borders only: inside a block, pieces are apart by construction).
+  // One build's state. Passes: gather (every pixel once: validity, block sums, depth breaks), partition (the
+  // quadtree over the blocks; each leaf's pixels written once, to the assignment and the point lists), connect
+  // (the pixel pairs on block borders only: inside a leaf, pieces are apart by construction).
   class Build {
    public:
     Build(const core::Cloud& cloud, const core::SupervoxelParams& params)
@@ -86,36 +103,42 @@ class FastBuilder final : public SupervoxelBuilder {
     }
 
     bool gather() {
-      g_.pointToSupervoxel.assign(cloud_.size(), kInvalid);
-      blocks_.assign(std::size_t(bw_) * std::size_t(bh_), BlockSums{});
+      auto& a = g_.pointToSupervoxel;
+      a.assign(cloud_.size(), kInvalid);
+      blocks_.assign(std::size_t(bw_) * std::size_t(bh_), Block{});
+      const Eigen::Vector3f* pos = cloud_.positions.data();
       std::size_t valid = 0;
-      const auto& pos = cloud_.positions;
       for (int y = 0; y < h_; ++y) {
-        BlockSums* row = &blocks_[std::size_t(y / kBlock) * std::size_t(bw_)];
+        Block* row = &blocks_[std::size_t(y / kBlock) * std::size_t(bw_)];
         const std::size_t base = std::size_t(y) * std::size_t(w_);
         const bool upInside = y % kBlock != 0;
         float left = std::numeric_limits<float>::quiet_NaN();  // z of the pixel to the left (NaN: invalid)
-        for (int x = 0; x < w_; ++x) {
-          const Eigen::Vector3f& p = pos[base + std::size_t(x)];
-          if (!std::isfinite(p.x())) {
-            left = std::numeric_limits<float>::quiet_NaN();
-            continue;
+        for (int x0 = 0; x0 < w_; x0 += kBlock) {
+          // The block's row of pixels, summed in registers first: one dependent add per block row, not per pixel.
+          Sums t;
+          Block& b = row[x0 / kBlock];
+          for (int x = x0; x < std::min(w_, x0 + kBlock); ++x) {
+            const std::size_t i = base + std::size_t(x);
+            const Eigen::Vector3f& p = pos[i];
+            if (!std::isfinite(p.x())) {
+              left = std::numeric_limits<float>::quiet_NaN();
+              continue;
+            }
+            a[i] = kUnassigned;
+            t.add(p);
+            // Comparisons with NaN are false: an invalid neighbour is no break.
+            if (std::abs(p.z() - left) > kDepthStep * std::min(p.z(), left)) (x > x0 ? b.innerBreak : b.leftBreak) = true;
+            left = p.z();
+            if (y > 0) {
+              const float up = pos[i - std::size_t(w_)].z();
+              if (std::abs(p.z() - up) > kDepthStep * std::min(p.z(), up)) (upInside ? b.innerBreak : b.upBreak) = true;
+            }
           }
-          g_.pointToSupervoxel[base + std::size_t(x)] = kUnassigned;
-          BlockSums& b = row[x / kBlock];
-          b.add(p);
-          ++valid;
-          // Comparisons with NaN are false: an invalid neighbour is no break.
-          if (std::abs(p.z() - left) > kDepthStep * std::min(p.z(), left))
-            (x % kBlock ? b.innerBreak : b.leftBreak) = true;
-          left = p.z();
-          if (y > 0) {
-            const float up = pos[base + std::size_t(x) - std::size_t(w_)].z();
-            if (std::abs(p.z() - up) > kDepthStep * std::min(p.z(), up)) (upInside ? b.innerBreak : b.upBreak) = true;
-          }
+          b.sums += t;
+          valid += std::size_t(t.n);
         }
       }
-      g_.pointIndices.reserve(valid);
+      g_.pointIndices.assign(valid + 1, 0);  // + 1: whole()'s branch-free writes go one past the last point
       return valid > 0;
     }
 
@@ -124,6 +147,7 @@ class FastBuilder final : public SupervoxelBuilder {
         if (progress.cancelled()) return false;
         for (int bx = 0; bx < bw_; bx += cellBlocks_) split(bx, by, cellBlocks_, sum(bx, by, cellBlocks_));
       }
+      g_.pointIndices.resize(filled_);  // less the points of pieces too small to keep
       return true;
     }
 
@@ -137,7 +161,7 @@ class FastBuilder final : public SupervoxelBuilder {
         if (!continuous(cloud_.positions[i].z(), cloud_.positions[j].z())) return;
         const auto lo = std::uint32_t(std::min(si, sj)), hi = std::uint32_t(std::max(si, sj));
         const std::uint64_t key = (std::uint64_t(lo) << 32) | hi;
-        if (key == last) return;  // the same pair as the border pixel before: most border pixels are
+        if (key == last) return;  // the same pair as the border pixel before it: most border pixels are
         last = key;
         edges_.emplace_back(lo, hi);
       };
@@ -156,23 +180,39 @@ class FastBuilder final : public SupervoxelBuilder {
     }
 
    private:
-    // The sums of the blocks of the square of n blocks at (bx, by), clipped to the image.
-    core::Moments sum(int bx, int by, int n) const {
-      core::Moments m;
+    static double square(double v) { return v * v; }
+    const Block& block(int bx, int by) const { return blocks_[std::size_t(by) * std::size_t(bw_) + std::size_t(bx)]; }
+
+    // The sums of the square of n blocks at (bx, by), clipped to the image.
+    Sums sum(int bx, int by, int n) const {
+      Sums s;
       for (int y = by; y < std::min(bh_, by + n); ++y)
-        for (int x = bx; x < std::min(bw_, bx + n); ++x) m.merge(blocks_[std::size_t(y) * std::size_t(bw_) + std::size_t(x)].moments());
-      return m;
+        for (int x = bx; x < std::min(bw_, bx + n); ++x) s += block(x, y).sums;
+      return s;
+    }
+
+    // Whether a depth break runs between two pixels of the square of n blocks at (bx, by).
+    bool broken(int bx, int by, int n) const {
+      for (int y = by; y < std::min(bh_, by + n); ++y)
+        for (int x = bx; x < std::min(bw_, bx + n); ++x) {
+          const Block& b = block(x, y);
+          if (b.innerBreak || (b.leftBreak && x > bx) || (b.upBreak && y > by)) return true;
+        }
+      return false;
     }
 
     // A square is kept whole when its points lie on a plane within 2 σ of the sensor's noise at their depth;
-    // otherwise it is split in four, down to one block.
-    void split(int bx, int by, int n, const core::Moments& m) {
+    // otherwise it is split in four, down to one block. A leaf crossed by a depth break is cut along it.
+    void split(int bx, int by, int n, const Sums& s) {
       if (bx >= bw_ || by >= bh_) return;
-      const bool planar = m.weight() < 3.0 || double(m.pca().eigenvalues.z()) <= square(2.0 * noise_.sigma(double(m.mean().z())));
+      const bool planar = s.n < 3.0 || s.planeVarianceAtMost(square(2.0 * noise_.sigma(s.z / s.n)));
       if (n > 1 && !planar) {
         const int half = n / 2;
         for (int dy = 0; dy < 2; ++dy)
-          for (int dx = 0; dx < 2; ++dx) split(bx + dx * half, by + dy * half, half, sum(bx + dx * half, by + dy * half, half));
+          for (int dx = 0; dx < 2; ++dx) {
+            const int cx = bx + dx * half, cy = by + dy * half;
+            split(cx, cy, half, sum(cx, cy, half));
+          }
         return;
       }
       const int x0 = bx * kBlock, y0 = by * kBlock, x1 = std::min(w_, (bx + n) * kBlock),
@@ -180,87 +220,125 @@ class FastBuilder final : public SupervoxelBuilder {
       if (broken(bx, by, n))
         pieces(x0, y0, x1, y1);
       else
-        whole(x0, y0, x1, y1, m);
+        whole(x0, y0, x1, y1, s);
     }
 
-    // Whether a depth break runs between two pixels of the square of n blocks at (bx, by).
-    bool broken(int bx, int by, int n) const {
-      for (int y = by; y < std::min(bh_, by + n); ++y)
-        for (int x = bx; x < std::min(bw_, bx + n); ++x) {
-          const BlockSums& b = blocks_[std::size_t(y) * std::size_t(bw_) + std::size_t(x)];
-          if (b.innerBreak || (b.leftBreak && x > bx) || (b.upBreak && y > by)) return true;
-        }
-      return false;
-    }
-
-    static double square(double v) { return v * v; }
-
-    // The valid pixels of [x0, x1) × [y0, y1) as one supervoxel with moments m (too few: in none).
-    void whole(int x0, int y0, int x1, int y1, const core::Moments& m) {
-      const bool keep = m.weight() >= double(kMinPoints);
+    // The valid pixels of [x0, x1) × [y0, y1) as one supervoxel with sums s (too few: in none).
+    void whole(int x0, int y0, int x1, int y1, const Sums& s) {
+      const bool keep = s.n >= double(kMinPoints);
       const std::int32_t id = keep ? std::int32_t(g_.moments.size()) : kInvalid;
-      auto& a = g_.pointToSupervoxel;
-      for (int y = y0; y < y1; ++y)
-        for (std::size_t i = std::size_t(y) * std::size_t(w_) + std::size_t(x0), e = i + std::size_t(x1 - x0); i < e;
-             ++i) {
-          if (a[i] != kUnassigned) continue;
-          a[i] = id;
-          if (keep) g_.pointIndices.push_back(std::uint32_t(i));
+      std::int32_t* a = g_.pointToSupervoxel.data();
+      std::uint32_t* out = g_.pointIndices.data();
+      for (int y = y0; y < y1; ++y) {
+        const std::size_t row = std::size_t(y) * std::size_t(w_);
+        // Branch-free: holes in the depth image would make every branch here a guess.
+        for (std::size_t i = row + std::size_t(x0), e = row + std::size_t(x1); i < e; ++i) {
+          const bool mine = a[i] == kUnassigned;
+          a[i] = mine ? id : a[i];
+          out[filled_] = std::uint32_t(i);
+          filled_ += mine && keep ? 1 : 0;
         }
-      if (keep) closeSupervoxel(m);
+      }
+      if (keep) closeSupervoxel(s.moments());
     }
 
-    // A square crossed by a depth break: each depth-connected piece of its valid pixels a supervoxel.
+    // A leaf crossed by a depth break: each depth-connected piece of its valid pixels (4-connected across
+    // continuous depth) a supervoxel. Two-pass connected components over the leaf (union-find on its local pixel
+    // indices), then one scan that numbers the pieces by their first pixel and lists each one's points in cloud
+    // order.
     void pieces(int x0, int y0, int x1, int y1) {
-      auto& a = g_.pointToSupervoxel;
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          const std::size_t seed = std::size_t(y) * std::size_t(w_) + std::size_t(x);
-          if (a[seed] != kUnassigned) continue;
-          // Flood fill over the square, 4-connected across continuous depth; `piece_` is both list and queue.
-          const std::int32_t id = std::int32_t(g_.moments.size());
-          piece_.assign(1, std::uint32_t(seed));
-          a[seed] = id;
-          for (std::size_t k = 0; k < piece_.size(); ++k) {
-            const std::uint32_t p = piece_[k];
-            const int px = int(p % std::uint32_t(w_)), py = int(p / std::uint32_t(w_));
-            const float zp = cloud_.positions[p].z();
-            const std::array<std::array<int, 2>, 4> nb{{{px - 1, py}, {px + 1, py}, {px, py - 1}, {px, py + 1}}};
-            for (const auto& [qx, qy] : nb) {
-              if (qx < x0 || qy < y0 || qx >= x1 || qy >= y1) continue;
-              const std::size_t q = std::size_t(qy) * std::size_t(w_) + std::size_t(qx);
-              if (a[q] != kUnassigned || !continuous(zp, cloud_.positions[q].z())) continue;
-              a[q] = id;
-              piece_.push_back(std::uint32_t(q));
-            }
-          }
-          if (piece_.size() < kMinPoints) {
-            for (std::uint32_t q : piece_) a[q] = kInvalid;
+      const int W = x1 - x0, H = y1 - y0;
+      std::int32_t* a = g_.pointToSupervoxel.data();
+      const Eigen::Vector3f* pos = cloud_.positions.data();
+      parent_.resize(std::size_t(W) * std::size_t(H));
+      auto find = [&](std::int32_t k) {
+        while (parent_[std::size_t(k)] != k) k = parent_[std::size_t(k)] = parent_[std::size_t(parent_[std::size_t(k)])];
+        return k;
+      };
+      auto unite = [&](std::int32_t p, std::int32_t q) {
+        p = find(p), q = find(q);
+        if (p != q) parent_[std::size_t(std::max(p, q))] = std::min(p, q);  // the root is the first pixel
+      };
+      for (int ly = 0; ly < H; ++ly) {
+        const std::size_t row = std::size_t(y0 + ly) * std::size_t(w_) + std::size_t(x0);
+        for (int lx = 0; lx < W; ++lx) {
+          const std::int32_t k = ly * W + lx;
+          const std::size_t i = row + std::size_t(lx);
+          if (a[i] != kUnassigned) {
+            parent_[std::size_t(k)] = -1;
             continue;
           }
-          std::sort(piece_.begin(), piece_.end());  // cloud order, as every builder's
-          core::Moments m;
-          for (std::uint32_t q : piece_) {
-            g_.pointIndices.push_back(q);
-            m.add(cloud_.positions[q]);
-          }
-          closeSupervoxel(m);
+          parent_[std::size_t(k)] = k;
+          const float z = pos[i].z();
+          if (lx > 0 && parent_[std::size_t(k - 1)] >= 0 && continuous(z, pos[i - 1].z())) unite(k, k - 1);
+          if (ly > 0 && parent_[std::size_t(k - W)] >= 0 && continuous(z, pos[i - std::size_t(w_)].z())) unite(k, k - W);
         }
+      }
+      // Number the pieces in the order of their first pixel (their roots) and count their points.
+      counts_.clear();
+      pieceOf_.assign(parent_.size(), -1);
+      for (std::int32_t k = 0; k < W * H; ++k) {
+        if (parent_[std::size_t(k)] < 0) continue;
+        const std::int32_t r = find(k);
+        if (r == k) {
+          pieceOf_[std::size_t(k)] = std::int32_t(counts_.size());
+          counts_.push_back(0);
+        }
+        pieceOf_[std::size_t(k)] = pieceOf_[std::size_t(r)];
+        ++counts_[std::size_t(pieceOf_[std::size_t(k)])];
+      }
+      // Pieces big enough become supervoxels; their point lists are laid out one after the other.
+      const std::size_t nPieces = counts_.size();
+      ids_.assign(nPieces, kInvalid);
+      starts_.assign(nPieces, 0);
+      pieceMoments_.assign(nPieces, core::Moments{});
+      std::size_t next = filled_;
+      std::int32_t id = std::int32_t(g_.moments.size());
+      for (std::size_t q = 0; q < nPieces; ++q) {
+        if (counts_[q] < kMinPoints) continue;
+        ids_[q] = id++;
+        starts_[q] = next;
+        next += counts_[q];
+      }
+      std::uint32_t* out = g_.pointIndices.data();
+      for (int ly = 0; ly < H; ++ly) {
+        const std::size_t row = std::size_t(y0 + ly) * std::size_t(w_) + std::size_t(x0);
+        for (int lx = 0; lx < W; ++lx) {
+          const std::int32_t q = pieceOf_[std::size_t(ly * W + lx)];
+          if (q < 0) continue;
+          const std::size_t i = row + std::size_t(lx);
+          a[i] = ids_[std::size_t(q)];
+          if (a[i] == kInvalid) continue;
+          out[starts_[std::size_t(q)]++] = std::uint32_t(i);
+          pieceMoments_[std::size_t(q)].add(pos[i]);
+        }
+      }
+      for (std::size_t q = 0; q < nPieces; ++q) {
+        if (ids_[q] == kInvalid) continue;
+        filled_ = starts_[q];  // each piece's list now ends where its start pointer stopped
+        closeSupervoxel(pieceMoments_[q]);
+      }
+      filled_ = next;
     }
 
-    // Closes the supervoxel whose points were just appended.
+    // Closes the supervoxel whose points were just listed.
     void closeSupervoxel(const core::Moments& m) {
       g_.moments.push_back(m);
-      g_.pointOffsets.push_back(std::uint32_t(g_.pointIndices.size()));
+      g_.pointOffsets.push_back(std::uint32_t(filled_));
     }
 
     const core::Cloud& cloud_;
     const int w_, h_, bw_, bh_;
     int cellBlocks_ = 4;
     const core::DepthNoise noise_;
-    std::vector<BlockSums> blocks_;
+    std::vector<Block> blocks_;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_;
-    std::vector<std::uint32_t> piece_;  // flood fill buffer, reused
+    // Connected components of the leaf being cut, reused: union-find parents (−1: not to label), each pixel's
+    // piece, and each piece's points, supervoxel id, list position and moments.
+    std::vector<std::int32_t> parent_, pieceOf_, ids_;
+    std::vector<std::size_t> counts_, starts_;
+    std::vector<core::Moments> pieceMoments_;
+    std::size_t filled_ = 0;             // points listed so far
     SupervoxelGraph g_;
   };
 };
