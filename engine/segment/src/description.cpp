@@ -48,30 +48,53 @@ Orientation orientationOf(const Eigen::Vector3f& normal, const Eigen::Vector3f& 
   return Orientation::Sloped;
 }
 
-// Area of an organized surface: the sum of its grid cells (pixel quads whose four corners all belong to the
-// surface), each ½‖(p11 − p00) × (p01 − p10)‖ — half the cross product of its diagonals, its vector area. Exact
-// for a noise-free plane, with no intrinsics needed; on a noisy one it does not add the noise's roughness to the
-// area as the sum of the quad's two triangles would; and it is one cross product a cell.
-void addQuadArea(const core::Cloud& cloud, const std::vector<std::uint32_t>& labels, std::uint32_t v,
-                 std::vector<double>& area) {
-  const std::uint32_t w = cloud.width;
-  const std::uint32_t* l0 = labels.data() + std::size_t(v) * w;
-  const std::uint32_t* l1 = l0 + w;
-  const Eigen::Vector3f* p0 = cloud.positions.data() + std::size_t(v) * w;
-  const Eigen::Vector3f* p1 = p0 + w;
-  for (std::uint32_t u = 0; u + 1 < w; ++u) {
-    const std::uint32_t l = l0[u];
-    if (l == 0 || l0[u + 1] != l || l1[u] != l || l1[u + 1] != l) continue;
-    const float ax = p1[u + 1].x() - p0[u].x(), ay = p1[u + 1].y() - p0[u].y(), az = p1[u + 1].z() - p0[u].z();
-    const float bx = p1[u].x() - p0[u + 1].x(), by = p1[u].y() - p0[u + 1].y(), bz = p1[u].z() - p0[u + 1].z();
-    const float cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-    area[l] += 0.5 * double(std::sqrt(cx * cx + cy * cy + cz * cz));
+// Area of an organized surface: the sum of its pixels' footprints. A pixel of a pinhole camera (pitch 1/fx by
+// 1/fy in x/z and y/z) seeing a surface of normal n at point p covers z³ / (fx·fy·|n·p|) of it — z²/(fx·fy) facing
+// the camera, more the more obliquely it is seen — so the footprints of a surface's pixels tile what the camera
+// sees of it. n is the point's supervoxel normal: fitted over many points, it keeps the sensor's depth noise out of
+// the area (the sum of triangles between neighbouring noisy points at 4 m measures the noise's roughness, not the
+// surface: +80 % on the built-in room's floor). Seen at grazing angles the footprint is capped at that of 85°.
+class PixelFootprint {
+ public:
+  explicit PixelFootprint(const core::Cloud& cloud) {
+    double fx = 0.0, fy = 0.0;
+    if (cloud.intrinsics) {
+      fx = cloud.intrinsics->fx, fy = cloud.intrinsics->fy;
+    } else {
+      fx = pitch(cloud, 1), fy = pitch(cloud, cloud.width);
+    }
+    scale_ = fx > 0.0 && fy > 0.0 ? 1.0 / (fx * fy) : 0.0;
   }
-}
+  // The footprint of a pixel at p on a surface of unit normal n, in m².
+  double operator()(const Eigen::Vector3f& p, const Eigen::Vector3f& n) const {
+    const double z = p.z(), range = p.norm();
+    if (!(range > 0.0)) return 0.0;
+    const double np = std::max(std::abs(double(n.dot(p))), kMinCosine * range);  // |n·p| = range · cos
+    return scale_ * z * z * z / np;
+  }
 
-void organizedArea(const core::Cloud& cloud, const std::vector<std::uint32_t>& labels, std::vector<double>& area) {
-  for (std::uint32_t v = 0; v + 1 < cloud.height; ++v) addQuadArea(cloud, labels, v, area);
-}
+ private:
+  static constexpr double kMinCosine = 0.0871557;  // cos 85°
+
+  // An organized cloud without intrinsics: its focal length in pixels, from the step of x/z (step 1) or y/z (step
+  // = width) between neighbouring valid pixels, the median over a sample of every 7th pixel; 0 when none.
+  static double pitch(const core::Cloud& cloud, std::size_t step) {
+    std::vector<double> d;
+    const bool across = step == 1;
+    for (std::size_t i = 0; i + step < cloud.size(); i += 7) {
+      if (across && (i + 1) % cloud.width == 0) continue;
+      const Eigen::Vector3f &a = cloud.positions[i], &b = cloud.positions[i + step];
+      if (!cloud.isValid(i) || !cloud.isValid(i + step) || a.z() <= 0.0f || b.z() <= 0.0f) continue;
+      const double t = across ? double(b.x() / b.z() - a.x() / a.z()) : double(b.y() / b.z() - a.y() / a.z());
+      if (t > 0.0) d.push_back(t);
+    }
+    if (d.empty()) return 0.0;
+    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+    return 1.0 / d[d.size() / 2];
+  }
+
+  double scale_ = 0.0;
+};
 
 // Area of an unorganized surface: each supervoxel's points projected on its own tangent plane, counted in square
 // cells of `cell` metres (a cell is covered when a point falls in it).
@@ -137,28 +160,27 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     axesT[k + 1] = refined.surfaces[k].fit.axes.transpose();
     origin[k + 1] = refined.surfaces[k].fit.centroid;
   }
-  // Row by row, so that an organized cloud's grid cells between a row and the one before are summed into the
-  // areas while both rows are in cache.
+  // ... and, for organized clouds, the pixels' footprints.
   std::vector<double> area(m + 1, 0.0);
+  const bool organized = cloud.organized();
+  const PixelFootprint footprint(cloud);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const std::size_t rowLength = cloud.organized() ? cloud.width : n;
-  for (std::size_t row = 0; row * rowLength < n; ++row) {
-    for (std::size_t i = row * rowLength, end = std::min(n, i + rowLength); i < end; ++i) {
-      const std::int32_t sv = graph.pointToSupervoxel[i];
-      if (sv < 0) {
-        out.labels[i] = 0;
-        out.curvature[i] = cloud.isValid(i) ? 0.0f : nan;
-        continue;
-      }
-      const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
-      out.labels[i] = l;
-      out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
-      if (l == 0) continue;
-      const Eigen::Vector3f q = axesT[l] * (cloud.positions[i] - origin[l]);
-      lo[l] = lo[l].cwiseMin(q);
-      hi[l] = hi[l].cwiseMax(q);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t sv = graph.pointToSupervoxel[i];
+    if (sv < 0) {
+      out.labels[i] = 0;
+      out.curvature[i] = cloud.isValid(i) ? 0.0f : nan;
+      continue;
     }
-    if (cloud.organized() && row > 0) addQuadArea(cloud, out.labels, static_cast<std::uint32_t>(row - 1), area);
+    const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
+    out.labels[i] = l;
+    out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
+    if (l == 0) continue;
+    const Eigen::Vector3f& p = cloud.positions[i];
+    const Eigen::Vector3f q = axesT[l] * (p - origin[l]);
+    lo[l] = lo[l].cwiseMin(q);
+    hi[l] = hi[l].cwiseMax(q);
+    if (organized) area[l] += footprint(p, graph.normals[static_cast<std::size_t>(sv)]);
   }
 
   // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once).
@@ -252,7 +274,15 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     }
   }
   if (cloud.organized()) {
-    organizedArea(cloud, out.labels, area);
+    // Each point's footprint on its supervoxel's plane (the view ray's, for a point in no supervoxel).
+    const PixelFootprint footprint(cloud);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t l = out.labels[i];
+      if (l == 0 || l > m || !cloud.isValid(i)) continue;
+      const std::int32_t sv = graph.pointToSupervoxel[i];
+      const Eigen::Vector3f& p = cloud.positions[i];
+      area[l] += footprint(p, sv >= 0 ? graph.normals[static_cast<std::size_t>(sv)] : Eigen::Vector3f(p.normalized()));
+    }
   } else {
     // Each supervoxel's covered area, shared among the labels of its points in proportion to their counts.
     for (std::size_t sv = 0; sv < graph.size(); ++sv) {

@@ -64,12 +64,13 @@ TEST_F(DescriptionTest, PlanesFaceTheSensor) {
 }
 
 TEST_F(DescriptionTest, AreaIsTheCoveredPartOfThePlane) {
-  // Wall: 199 × 79 pixel quads, each (2/200 m)² — 1.5721 m². Floor: the pixel-centre rays of rows 99 and 80 meet
-  // it at zNear = 0.3·200/49.5 and zFar = 0.3·200/30.5, and its quads tile the trapezoid of width (199/200)·z between
-  // them: area = 0.995·(zFar² − zNear²)/2.
-  EXPECT_NEAR(wall_->area, 199.0 * 79.0 * 1e-4, 1e-4);
-  const double zFar = 0.3 * 200 / 30.5, zNear = 0.3 * 200 / 49.5;
-  EXPECT_NEAR(floor_->area, 0.995 * (zFar * zFar - zNear * zNear) / 2.0, 1e-3);
+  // What the camera sees of each plane: the union of its pixels' footprints. Wall: 200 × 80 pixels facing the
+  // camera, each (2/200 m)² — 1.6 m². Floor y = 0.3: rows 80..99 span, between their outer pixel edges
+  // (v − cy)/f = 30/200 and 50/200, depths z = 0.3·200/30 = 2 down to 0.3·200/50 = 1.2, over a width of 200 pixels
+  // of z/200 m = z: area = ∫ z dz from 1.2 to 2 = 1.28 m². (Summed at the pixel centres, the footprints give
+  // 1.2795: within 0.05 %.)
+  EXPECT_NEAR(wall_->area, 1.6, 1e-4);
+  EXPECT_NEAR(floor_->area, 1.28, 1e-3);
 }
 
 TEST_F(DescriptionTest, ExtentAlongThePrincipalAxes) {

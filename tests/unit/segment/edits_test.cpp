@@ -97,8 +97,8 @@ TEST_F(EditsTest, DeleteMakesNoiseAndRenumbersTheRest) {
 }
 
 // Splitting the floor by a vertical cut in the image: the selected points become a new surface (new key, appended),
-// the two parts hold all the floor's points, and their areas add up to the floor's less the grid cells the cut
-// crosses (one column of cells: the organized area counts whole cells).
+// the two parts hold all the floor's points, and their areas add up to the floor's (an organized surface's area is
+// the sum of its pixels' footprints).
 TEST_F(EditsTest, SplitMovesTheSelectionToANewSurface) {
   const auto& floor = seg_.surfaces[0];
   std::vector<std::uint32_t> left;
@@ -114,8 +114,7 @@ TEST_F(EditsTest, SplitMovesTheSelectionToANewSurface) {
   EXPECT_EQ(part.key, maxKey + 1);
   EXPECT_EQ(part.pointCount + s.surfaces[0].pointCount, floor.pointCount);
   EXPECT_GT(part.pointCount, 0u);
-  EXPECT_LE(part.area + s.surfaces[0].area, floor.area);
-  EXPECT_GT(part.area + s.surfaces[0].area, 0.95f * floor.area);
+  EXPECT_NEAR(part.area + s.surfaces[0].area, floor.area, 1e-4f * floor.area);
   EXPECT_GT(part.normal.dot(floor.normal), 0.99f) << "both halves of the floor face up";
 }
 
