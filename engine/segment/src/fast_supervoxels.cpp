@@ -79,6 +79,7 @@ class FastBuilder final : public SupervoxelBuilder {
     if (!b.gather()) return core::makeError("supervoxels: the cloud has no valid points");
     if (!b.partition(progress)) return core::makeError("cancelled");
     b.connect();
+    b.absorbSmall();
     progress.report("supervoxels", 1.0f);
     return b.finish();
   }
@@ -172,6 +173,71 @@ class FastBuilder final : public SupervoxelBuilder {
         if (y % kBlock == kBlock - 1 && y + 1 < h_)
           for (int x = 0; x < w_; ++x) link(base + std::size_t(x), base + std::size_t(x + w_), lastDown);
       }
+    }
+
+    // Leaves of a single block and the pieces cut off at depth breaks hold a few points each: their normals are
+    // noise, and they would seed fragments of their own. Each supervoxel of fewer than a quarter of a cell's
+    // pixels joins the neighbour (across continuous depth) whose plane its points fit best — the mean squared
+    // distance, exact from its moments — when they fit it within 3 σ; only supervoxels of a quarter cell or more
+    // take others in, so nothing chains.
+    void absorbSmall() {
+      const std::size_t m = g_.moments.size();
+      const double small = 0.25 * double(cellBlocks_ * cellBlocks_ * kBlock * kBlock);
+      auto count = [&](std::size_t s) { return double(g_.pointOffsets[s + 1] - g_.pointOffsets[s]); };
+      // Adjacency as compressed rows, both directions.
+      std::vector<std::uint32_t> offsets(m + 1, 0), adj(2 * edges_.size());
+      for (auto [a, b] : edges_) ++offsets[a + 1], ++offsets[b + 1];
+      for (std::size_t i = 0; i < m; ++i) offsets[i + 1] += offsets[i];
+      {
+        std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+        for (auto [a, b] : edges_) adj[fill[a]++] = b, adj[fill[b]++] = a;
+      }
+      std::vector<core::Plane> planes(m);
+      std::vector<bool> host(m);
+      for (std::size_t s = 0; s < m; ++s) {
+        host[s] = count(s) >= small;
+        if (host[s]) planes[s] = g_.moments[s].pca().plane();
+      }
+      std::vector<std::uint32_t> into(m);
+      bool any = false;
+      for (std::size_t s = 0; s < m; ++s) {
+        into[s] = std::uint32_t(s);
+        if (host[s]) continue;
+        const double sigma = noise_.sigma(double(g_.moments[s].mean().z()));
+        double best = 9.0 * sigma * sigma;
+        for (std::uint32_t k = offsets[s]; k < offsets[s + 1]; ++k) {
+          const std::uint32_t t = adj[k];
+          if (!host[t]) continue;
+          const double d = g_.moments[s].meanSquaredDistance(planes[t]);
+          if (d <= best) best = d, into[s] = t;
+        }
+        any = any || into[s] != s;
+      }
+      if (!any) return;
+      // Renumber the hosts and the rest that stay, in order; move the absorbed points into their hosts' lists
+      // (one pass over the points, in cloud order).
+      std::vector<std::int32_t> id(m, -1);
+      std::int32_t next = 0;
+      for (std::size_t s = 0; s < m; ++s)
+        if (into[s] == s) id[s] = next++;
+      std::vector<core::Moments> moments(static_cast<std::size_t>(next));
+      std::vector<std::uint32_t> pointOffsets(static_cast<std::size_t>(next) + 1, 0);
+      for (std::size_t s = 0; s < m; ++s) {
+        const auto d = std::size_t(id[into[s]]);
+        moments[d].merge(g_.moments[s]);
+        pointOffsets[d + 1] += std::uint32_t(count(s));
+      }
+      for (std::size_t i = 0; i < std::size_t(next); ++i) pointOffsets[i + 1] += pointOffsets[i];
+      std::vector<std::uint32_t> fill(pointOffsets.begin(), pointOffsets.end() - 1);
+      auto& a = g_.pointToSupervoxel;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        if (a[i] < 0) continue;
+        a[i] = id[into[std::size_t(a[i])]];
+        g_.pointIndices[fill[std::size_t(a[i])]++] = std::uint32_t(i);
+      }
+      for (auto& [x, y] : edges_) x = std::uint32_t(id[into[x]]), y = std::uint32_t(id[into[y]]);
+      g_.moments = std::move(moments);
+      g_.pointOffsets = std::move(pointOffsets);
     }
 
     SupervoxelGraph finish() {
