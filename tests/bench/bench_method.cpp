@@ -1,7 +1,9 @@
 // The method catalogue and the arsurf pipeline as a benchmarked method (no PCL here: see pcl_methods.cpp).
 #include "bench_method.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "arsurf/segment/pipeline.h"
 
@@ -31,6 +33,35 @@ class Ours final : public Method {
                " curved";
     out.labels = std::move(seg->labels);
     return out;
+  }
+
+  // What a viewer user waits for after moving the μ slider: the pipeline re-runs growing and refinement on the
+  // cached supervoxels (and the description, which turns the result into per-point labels). Median of 21 changes
+  // between μ = 0.2 and 0.3.
+  std::string afterRuns() override {
+    segment::Pipeline p;
+    p.setCloud(std::shared_ptr<const core::Cloud>(std::shared_ptr<const core::Cloud>(), cloud_));
+    p.setParams(params_);
+    if (!p.update()) return {};
+    std::vector<double> relabel, describe;
+    for (int i = 0; i < 21; ++i) {
+      core::DetectParams q = params_;
+      q.growing.mu = i % 2 ? 0.2f : 0.3f;
+      p.setParams(q);
+      if (!p.update()) return {};
+      double ms = 0.0;
+      for (const auto& t : p.result()->timings) {
+        if (t.stage == "growing" || t.stage == "refinement") ms += t.ms;
+        if (t.stage == "description") describe.push_back(t.ms);
+      }
+      relabel.push_back(ms);
+    }
+    std::sort(relabel.begin(), relabel.end());
+    std::sort(describe.begin(), describe.end());
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "after a μ change: growing + refinement %.2f ms, description %.2f ms",
+                  relabel[relabel.size() / 2], describe[describe.size() / 2]);
+    return buf;
   }
 
  private:

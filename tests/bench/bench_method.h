@@ -33,6 +33,8 @@ class Method {
   virtual core::Status prepare(const core::Cloud& cloud) = 0;
   // One complete, timed run on the prepared input. Every run starts from scratch (nothing cached between runs).
   virtual core::Result<MethodRun> run() = 0;
+  // Measurements of other kinds, after the timed runs (not in their totals), appended to the note.
+  virtual std::string afterRuns() { return {}; }
 };
 
 struct MethodInfo {

@@ -126,7 +126,7 @@ void printCloudBlock(std::ostream& out, const CloudResult& r) {
     }
     out << stagesText(m, " | ", " ms") << "\n";
     out << fmt("  %-22s", "")
-        << fmt("total %.3f s (runs %.3f–%.3f s)", m.totalMs / 1000.0, m.fastestMs / 1000.0, m.slowestMs / 1000.0);
+        << fmt("total %.1f ms (runs %.1f–%.1f ms)", m.totalMs, m.fastestMs, m.slowestMs);
     if (!isReference(r, m) && ours) out << "  = " << ratioText(m, ours) << " ours";
     out << "\n";
     out << fmt("  %-22s", "")
@@ -146,8 +146,8 @@ void printCloudBlock(std::ostream& out, const CloudResult& r) {
     // The line the README quotes: each PCL method's time against ours.
     for (const auto& [method, m] : r.methods)
       if (!isReference(r, m) && m.ok())
-        out << fmt("    %s %.3f s = %s ours (%.3f s)\n", method.label.c_str(), m.totalMs / 1000.0,
-                   ratioText(m, ours).c_str(), ours->totalMs / 1000.0);
+        out << fmt("    %s %.1f ms = %s ours (%.1f ms)\n", method.label.c_str(), m.totalMs, ratioText(m, ours).c_str(),
+                   ours->totalMs);
   }
   out << "\n";
 }
@@ -155,7 +155,7 @@ void printCloudBlock(std::ostream& out, const CloudResult& r) {
 std::string markdownTable(const std::vector<CloudResult>& results, const std::vector<std::string>& machine) {
   std::ostringstream md;
   for (const auto& line : machine) md << line << "  \n";
-  md << "\n| Cloud | Method | Stages (median ms) | Total (s) | × ours | Peak MB | Above cloud MB | Segments "
+  md << "\n| Cloud | Method | Stages (median ms) | Total (ms) | × ours | Peak MB | Above cloud MB | Segments "
         "| Hoover correct (T=0.8) | IoU F1 (≥0.75) | Table IoU |\n";
   md << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : results) {
@@ -176,7 +176,7 @@ std::string markdownTable(const std::vector<CloudResult>& results, const std::ve
         if (m.quality->tableIou) table = fmt("%.2f", *m.quality->tableIou);
       }
       md << "| " << cloud << " | " << method.label << " | " << stagesText(m, " + ", "") << " | "
-         << fmt("%.3f", m.totalMs / 1000.0) << " | " << (ratio.empty() ? "–" : ratio) << " | " << fmt("%.0f", m.peakMb)
+         << fmt("%.1f", m.totalMs) << " | " << (ratio.empty() ? "–" : ratio) << " | " << fmt("%.0f", m.peakMb)
          << " | " << fmt("%.0f", m.peakAboveCloudMb()) << " | " << m.segments << " | " << hoover << " | " << f1 << " | "
          << table << " |\n";
     }

@@ -108,7 +108,8 @@ void measureHere(const CloudSpec& spec, const MethodInfo& info, int repeats, Rep
   r.put("fastest_ms", *std::min_element(totals.begin(), totals.end()));
   r.put("slowest_ms", *std::max_element(totals.begin(), totals.end()));
   r.put("segments", last.segments);
-  r.put("note", last.note);
+  const std::string after = method->afterRuns();
+  r.put("note", last.note + (after.empty() ? "" : "; " + after));
 
   const auto truth = groundTruth(spec, cloud.value());
   if (truth.empty() || truth.size() != last.labels.size()) return;

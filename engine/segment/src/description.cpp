@@ -67,10 +67,10 @@ class PixelFootprint {
   }
   // The footprint of a pixel at p on a surface of unit normal n, in m².
   double operator()(const Eigen::Vector3f& p, const Eigen::Vector3f& n) const {
-    const double z = p.z(), range = p.norm();
-    if (!(range > 0.0)) return 0.0;
-    const double np = std::max(std::abs(double(n.dot(p))), kMinCosine * range);  // |n·p| = range · cos
-    return scale_ * z * z * z / np;
+    const double z = p.z(), np = std::abs(double(n.dot(p)));  // |n·p| = range · cos
+    const double range2 = double(p.squaredNorm());
+    if (np * np >= kMinCosine * kMinCosine * range2) return scale_ * z * z * z / np;
+    return range2 > 0.0 ? scale_ * z * z * z / (kMinCosine * std::sqrt(range2)) : 0.0;  // grazing: capped
   }
 
  private:

@@ -1,6 +1,6 @@
 // Fast supervoxels for organized (depth-camera) clouds: image-space cells, split where they are not planar, cut
-// where the depth jumps. No PCL, no per-point allocation: three passes over the image grid (gather, partition,
-// connect) and a quadtree over 4×4-pixel blocks.
+// where the depth jumps. No PCL, no per-point allocation: four passes over the image grid (gather, partition,
+// connect, absorb) and a quadtree over 4×4-pixel blocks.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -87,7 +87,8 @@ class FastBuilder final : public SupervoxelBuilder {
  private:
   // One build's state. Passes: gather (every pixel once: validity, block sums, depth breaks), partition (the
   // quadtree over the blocks; each leaf's pixels written once, to the assignment and the point lists), connect
-  // (the pixel pairs on block borders only: inside a leaf, pieces are apart by construction).
+  // (the pixel pairs on block borders only: inside a leaf, pieces are apart by construction), absorb (small
+  // supervoxels into their best-fitting neighbours; the point lists rewritten once).
   class Build {
    public:
     Build(const core::Cloud& cloud, const core::SupervoxelParams& params)

@@ -29,9 +29,10 @@ bool usesCameraTransform(const core::Cloud& cloud, const core::SupervoxelParams&
 // VCCS (Papon et al. 2013) through pcl::SupervoxelClustering — the paper's supervoxels.
 std::unique_ptr<SupervoxelBuilder> makeVccsBuilder();
 
-// Organized clouds only: quadtree cells over the image (a cell, 16 px at the default seed resolution, is split in
-// four down to 4 px while its points are not on a plane within 2 σ of the sensor's noise), each cell's
-// depth-connected pixels one supervoxel, neighbours where they touch across continuous depth.
+// Organized clouds only, no PCL: quadtree cells over the image (a cell, 16 px at the default seed resolution, is
+// split in four down to 4 px while its points are not on a plane within 2 σ of the sensor's noise), a leaf crossed
+// by a depth break cut into its depth-connected pieces, pieces under a quarter cell absorbed by the neighbour whose
+// plane they fit within 3 σ; neighbours where they touch across continuous depth. Four passes over the pixels.
 std::unique_ptr<SupervoxelBuilder> makeFastBuilder();
 
 // The builder that SupervoxelParams::method names, chosen at each build.
