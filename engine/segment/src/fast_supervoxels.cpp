@@ -242,12 +242,21 @@ class FastBuilder final : public SupervoxelBuilder {
     }
 
     SupervoxelGraph finish() {
+      g_.nominalPoints = double(cellBlocks_ * cellBlocks_ * kBlock * kBlock);  // a full cell
       finishSupervoxelGraph(cloud_, g_, std::move(edges_));
       return std::move(g_);
     }
 
    private:
     static double square(double v) { return v * v; }
+
+    // Whether the smallest eigenvalue of the symmetric m is at most t: m − tI not positive definite (Sylvester).
+    static bool smallestEigenvalueAtMost(const Eigen::Matrix3d& m, double t) {
+      const double a = m(0, 0) - t, b = m(0, 1), c = m(0, 2), d = m(1, 1) - t, e = m(1, 2), f = m(2, 2) - t;
+      const double minor2 = a * d - b * b;
+      const double det = a * (d * f - e * e) - b * (b * f - c * e) + c * (b * e - c * d);
+      return !(a > 0.0 && minor2 > 0.0 && det > 0.0);
+    }
     const Block& block(int bx, int by) const { return blocks_[std::size_t(by) * std::size_t(bw_) + std::size_t(bx)]; }
 
     // The sums of the square of n blocks at (bx, by), clipped to the image.
@@ -258,12 +267,50 @@ class FastBuilder final : public SupervoxelBuilder {
       return s;
     }
 
-    // Whether a depth break runs between two pixels of the square of n blocks at (bx, by).
+    // One plane: the points' RMS distance to their least-squares plane is within 2 σ of the sensor's noise at
+    // their depth, and the blocks' centroids lie on one plane as closely as the noise allows. A block's centroid
+    // of n_b points scatters by σ/√n_b, so for k blocks T = min over planes of Σ n_b r_b² / σ² (r_b: a centroid's
+    // distance to the plane) — the smallest eigenvalue of B = Σ n_b (c_b − c)(c_b − c)ᵀ over σ² — is at most χ²
+    // with k − 3 degrees of freedom (less: the noise runs along the rays, not the normal); above its mean plus 4
+    // of its standard deviations, k − 3 + 4√(2(k − 3)), the cell bends. The RMS test alone lets a crease pass
+    // wherever its sag is under 1.7 σ (a 16-pixel cell across a box's edge 2.5 m away), while its blocks'
+    // centroids sit off any one plane by several σ/4. The plane is fitted to the centroids, not to the points:
+    // far away, where the noise is as wide as a cell, the points' own plane is ill-defined but the centroids'
+    // (4× less noisy) is not.
+    bool planar(int bx, int by, int n, const Sums& s) const {
+      const double sigma = noise_.sigma(s.z / s.n);
+      if (!s.planeVarianceAtMost(square(2.0 * sigma))) return false;
+      // B = Σ n_b (c_b − c)(c_b − c)ᵀ over the blocks, from their sums: Σ s_b s_bᵀ / n_b − s sᵀ / n.
+      Eigen::Matrix3d between = Eigen::Matrix3d::Zero();
+      int k = 0;
+      for (int y = by; y < std::min(bh_, by + n); ++y)
+        for (int x = bx; x < std::min(bw_, bx + n); ++x) {
+          const Sums& b = block(x, y).sums;
+          if (b.n <= 0.0) continue;
+          const Eigen::Vector3d sb(b.x, b.y, b.z);
+          between += sb * sb.transpose() / b.n;
+          ++k;
+        }
+      const Eigen::Vector3d st(s.x, s.y, s.z);
+      between -= st * st.transpose() / s.n;
+      const int dof = k - 3;
+      if (dof < 1) return true;
+      return smallestEigenvalueAtMost(between, sigma * sigma * (double(dof) + 4.0 * std::sqrt(2.0 * double(dof))));
+    }
+
+    // Whether the square of n blocks at (bx, by) may fall apart: a depth break runs between two of its pixels, or
+    // a block holds 2 or more invalid pixels. Dropouts ring silhouettes and separate an object from the floor
+    // behind it as a depth break would (the two can even pass the plane test together: two small clusters far
+    // apart lie near many planes). A cut, 4-connected, needs a chain of invalid pixels 8-connected from border to
+    // border, and any such chain puts 2 of its pixels in one block (2 cut off a corner pixel; a chain with one
+    // pixel in each block it crosses ends after 3), so squares whose blocks have at most one hole each are whole.
     bool broken(int bx, int by, int n) const {
       for (int y = by; y < std::min(bh_, by + n); ++y)
         for (int x = bx; x < std::min(bw_, bx + n); ++x) {
           const Block& b = block(x, y);
           if (b.innerBreak || (b.leftBreak && x > bx) || (b.upBreak && y > by)) return true;
+          const int area = (std::min(w_, (x + 1) * kBlock) - x * kBlock) * (std::min(h_, (y + 1) * kBlock) - y * kBlock);
+          if (double(area) - b.sums.n >= 2.0 && b.sums.n > 0.0) return true;
         }
       return false;
     }
@@ -272,15 +319,15 @@ class FastBuilder final : public SupervoxelBuilder {
     // otherwise it is split in four, down to one block. A leaf crossed by a depth break is cut along it.
     void split(int bx, int by, int n, const Sums& s) {
       if (bx >= bw_ || by >= bh_) return;
-      const bool planar = s.n < 3.0 || s.planeVarianceAtMost(square(2.0 * noise_.sigma(s.z / s.n)));
-      if (n > 1 && !planar) {
+      if (n > 1 && s.n >= 3.0) {
         const int half = n / 2;
-        for (int dy = 0; dy < 2; ++dy)
-          for (int dx = 0; dx < 2; ++dx) {
-            const int cx = bx + dx * half, cy = by + dy * half;
-            split(cx, cy, half, sum(cx, cy, half));
+        if (!planar(bx, by, n, s)) {
+          for (int k = 0; k < 4; ++k) {
+            const int qx = bx + (k % 2) * half, qy = by + (k / 2) * half;
+            split(qx, qy, half, sum(qx, qy, half));
           }
-        return;
+          return;
+        }
       }
       const int x0 = bx * kBlock, y0 = by * kBlock, x1 = std::min(w_, (bx + n) * kBlock),
                 y1 = std::min(h_, (by + n) * kBlock);

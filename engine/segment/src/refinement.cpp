@@ -59,11 +59,18 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   s.normalizedRms = weightedQuantile(scratch, 1, 2);
 
   // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
-  // slivers at depth edges have few points and noisy normals, and must not make a wall "curved".
+  // slivers at depth edges have few points and noisy normals, and must not make a wall "curved". A supervoxel
+  // narrower than 2 σ of the noise at its depth (its smaller in-plane spread) has no normal to speak of and is
+  // left out, unless all are.
   scratch.clear();
-  for (std::uint32_t sv : s.supervoxels)
-    scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
-                         graph.pointCount(sv));
+  for (int pass = 0; pass < 2 && scratch.empty(); ++pass)
+    for (std::uint32_t sv : s.supervoxels) {
+      const double sigma = sigmaAt(graph.centroids[sv]);
+      if (pass == 0 && !graph.inPlaneVariance.empty() && double(graph.inPlaneVariance[sv]) < 4.0 * sigma * sigma)
+        continue;
+      scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
+                           graph.pointCount(sv));
+    }
   s.normalSpreadDeg = weightedQuantile(scratch, 9, 10);
 
   const bool flat = s.normalizedRms <= params.planeRmsSigmas && s.normalSpreadDeg <= params.planeNormalSpreadDeg;
@@ -84,11 +91,14 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
     g.points += graph.pointCount(sv);
   }
 
-  // 1. Noise: candidates with fewer than minSupervoxels supervoxels.
+  // 1. Noise: candidates with fewer than minSupervoxels supervoxels (counted at their nominal size, see
+  // SupervoxelGraph::supervoxelCount).
   std::vector<RefinedSurface> surfaces;
   std::vector<core::Moments> moments;
   for (Group& g : groups) {
-    if (g.supervoxels.size() < static_cast<std::size_t>(params.minSupervoxels)) {
+    double count = 0.0;
+    for (std::uint32_t sv : g.supervoxels) count += graph.supervoxelCount(sv);
+    if (count < static_cast<double>(params.minSupervoxels) - 1e-9) {
       ++out.noiseCandidates;
       continue;
     }

@@ -63,12 +63,14 @@ void finishSupervoxelGraph(const core::Cloud& cloud, SupervoxelGraph& g,
   const std::size_t m = g.moments.size();
   g.centroids.resize(m);
   g.normals.resize(m);
+  g.inPlaneVariance.resize(m);
   const auto origin = cloud.sensorOrigin();
   g.orientedNormals = origin.has_value();
   for (std::size_t s = 0; s < m; ++s) {
     const core::PcaFit fit = g.moments[s].pca();
     g.centroids[s] = fit.centroid;
     g.normals[s] = origin ? core::orientToward(fit.normal, fit.centroid, *origin) : fit.normal;
+    g.inPlaneVariance[s] = fit.eigenvalues.y();
   }
 
   // Adjacency: drop self loops and out-of-range ends, symmetrize, sort, deduplicate.

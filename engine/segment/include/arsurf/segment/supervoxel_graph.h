@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -19,10 +20,14 @@ struct SupervoxelGraph {
   std::vector<Eigen::Vector3f> centroids;  // m, cloud frame
   std::vector<Eigen::Vector3f> normals;    // unit; toward the sensor when `orientedNormals`
   std::vector<core::Moments> moments;      // first and second moments of each supervoxel's points
+  std::vector<float> inPlaneVariance;      // the middle eigenvalue of each one's covariance (m²): its narrower spread
   std::vector<std::uint32_t> pointOffsets{0}, pointIndices;  // points of i: [pointOffsets[i], pointOffsets[i+1])
   std::vector<std::uint32_t> adjOffsets{0}, adjIndices;      // neighbours of i, sorted, symmetric, no self loops
   std::vector<std::int32_t> pointToSupervoxel;               // per cloud point; -1 = in no supervoxel
   bool orientedNormals = false;  // false: normals are lines; compare them by |n_i · n_j|
+  // The points of a full-sized supervoxel, for builders whose supervoxels are not of one size (the fast builder's
+  // quadtree: a full cell); 0 when every supervoxel counts as one (VCCS). See supervoxelCount().
+  double nominalPoints = 0.0;
 
   std::size_t size() const { return centroids.size(); }
   std::uint32_t pointCount(std::size_t i) const { return pointOffsets[i + 1] - pointOffsets[i]; }
@@ -33,6 +38,11 @@ struct SupervoxelGraph {
     return {adjIndices.data() + adjOffsets[i], adjIndices.data() + adjOffsets[i + 1]};
   }
   std::size_t edgeCount() const { return adjIndices.size() / 2; }  // undirected edges
+  // How many supervoxels supervoxel i counts for in size rules (refinement's noise removal): 1, or with a nominal
+  // size, the share of a full one its points fill (at most 1), so that four quarter cells count as one cell.
+  double supervoxelCount(std::size_t i) const {
+    return nominalPoints > 0.0 ? std::min(1.0, double(pointCount(i)) / nominalPoints) : 1.0;
+  }
 };
 
 // Builds the graph from a per-point assignment (supervoxel index or -1, one entry per cloud point) and an edge
