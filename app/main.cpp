@@ -70,6 +70,9 @@ void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args) {
   cmd.add_option("--noise-sigma", r.noiseSigma, "σ (m) for clouds without a sensor (prebuilt models)")
       ->capture_default_str();
   cmd.add_option("--up", up, "\"up\" as x,y,z (default: the cloud's own, else the sensor's -y, else +z)");
+  cmd.add_option("--threads", o.params.describe.threads,
+                 "threads for the description's per-point pass, 1..8 (the result is the same with any)")
+      ->capture_default_str();
   cmd.add_option("--color", o.rgbd.color, "RGB-D: colour image for a depth-image INPUT");
   cmd.add_option("--intrinsics", intrinsics, "RGB-D: fx,fy,cx,cy in pixels, or an intrinsics file (.xml, .json)");
   cmd.add_option("--depth-scale", o.rgbd.depthScale, "RGB-D: metres per depth unit (default 0.001)");

@@ -4,3 +4,6 @@ arsurf_module(segment
           src/description.cpp src/pipeline.cpp src/edits.cpp
   PUBLIC arsurf::core)
 arsurf_use_pcl(arsurf_segment)
+# description.cpp splits its per-point pass over DescribeParams::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(arsurf_segment PRIVATE Threads::Threads)

@@ -12,7 +12,10 @@ namespace {
 
 class Ours final : public Method {
  public:
-  explicit Ours(core::SupervoxelParams::Method supervoxels) { params_.supervoxels.method = supervoxels; }
+  Ours(core::SupervoxelParams::Method supervoxels, int threads) {
+    params_.supervoxels.method = supervoxels;
+    params_.describe.threads = threads;
+  }
 
   core::Status prepare(const core::Cloud& cloud) override {
     cloud_ = &cloud;
@@ -75,6 +78,7 @@ const std::vector<MethodInfo>& methodCatalogue() {
   static const std::vector<MethodInfo> kMethods = {
       {"ours", "ours (VCCS)", false},
       {"fast", "ours (fast)", true},
+      {"fast2", "ours (fast, 2 thr)", true},
       {"lccp", "VCCS+LCCP", false},
       {"omps", "OrganizedMultiPlane", true},
       {"rg", "RegionGrowing", false},
@@ -88,13 +92,14 @@ const MethodInfo* findMethod(std::string_view key) {
   return nullptr;
 }
 
-std::unique_ptr<Method> makeOurs(core::SupervoxelParams::Method supervoxels) {
-  return std::make_unique<Ours>(supervoxels);
+std::unique_ptr<Method> makeOurs(core::SupervoxelParams::Method supervoxels, int threads) {
+  return std::make_unique<Ours>(supervoxels, threads);
 }
 
 std::unique_ptr<Method> makeMethod(std::string_view key) {
-  if (key == "ours") return makeOurs(core::SupervoxelParams::Method::Vccs);
-  if (key == "fast") return makeOurs(core::SupervoxelParams::Method::Fast);
+  if (key == "ours") return makeOurs(core::SupervoxelParams::Method::Vccs, 1);
+  if (key == "fast") return makeOurs(core::SupervoxelParams::Method::Fast, 1);
+  if (key == "fast2") return makeOurs(core::SupervoxelParams::Method::Fast, 2);
   if (key == "lccp") return makeVccsLccp(core::DetectParams{}.supervoxels);
   if (key == "omps") return makeOrganizedMultiPlane();
   if (key == "rg") return makeRegionGrowing();

@@ -47,8 +47,9 @@ struct MethodInfo {
 const std::vector<MethodInfo>& methodCatalogue();
 const MethodInfo* findMethod(std::string_view key);
 
-// The arsurf pipeline at default parameters (core::DetectParams{}) but for the supervoxel builder.
-std::unique_ptr<Method> makeOurs(core::SupervoxelParams::Method supervoxels);
+// The arsurf pipeline at default parameters (core::DetectParams{}) but for the supervoxel builder and the
+// description's threads.
+std::unique_ptr<Method> makeOurs(core::SupervoxelParams::Method supervoxels, int threads);
 // PCL's VCCS with `supervoxels` (ours' defaults, so both start from the same over-segmentation), then
 // pcl::LCCPSegmentation (Stein et al. 2014) with the PCL tutorial's settings.
 std::unique_ptr<Method> makeVccsLccp(const core::SupervoxelParams& supervoxels);

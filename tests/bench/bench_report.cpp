@@ -103,7 +103,7 @@ std::vector<std::string> machineLines(int repeats) {
           ", load average " + loadAverage() + " when the run started",
       std::string("System: ") + u.sysname + " " + u.release + ", " + "GCC " + __VERSION__ + ", " + pclVersion() +
           ", build " + ARSURF_BENCH_BUILD_TYPE + " " + build,
-      fmt("Every method single-threaded; median of %d run%s; loading and conversion to the method's input "
+      fmt("Every method single-threaded but \"2 threads\"; median of %d run%s; loading and conversion to the method's input "
           "excluded; each (cloud, method) in its own process for its peak memory.",
           repeats, repeats == 1 ? "" : "s"),
   };

@@ -42,6 +42,7 @@ std::optional<std::string> validate(const DetectParams& p) {
            range("plane normal spread", r.planeNormalSpreadDeg, 0.0, 90.0, " degrees"),
            positive("noise sigma", r.noiseSigma, 10.0, " m"),
            range("orientation tolerance", p.describe.orientationToleranceDeg, 0.0, 45.0, " degrees"),
+           range("threads", double(p.describe.threads), 1.0, 8.0, ""),
        }) {
     if (check) return check;
   }

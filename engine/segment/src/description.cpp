@@ -3,8 +3,11 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <thread>
 #include <unordered_set>
 
 #include "arsurf/core/geometry.h"
@@ -149,39 +152,64 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   const std::size_t m = refined.surfaces.size();
   const std::vector<float> svCurv = supervoxelCurvature(graph, refined.labelOf);
 
-  // Labels, curvature and extent along the principal axes: one pass over the points.
+  // Labels, curvature and extent along the principal axes, and for organized clouds the pixels' footprints: one
+  // pass over the points, in params.threads contiguous ranges (each with its own sums, merged after).
   out.labels.resize(n);
   out.curvature.resize(n);
-  std::vector<Eigen::Vector3f> lo(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
-  std::vector<Eigen::Vector3f> hi(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
   std::vector<Eigen::Matrix3f> axesT(m + 1, Eigen::Matrix3f::Identity());
   std::vector<Eigen::Vector3f> origin(m + 1, Eigen::Vector3f::Zero());
   for (std::size_t k = 0; k < m; ++k) {
     axesT[k + 1] = refined.surfaces[k].fit.axes.transpose();
     origin[k + 1] = refined.surfaces[k].fit.centroid;
   }
-  // ... and, for organized clouds, the pixels' footprints.
-  std::vector<double> area(m + 1, 0.0);
+  struct Range {
+    std::vector<Eigen::Vector3f> lo, hi;
+    std::vector<double> area;
+  };
   const bool organized = cloud.organized();
   const PixelFootprint footprint(cloud);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t sv = graph.pointToSupervoxel[i];
-    if (sv < 0) {
-      out.labels[i] = 0;
-      out.curvature[i] = cloud.isValid(i) ? 0.0f : nan;
-      continue;
+  auto pass = [&](std::size_t begin, std::size_t end, Range& r) {
+    r.lo.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
+    r.hi.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
+    r.area.assign(m + 1, 0.0);
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::int32_t sv = graph.pointToSupervoxel[i];
+      if (sv < 0) {
+        out.labels[i] = 0;
+        out.curvature[i] = cloud.isValid(i) ? 0.0f : nan;
+        continue;
+      }
+      const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
+      out.labels[i] = l;
+      out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
+      if (l == 0) continue;
+      const Eigen::Vector3f& p = cloud.positions[i];
+      const Eigen::Vector3f q = axesT[l] * (p - origin[l]);
+      r.lo[l] = r.lo[l].cwiseMin(q);
+      r.hi[l] = r.hi[l].cwiseMax(q);
+      if (organized) r.area[l] += footprint(p, graph.normals[static_cast<std::size_t>(sv)]);
     }
-    const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
-    out.labels[i] = l;
-    out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
-    if (l == 0) continue;
-    const Eigen::Vector3f& p = cloud.positions[i];
-    const Eigen::Vector3f q = axesT[l] * (p - origin[l]);
-    lo[l] = lo[l].cwiseMin(q);
-    hi[l] = hi[l].cwiseMax(q);
-    if (organized) area[l] += footprint(p, graph.normals[static_cast<std::size_t>(sv)]);
+  };
+  // A thread pays for its start (~50 µs) only on frame-sized clouds.
+  const std::size_t parts = n >= 65536 ? std::size_t(std::clamp(params.threads, 1, 8)) : 1;
+  std::vector<Range> ranges(parts);
+  {
+    std::vector<std::thread> helpers;
+    for (std::size_t t = 1; t < parts; ++t)
+      helpers.emplace_back(pass, n * t / parts, n * (t + 1) / parts, std::ref(ranges[t]));
+    pass(0, n / parts, ranges[0]);
+    for (auto& h : helpers) h.join();
   }
+  std::vector<Eigen::Vector3f>& lo = ranges[0].lo;
+  std::vector<Eigen::Vector3f>& hi = ranges[0].hi;
+  std::vector<double>& area = ranges[0].area;
+  for (std::size_t t = 1; t < parts; ++t)
+    for (std::size_t l = 0; l <= m; ++l) {
+      lo[l] = lo[l].cwiseMin(ranges[t].lo[l]);
+      hi[l] = hi[l].cwiseMax(ranges[t].hi[l]);
+      area[l] += ranges[t].area[l];
+    }
 
   // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once).
   std::vector<double> curvSum(m + 1, 0.0);

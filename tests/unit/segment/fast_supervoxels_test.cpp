@@ -2,9 +2,11 @@
 // as pure as VCCS's (each supervoxel's points on one true surface), about as many, and clear refusals.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "arsurf/scene/builtin.h"
+#include "arsurf/segment/pipeline.h"
 #include "arsurf/segment/supervoxels.h"
 
 namespace arsurf::segment {
@@ -67,6 +69,38 @@ TEST(FastSupervoxels, RefuseUnorganizedCloudsAndStopWhenCancelled) {
   auto c = makeFastBuilder()->build(room->cloud, {}, cancelled);
   ASSERT_FALSE(c.ok());
   EXPECT_EQ(c.error().message, "cancelled");
+}
+
+}  // namespace
+}  // namespace arsurf::segment
+
+namespace arsurf::segment {
+namespace {
+
+// DescribeParams::threads splits the per-point pass; the answer must not depend on it (areas are summed per range
+// and then added, so they may differ in the last bits of a double).
+TEST(Description, TheSameWithTwoThreads) {
+  auto room = scene::makeBuiltin("room");
+  ASSERT_TRUE(room.ok());
+  core::DetectParams one, two;
+  one.supervoxels.method = two.supervoxels.method = core::SupervoxelParams::Method::Fast;
+  two.describe.threads = 2;
+  auto a = detectSurfaces(room->cloud, one), b = detectSurfaces(room->cloud, two);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->labels, b->labels);
+  ASSERT_EQ(a->curvature.size(), b->curvature.size());
+  for (std::size_t i = 0; i < a->curvature.size(); ++i)
+    ASSERT_TRUE(a->curvature[i] == b->curvature[i] || (std::isnan(a->curvature[i]) && std::isnan(b->curvature[i])));
+  ASSERT_EQ(a->surfaces.size(), b->surfaces.size());
+  for (std::size_t k = 0; k < a->surfaces.size(); ++k) {
+    EXPECT_EQ(a->surfaces[k].extent, b->surfaces[k].extent) << k;
+    EXPECT_NEAR(a->surfaces[k].area, b->surfaces[k].area, 1e-6f * a->surfaces[k].area) << k;
+  }
+  core::DetectParams bad;
+  bad.describe.threads = 0;
+  auto r = detectSurfaces(room->cloud, bad);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("threads"), std::string::npos) << r.error().message;
 }
 
 }  // namespace

@@ -62,6 +62,8 @@ struct RefineParams {
 struct DescribeParams {
   std::optional<Eigen::Vector3f> up;  // overrides the cloud's "up" (default: its own, else the sensor's −y)
   float orientationToleranceDeg = 15.0f;  // horizontal / vertical within this many degrees
+  // Threads for the per-point pass (labels, curvature, extents, areas), 1..8: the same result with any number.
+  int threads = 1;
   bool operator==(const DescribeParams&) const = default;
 };
 
