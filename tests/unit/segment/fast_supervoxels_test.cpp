@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "arsurf/core/rng.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/segment/pipeline.h"
 #include "arsurf/segment/supervoxels.h"
@@ -101,6 +102,73 @@ TEST(Description, TheSameWithTwoThreads) {
   auto r = detectSurfaces(room->cloud, bad);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("threads"), std::string::npos) << r.error().message;
+}
+
+}  // namespace
+}  // namespace arsurf::segment
+
+namespace arsurf::segment {
+namespace {
+
+// Random small depth images — odd sizes that do not divide into blocks, holes, depth steps, points behind the
+// camera — must give well-formed graphs: every valid point in at most one supervoxel and listed under it, each
+// supervoxel of at least 3 points with a unit normal, adjacency symmetric and in range.
+TEST(FastSupervoxels, GraphsAreWellFormedOnRandomSmallImages) {
+  core::Rng rng(7);
+  int built = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    core::Cloud c;
+    c.width = 1 + std::uint32_t(rng.uniform() * 40.0);
+    c.height = 2 + std::uint32_t(rng.uniform() * 40.0);
+    c.intrinsics = core::Intrinsics{};
+    const double holes = rng.uniform() * 0.6;
+    for (std::uint32_t v = 0; v < c.height; ++v)
+      for (std::uint32_t u = 0; u < c.width; ++u) {
+        if (rng.uniform() < holes) {
+          c.positions.push_back(core::missingPoint());
+          continue;
+        }
+        // Depth: a tilted plane, with steps, and now and then a point behind the camera or at the origin.
+        double z = 1.0 + 0.01 * u + (rng.uniform() < 0.1 ? 2.0 * rng.uniform() : 0.0) + 0.003 * rng.uniform();
+        if (rng.uniform() < 0.02) z = -z;
+        if (rng.uniform() < 0.01) z = 0.0;
+        const double x = (u - 319.5) / 525.0 * z, y = (v - 239.5) / 525.0 * z;
+        c.positions.emplace_back(float(x), float(y), float(z));
+      }
+    auto r = makeFastBuilder()->build(c, {}, core::Progress());
+    if (!r.ok()) {
+      EXPECT_EQ(c.validCount(), 0u) << "only an image without valid points is refused: " << r.error().message;
+      continue;
+    }
+    ++built;
+    const SupervoxelGraph& g = r.value();
+    ASSERT_EQ(g.pointToSupervoxel.size(), c.size());
+    ASSERT_EQ(g.pointOffsets.size(), g.size() + 1);
+    ASSERT_EQ(g.adjOffsets.size(), g.size() + 1);
+    ASSERT_EQ(g.pointOffsets.back(), g.pointIndices.size());
+    std::vector<int> listed(c.size(), 0);
+    for (std::size_t s = 0; s < g.size(); ++s) {
+      EXPECT_GE(g.pointCount(s), 3u);
+      EXPECT_NEAR(g.normals[s].norm(), 1.0f, 1e-3f) << "trial " << trial;
+      for (std::uint32_t p : g.points(s)) {
+        ASSERT_LT(p, c.size());
+        EXPECT_TRUE(c.isValid(p));
+        EXPECT_EQ(g.pointToSupervoxel[p], std::int32_t(s));
+        ++listed[p];
+      }
+      for (std::uint32_t t : g.neighbours(s)) {
+        ASSERT_LT(t, g.size());
+        EXPECT_NE(t, s);
+        const auto back = g.neighbours(t);
+        EXPECT_TRUE(std::find(back.begin(), back.end(), std::uint32_t(s)) != back.end());
+      }
+    }
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      EXPECT_LE(listed[i], 1);
+      EXPECT_EQ(listed[i] == 1, g.pointToSupervoxel[i] >= 0) << "trial " << trial << " point " << i;
+    }
+  }
+  EXPECT_GT(built, 200);
 }
 
 }  // namespace
