@@ -315,8 +315,8 @@ class FastBuilder final : public SupervoxelBuilder {
       return false;
     }
 
-    // A square is kept whole when its points lie on a plane within 2 σ of the sensor's noise at their depth;
-    // otherwise it is split in four, down to one block. A leaf crossed by a depth break is cut along it.
+    // A square is kept whole when it is one plane (planar()), otherwise split in four, down to one block; a leaf
+    // that may fall apart (broken()) is cut into its connected pieces.
     void split(int bx, int by, int n, const Sums& s) {
       if (bx >= bw_ || by >= bh_) return;
       if (n > 1 && s.n >= 3.0) {

@@ -30,9 +30,11 @@ bool usesCameraTransform(const core::Cloud& cloud, const core::SupervoxelParams&
 std::unique_ptr<SupervoxelBuilder> makeVccsBuilder();
 
 // Organized clouds only, no PCL: quadtree cells over the image (a cell, 16 px at the default seed resolution, is
-// split in four down to 4 px while its points are not on a plane within 2 σ of the sensor's noise), a leaf crossed
-// by a depth break cut into its depth-connected pieces, pieces under a quarter cell absorbed by the neighbour whose
-// plane they fit within 3 σ; neighbours where they touch across continuous depth. Four passes over the pixels.
+// split in four down to 4 px unless its points are within 2 σ of the sensor's noise of one plane and its 4×4
+// blocks' centroids lie on one plane as their noise allows), a leaf crossed by a depth break or a line of holes
+// cut into its connected pieces, pieces under a quarter cell absorbed by the neighbour whose plane they fit within
+// 3 σ; neighbours where they touch across continuous depth. Four passes over the pixels. The graph's nominalPoints
+// is a full cell's pixels.
 std::unique_ptr<SupervoxelBuilder> makeFastBuilder();
 
 // The builder that SupervoxelParams::method names, chosen at each build.
