@@ -173,23 +173,49 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     r.lo.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
     r.hi.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
     r.area.assign(m + 1, 0.0);
+    // Neighbouring points mostly share a supervoxel: its label, curvature, surface frame and normal are looked up
+    // once per run of points, and the run's extent and area summed in registers.
+    std::int32_t run = -2;
+    std::uint32_t l = 0;
+    float k = 0.0f;
+    Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();
+    Eigen::Vector3f at = Eigen::Vector3f::Zero(), normal = Eigen::Vector3f::UnitZ(), lo, hi;
+    double a = 0.0;
+    auto flush = [&] {
+      if (run < 0 || l == 0) return;
+      r.lo[l] = r.lo[l].cwiseMin(lo);
+      r.hi[l] = r.hi[l].cwiseMax(hi);
+      r.area[l] += a;
+    };
     for (std::size_t i = begin; i < end; ++i) {
       const std::int32_t sv = graph.pointToSupervoxel[i];
+      if (sv != run) {
+        flush();
+        run = sv;
+        if (sv >= 0) {
+          l = refined.labelOf[static_cast<std::size_t>(sv)];
+          k = svCurv[static_cast<std::size_t>(sv)];
+          axes = axesT[l], at = origin[l], normal = graph.normals[static_cast<std::size_t>(sv)];
+          lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+          hi = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
+          a = 0.0;
+        }
+      }
       if (sv < 0) {
         out.labels[i] = 0;
         out.curvature[i] = cloud.isValid(i) ? 0.0f : nan;
         continue;
       }
-      const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
       out.labels[i] = l;
-      out.curvature[i] = svCurv[static_cast<std::size_t>(sv)];
+      out.curvature[i] = k;
       if (l == 0) continue;
       const Eigen::Vector3f& p = cloud.positions[i];
-      const Eigen::Vector3f q = axesT[l] * (p - origin[l]);
-      r.lo[l] = r.lo[l].cwiseMin(q);
-      r.hi[l] = r.hi[l].cwiseMax(q);
-      if (organized) r.area[l] += footprint(p, graph.normals[static_cast<std::size_t>(sv)]);
+      const Eigen::Vector3f q = axes * (p - at);
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+      if (organized) a += footprint(p, normal);
     }
+    flush();
   };
   // A thread pays for its start (~50 µs) only on frame-sized clouds.
   const std::size_t parts = n >= 65536 ? std::size_t(std::clamp(params.threads, 1, 8)) : 1;
