@@ -66,6 +66,40 @@ struct Block {
   bool innerBreak = false, leftBreak = false, upBreak = false;
 };
 
+// Four pixels of a block row in float lanes (GCC vector extensions: SSE on x86-64, NEON on ARM).
+using V4 = float __attribute__((vector_size(16)));
+using M4 = std::int32_t __attribute__((vector_size(16)));  // lane masks: −1 true, 0 false
+
+// Whether the depths z and their neighbours' nz are not continuous, lane by lane (false where either is NaN).
+inline M4 broke(V4 z, V4 nz) {
+  const V4 d = z - nz;
+  const V4 ad = d < 0 ? -d : d;
+  const V4 lo = z < nz ? z : nz;
+  return ad > kDepthStep * lo;
+}
+
+// A block's sums over its rows in float lanes, about a reference point.
+struct Lanes {
+  V4 n{}, x{}, y{}, z{}, xx{}, xy{}, xz{}, yy{}, yz{}, zz{};
+
+  // The sums in double about the origin: Σp = Σq + n·r, Σppᵀ = Σqqᵀ + Σq rᵀ + r Σqᵀ + n r rᵀ.
+  Sums sumsAbout(const Eigen::Vector3f& ref) const {
+    auto total = [](V4 v) { return double(v[0]) + double(v[1]) + double(v[2]) + double(v[3]); };
+    const double cnt = total(n), qx = total(x), qy = total(y), qz = total(z);
+    const double rx = ref.x(), ry = ref.y(), rz = ref.z();
+    Sums s;
+    s.n = cnt;
+    s.x = qx + cnt * rx, s.y = qy + cnt * ry, s.z = qz + cnt * rz;
+    s.xx = total(xx) + 2.0 * qx * rx + cnt * rx * rx;
+    s.yy = total(yy) + 2.0 * qy * ry + cnt * ry * ry;
+    s.zz = total(zz) + 2.0 * qz * rz + cnt * rz * rz;
+    s.xy = total(xy) + qx * ry + rx * qy + cnt * rx * ry;
+    s.xz = total(xz) + qx * rz + rx * qz + cnt * rx * rz;
+    s.yz = total(yz) + qy * rz + ry * qz + cnt * ry * rz;
+    return s;
+  }
+};
+
 class FastBuilder final : public SupervoxelBuilder {
  public:
   std::string_view name() const override { return "fast"; }
@@ -110,34 +144,90 @@ class FastBuilder final : public SupervoxelBuilder {
       blocks_.assign(std::size_t(bw_) * std::size_t(bh_), Block{});
       const Eigen::Vector3f* pos = cloud_.positions.data();
       std::size_t valid = 0;
-      for (int y = 0; y < h_; ++y) {
-        Block* row = &blocks_[std::size_t(y / kBlock) * std::size_t(bw_)];
-        const std::size_t base = std::size_t(y) * std::size_t(w_);
-        const bool upInside = y % kBlock != 0;
-        float left = std::numeric_limits<float>::quiet_NaN();  // z of the pixel to the left (NaN: invalid)
-        for (int x0 = 0; x0 < w_; x0 += kBlock) {
-          // The block's row of pixels, summed in registers first: one dependent add per block row, not per pixel.
-          Sums t;
-          Block& b = row[x0 / kBlock];
-          for (int x = x0; x < std::min(w_, x0 + kBlock); ++x) {
-            const std::size_t i = base + std::size_t(x);
-            const Eigen::Vector3f& p = pos[i];
-            if (!std::isfinite(p.x())) {
+      // A band of 4 rows is a row of blocks. Whole blocks are summed 4 pixels at a time in float lanes, about the
+      // block's first valid point (offsets of centimetres keep float exact enough: variances of ~1e-6 m² against
+      // offsets of ~1e-2 m), and turned into double sums about the origin once per block; the image's last,
+      // partial block column pixel by pixel.
+      const int whole = w_ / kBlock;
+      std::vector<Lanes> lanes(static_cast<std::size_t>(whole));
+      std::vector<Eigen::Vector3f> ref(static_cast<std::size_t>(whole));
+      std::vector<char> hasRef(static_cast<std::size_t>(whole));
+      for (int band = 0; band < bh_; ++band) {
+        Block* row = &blocks_[std::size_t(band) * std::size_t(bw_)];
+        std::fill(lanes.begin(), lanes.end(), Lanes{});
+        std::fill(hasRef.begin(), hasRef.end(), 0);
+        for (int y = band * kBlock; y < std::min(h_, (band + 1) * kBlock); ++y) {
+          const std::size_t base = std::size_t(y) * std::size_t(w_);
+          const bool upInside = y % kBlock != 0;
+          float left = std::numeric_limits<float>::quiet_NaN();  // z of the pixel to the left (NaN: invalid)
+          for (int bx = 0; bx < whole; ++bx) {
+            const std::size_t i = base + std::size_t(bx * kBlock);
+            const Eigen::Vector3f* p = pos + i;
+            const V4 px{p[0].x(), p[1].x(), p[2].x(), p[3].x()}, py{p[0].y(), p[1].y(), p[2].y(), p[3].y()},
+                pz{p[0].z(), p[1].z(), p[2].z(), p[3].z()};
+            const M4 ok = px == px;  // false for NaN: a missing point
+            if (!(ok[0] | ok[1] | ok[2] | ok[3])) {
               left = std::numeric_limits<float>::quiet_NaN();
               continue;
             }
-            a[i] = kUnassigned;
-            t.add(p);
-            // Comparisons with NaN are false: an invalid neighbour is no break.
-            if (std::abs(p.z() - left) > kDepthStep * std::min(p.z(), left)) (x > x0 ? b.innerBreak : b.leftBreak) = true;
-            left = p.z();
+            if (!hasRef[std::size_t(bx)]) {
+              for (int k = 0; k < kBlock; ++k)
+                if (ok[k]) {
+                  ref[std::size_t(bx)] = p[k];
+                  break;
+                }
+              hasRef[std::size_t(bx)] = 1;
+            }
+            for (int k = 0; k < kBlock; ++k) a[i + std::size_t(k)] = ok[k] ? kUnassigned : kInvalid;
+            const Eigen::Vector3f& r = ref[std::size_t(bx)];
+            const V4 zero{0, 0, 0, 0}, one{1, 1, 1, 1};
+            const V4 qx = ok ? px - r.x() : zero, qy = ok ? py - r.y() : zero, qz = ok ? pz - r.z() : zero;
+            Lanes& l = lanes[std::size_t(bx)];
+            l.n += ok ? one : zero;
+            l.x += qx, l.y += qy, l.z += qz;
+            l.xx += qx * qx, l.xy += qx * qy, l.xz += qx * qz, l.yy += qy * qy, l.yz += qy * qz, l.zz += qz * qz;
+            // Depth breaks with the pixel to the left and the one above (comparisons with NaN are false: an
+            // invalid neighbour is no break).
+            const V4 lz{left, pz[0], pz[1], pz[2]};
+            Block& b = row[bx];
+            const M4 leftBreak = broke(pz, lz);
+            b.leftBreak = b.leftBreak || leftBreak[0];
+            b.innerBreak = b.innerBreak || leftBreak[1] || leftBreak[2] || leftBreak[3];
+            left = pz[3];
             if (y > 0) {
-              const float up = pos[i - std::size_t(w_)].z();
-              if (std::abs(p.z() - up) > kDepthStep * std::min(p.z(), up)) (upInside ? b.innerBreak : b.upBreak) = true;
+              const Eigen::Vector3f* u = p - w_;
+              const M4 upBreak = broke(pz, V4{u[0].z(), u[1].z(), u[2].z(), u[3].z()});
+              const bool any = upBreak[0] || upBreak[1] || upBreak[2] || upBreak[3];
+              (upInside ? b.innerBreak : b.upBreak) = (upInside ? b.innerBreak : b.upBreak) || any;
             }
           }
-          b.sums += t;
-          valid += std::size_t(t.n);
+          // The partial block column, if the width is not a multiple of 4.
+          if (whole < bw_) {
+            Block& b = row[whole];
+            for (int x = whole * kBlock; x < w_; ++x) {
+              const std::size_t i = base + std::size_t(x);
+              const Eigen::Vector3f& p = pos[i];
+              if (!std::isfinite(p.x())) {
+                left = std::numeric_limits<float>::quiet_NaN();
+                continue;
+              }
+              a[i] = kUnassigned;
+              b.sums.add(p);
+              ++valid;
+              if (std::abs(p.z() - left) > kDepthStep * std::min(p.z(), left))
+                (x > whole * kBlock ? b.innerBreak : b.leftBreak) = true;
+              left = p.z();
+              if (y > 0) {
+                const float up = pos[i - std::size_t(w_)].z();
+                if (std::abs(p.z() - up) > kDepthStep * std::min(p.z(), up)) (upInside ? b.innerBreak : b.upBreak) = true;
+              }
+            }
+          }
+        }
+        for (int bx = 0; bx < whole; ++bx) {
+          if (!hasRef[std::size_t(bx)]) continue;
+          row[bx].sums = lanes[std::size_t(bx)].sumsAbout(ref[std::size_t(bx)]);
+          valid += std::size_t(row[bx].sums.n);
         }
       }
       g_.pointIndices.assign(valid + 1, 0);  // + 1: whole()'s branch-free writes go one past the last point

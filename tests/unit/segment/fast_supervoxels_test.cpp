@@ -150,6 +150,13 @@ TEST(FastSupervoxels, GraphsAreWellFormedOnRandomSmallImages) {
     for (std::size_t s = 0; s < g.size(); ++s) {
       EXPECT_GE(g.pointCount(s), 3u);
       EXPECT_NEAR(g.normals[s].norm(), 1.0f, 1e-3f) << "trial " << trial;
+      // The moments gathered block by block are those of the supervoxel's own points.
+      core::Moments direct;
+      for (std::uint32_t p : g.points(s)) direct.add(c.positions[p]);
+      EXPECT_NEAR(g.moments[s].weight(), direct.weight(), 1e-9);
+      EXPECT_LT((g.moments[s].mean() - direct.mean()).norm(), 1e-5f) << "trial " << trial;
+      EXPECT_LT((g.moments[s].covariance() - direct.covariance()).norm(), 1e-7 + 1e-5 * direct.covariance().norm())
+          << "trial " << trial;
       for (std::uint32_t p : g.points(s)) {
         ASSERT_LT(p, c.size());
         EXPECT_TRUE(c.isValid(p));
