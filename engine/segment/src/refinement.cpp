@@ -60,13 +60,17 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
 
   // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
   // slivers at depth edges have few points and noisy normals, and must not make a wall "curved". A supervoxel
-  // narrower than 2 σ of the noise at its depth (its smaller in-plane spread) has no normal to speak of and is
-  // left out, unless all are.
+  // whose normal is uncertain by more than 10° is left out (unless all are): fitted to N points spread by s in
+  // the plane (its smaller in-plane spread) with noise σ, a normal is good to about σ / (s·√N) radians.
   scratch.clear();
+  constexpr double kMaxNormalError = 0.1745;  // 10° in radians
   for (int pass = 0; pass < 2 && scratch.empty(); ++pass)
     for (std::uint32_t sv : s.supervoxels) {
       const double sigma = sigmaAt(graph.centroids[sv]);
-      if (pass == 0 && !graph.inPlaneVariance.empty() && double(graph.inPlaneVariance[sv]) < 4.0 * sigma * sigma)
+      const double spread2N = graph.inPlaneVariance.empty() ? 0.0
+                                                            : double(graph.inPlaneVariance[sv]) * graph.pointCount(sv);
+      if (pass == 0 && !graph.inPlaneVariance.empty() &&
+          spread2N * kMaxNormalError * kMaxNormalError < sigma * sigma)
         continue;
       scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
                            graph.pointCount(sv));

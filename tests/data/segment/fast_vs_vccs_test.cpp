@@ -45,7 +45,7 @@ void score(const core::Cloud& cloud, const std::vector<std::uint32_t>& truth, bo
 // The bar for making the fast builder the default is that its scores are at least VCCS's on every
 // measure. Two hold and are asserted here: as many ground-truth regions found whole (Hoover correct), and the
 // table found as well. The third, the mean IoU F1, does not yet — the fast path still splits off a few more small
-// surfaces (0.449 against 0.457 when this test was written) — so it is printed, and VCCS stays the default.
+// surfaces (0.451 against 0.457 when this test was written) — so it is printed, and VCCS stays the default.
 TEST(FastSupervoxels, FindAsManyRegionsAndTheTableAsWellAsVccs) {
   ARSURF_REQUIRE_DATA(dir, "organized/mosd");
   Totals fast, vccs;
