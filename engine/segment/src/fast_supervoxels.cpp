@@ -305,8 +305,9 @@ class FastBuilder final : public SupervoxelBuilder {
         any = any || into[s] != s;
       }
       if (!any) return;
-      // Renumber the hosts and the rest that stay, in order; move the absorbed points into their hosts' lists
-      // (one pass over the points, in cloud order).
+      // Renumber the hosts and the rest that stay, in order; each old point list is copied, as a run, to the end
+      // of its new owner's (a host's list: its own points, then those it took in; none of the stages reads the
+      // points in cloud order), and its points' assignment rewritten on the way.
       std::vector<std::int32_t> id(m, -1);
       std::int32_t next = 0;
       for (std::size_t s = 0; s < m; ++s)
@@ -320,15 +321,18 @@ class FastBuilder final : public SupervoxelBuilder {
       }
       for (std::size_t i = 0; i < std::size_t(next); ++i) pointOffsets[i + 1] += pointOffsets[i];
       std::vector<std::uint32_t> fill(pointOffsets.begin(), pointOffsets.end() - 1);
+      std::vector<std::uint32_t> indices(pointOffsets.back());
       auto& a = g_.pointToSupervoxel;
-      for (std::size_t i = 0; i < a.size(); ++i) {
-        if (a[i] < 0) continue;
-        a[i] = id[into[std::size_t(a[i])]];
-        g_.pointIndices[fill[std::size_t(a[i])]++] = std::uint32_t(i);
+      for (std::size_t s = 0; s < m; ++s) {
+        const auto d = id[into[s]];
+        std::uint32_t* out = indices.data() + fill[std::size_t(d)];
+        for (std::uint32_t p : g_.points(s)) *out++ = p, a[p] = d;
+        fill[std::size_t(d)] += g_.pointCount(s);
       }
       for (auto& [x, y] : edges_) x = std::uint32_t(id[into[x]]), y = std::uint32_t(id[into[y]]);
       g_.moments = std::move(moments);
       g_.pointOffsets = std::move(pointOffsets);
+      g_.pointIndices = std::move(indices);
     }
 
     SupervoxelGraph finish() {
