@@ -430,6 +430,21 @@ struct Viewer::State {
     edited(cheap);
     ImGui::Separator();
     ImGui::TextDisabled("supervoxels (re-run when the slider is released)");
+    {
+      // The builder: VCCS (the paper's, any cloud) or the fast image-space cells (depth-camera frames only; about
+      // 20x faster, experimental). A builder that cannot take the cloud says so and the last result stays.
+      using M = core::SupervoxelParams::Method;
+      int method = p.supervoxels.method == M::Fast ? 1 : 0;
+      const bool vccs = ImGui::RadioButton("VCCS", &method, 0);
+      ImGui::SameLine();
+      const bool fast = ImGui::RadioButton("fast (depth frames)", &method, 1);
+      if (vccs || fast) {
+        p.supervoxels.method = method == 1 ? M::Fast : M::Vccs;
+        heavy = true;
+      }
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("image-space cells instead of VCCS: for organized (depth-camera) clouds, about 20x faster");
+    }
     ImGui::SliderFloat("voxel (m)", &p.supervoxels.voxelResolution, 0.004f, 0.1f, "%.3f",
                        ImGuiSliderFlags_Logarithmic);
     released();
