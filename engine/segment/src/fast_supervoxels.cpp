@@ -107,7 +107,7 @@ class FastBuilder final : public SupervoxelBuilder {
   core::Result<SupervoxelGraph> build(const core::Cloud& cloud, const core::SupervoxelParams& params,
                                       const core::Progress& progress) const override {
     if (!cloud.organized())
-      return core::makeError("fast supervoxels need an organized (depth-camera) cloud; use --supervoxels vccs");
+      return core::makeError("fast supervoxels need an organized (depth-camera) cloud; choose VCCS (--supervoxels vccs)");
     if (progress.cancelled()) return core::makeError("cancelled");
     Build b(cloud, params);
     if (!b.gather()) return core::makeError("supervoxels: the cloud has no valid points");
