@@ -50,6 +50,13 @@ std::vector<std::string> defaultCloudNames() {
 }
 
 CloudSpec resolveCloud(const std::string& entry, const std::filesystem::path& dataDir) {
+  constexpr std::string_view kModel = "model:";
+  if (entry.rfind(kModel, 0) == 0) {
+    CloudSpec spec = resolveCloud(entry.substr(kModel.size()), dataDir);
+    spec.name = std::string(kModel) + spec.name;
+    spec.model = true;
+    return spec;
+  }
   for (const auto& k : kKnown) {
     if (entry != k.name) continue;
     const std::string src = k.source;
@@ -72,13 +79,36 @@ std::optional<std::string> unavailable(const CloudSpec& spec) {
   return "file not found: " + spec.source + " (set --data or ARSURF_DATA to the shared/data folder)";
 }
 
+namespace {
+
+// A prebuilt model's form of a cloud: its valid points only, in one row, with no camera.
+core::Cloud asModel(const core::Cloud& c) {
+  core::Cloud m;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c.isValid(i)) continue;
+    m.positions.push_back(c.positions[i]);
+    if (c.hasColors()) m.colors.push_back(c.colors[i]);
+    if (c.hasLabels()) m.labels.push_back(c.labels[i]);
+  }
+  m.width = static_cast<std::uint32_t>(m.positions.size());
+  m.height = 1;
+  m.up = c.up;
+  return m;
+}
+
+}  // namespace
+
 core::Result<core::Cloud> loadCloud(const CloudSpec& spec) {
+  core::Result<core::Cloud> cloud = core::makeError("");
   if (scene::isBuiltinSpec(spec.source)) {
     auto s = scene::makeBuiltin(std::string_view(spec.source).substr(8));
     if (!s) return s.error();
-    return std::move(s->cloud);
+    cloud = std::move(s->cloud);
+  } else {
+    cloud = io::readCloud(spec.source);
   }
-  return io::readCloud(spec.source);
+  if (!cloud || !spec.model) return cloud;
+  return asModel(cloud.value());
 }
 
 std::vector<std::uint32_t> groundTruth(const CloudSpec& spec, const core::Cloud& cloud) {

@@ -22,13 +22,15 @@ struct CloudSpec {
   std::string name;           // as shown in the tables: "room", "learn0", "office1"
   std::string source;         // "builtin:room?seed=1", or a file path
   Truth truth = Truth::None;  // what the labels mean, if the loaded cloud has any
+  bool model = false;         // "model:…": only its valid points, unorganized, with no sensor (a prebuilt model)
 };
 
 // The default set, in table order: room, learn0, learn20, learn36, office1, region_growing.
 std::vector<std::string> defaultCloudNames();
 
 // A --clouds entry: a name of the default set, "learnN" (any mOSD learn frame), "builtin:SPEC", or a path to a
-// cloud file (absolute, relative to the working directory, or relative to `dataDir`). Paths are not checked here.
+// cloud file (absolute, relative to the working directory, or relative to `dataDir`); any of them after "model:"
+// to measure it as a prebuilt model would be (unorganized, no sensor). Paths are not checked here.
 CloudSpec resolveCloud(const std::string& entry, const std::filesystem::path& dataDir);
 
 // Why the cloud cannot be benchmarked (a missing file), or nullopt when it can.
