@@ -44,13 +44,6 @@ PcaFit Moments::pca() const {
   return fit;
 }
 
-double Moments::planeVariance() const {
-  if (n_ <= 0.0) return 0.0;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(covariance(), Eigen::EigenvaluesOnly);
-  return std::max(0.0, es.eigenvalues()(0));
-}
-
 double Moments::meanSquaredDistance(const Plane& plane) const {
   if (n_ <= 0.0) return 0.0;
   const Eigen::Vector3d n = plane.normal.cast<double>();

@@ -19,11 +19,20 @@ constexpr float kDepthStep = 0.03f;
 constexpr int kBlock = 4;
 // Smaller pieces have no defined normal (as buildSupervoxelGraph's minPoints).
 constexpr std::uint32_t kMinPoints = 3;
-// assignment[] while building: an invalid pixel, and a valid one not yet in a supervoxel. Flood fills mark their
-// pieces −3, −4, … until the pieces are numbered.
-constexpr std::int32_t kInvalid = -1, kUnassigned = -2, kFirstPiece = -3;
+// assignment[] while building: an invalid pixel, and a valid one not yet in a supervoxel.
+constexpr std::int32_t kInvalid = -1, kUnassigned = -2;
 
 bool continuous(float za, float zb) { return std::abs(za - zb) <= kDepthStep * std::min(za, zb); }
+
+// Whether the smallest eigenvalue of the symmetric 3×3 matrix with upper triangle (a, b, c; d, e; f) is at most
+// t: exactly when the matrix minus tI is not positive definite, which Sylvester's criterion (every leading
+// principal minor positive) tells with a few products and no eigen-decomposition.
+bool smallestEigenvalueAtMost(double a, double b, double c, double d, double e, double f, double t) {
+  a -= t, d -= t, f -= t;
+  const double minor2 = a * d - b * b;
+  const double det = a * (d * f - e * e) - b * (b * f - c * e) + c * (b * e - c * d);
+  return !(a > 0.0 && minor2 > 0.0 && det > 0.0);
+}
 
 // Sums of points: count, Σp and the upper triangle of Σppᵀ, in double about the camera origin. Organized clouds
 // are in the camera frame, within metres of the origin, where double keeps the variances of a 64×64-pixel cell
@@ -42,15 +51,11 @@ struct Sums {
     return *this;
   }
   // Whether the smallest eigenvalue of the covariance (the mean squared distance to the least-squares plane) is
-  // at most t: exactly when C − tI is not positive definite, which Sylvester's criterion (every leading principal
-  // minor positive) tells with a few products and no eigen-decomposition.
+  // at most t.
   bool planeVarianceAtMost(double t) const {
     const double mx = x / n, my = y / n, mz = z / n;
-    const double a = xx / n - mx * mx - t, b = xy / n - mx * my, c = xz / n - mx * mz;
-    const double d = yy / n - my * my - t, e = yz / n - my * mz, f = zz / n - mz * mz - t;
-    const double minor2 = a * d - b * b;
-    const double det = a * (d * f - e * e) - b * (b * f - c * e) + c * (b * e - c * d);
-    return !(a > 0.0 && minor2 > 0.0 && det > 0.0);
+    return smallestEigenvalueAtMost(xx / n - mx * mx, xy / n - mx * my, xz / n - mx * mz, yy / n - my * my,
+                                    yz / n - my * mz, zz / n - mz * mz, t);
   }
   core::Moments moments() const {
     Eigen::Matrix3d ss;
@@ -344,13 +349,6 @@ class FastBuilder final : public SupervoxelBuilder {
    private:
     static double square(double v) { return v * v; }
 
-    // Whether the smallest eigenvalue of the symmetric m is at most t: m − tI not positive definite (Sylvester).
-    static bool smallestEigenvalueAtMost(const Eigen::Matrix3d& m, double t) {
-      const double a = m(0, 0) - t, b = m(0, 1), c = m(0, 2), d = m(1, 1) - t, e = m(1, 2), f = m(2, 2) - t;
-      const double minor2 = a * d - b * b;
-      const double det = a * (d * f - e * e) - b * (b * f - c * e) + c * (b * e - c * d);
-      return !(a > 0.0 && minor2 > 0.0 && det > 0.0);
-    }
     const Block& block(int bx, int by) const { return blocks_[std::size_t(by) * std::size_t(bw_) + std::size_t(bx)]; }
 
     // The sums of the square of n blocks at (bx, by), clipped to the image.
@@ -389,7 +387,9 @@ class FastBuilder final : public SupervoxelBuilder {
       between -= st * st.transpose() / s.n;
       const int dof = k - 3;
       if (dof < 1) return true;
-      return smallestEigenvalueAtMost(between, sigma * sigma * (double(dof) + 4.0 * std::sqrt(2.0 * double(dof))));
+      return smallestEigenvalueAtMost(between(0, 0), between(0, 1), between(0, 2), between(1, 1), between(1, 2),
+                                      between(2, 2),
+                                      sigma * sigma * (double(dof) + 4.0 * std::sqrt(2.0 * double(dof))));
     }
 
     // Whether the square of n blocks at (bx, by) may fall apart: a depth break runs between two of its pixels, or

@@ -71,8 +71,6 @@ class Moments {
   Eigen::Vector3f mean() const { return (ref_ + s_ / n_).cast<float>(); }
   Eigen::Matrix3d covariance() const;  // population covariance, m²
   PcaFit pca() const;
-  // The smallest eigenvalue of the covariance (m²): the mean squared distance to the least-squares plane.
-  double planeVariance() const;
   // The mean squared distance of the points to a plane (m²), exactly, from the moments: nᵀΣn + (n·mean + d)².
   double meanSquaredDistance(const Plane& plane) const;
 
