@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "arsurf/core/memory.h"
 #include "arsurf/core/parse.h"
 #include "arsurf/render/camera.h"
 #include "arsurf/render/view.h"
@@ -112,6 +113,7 @@ std::optional<std::string> sizeError(int width, int height, int min) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  arsurf::core::keepFreedMemory();
   CLI::App app{"arsurf — finds the planar and curved surfaces of the real world in 3-D point clouds.", "arsurf"};
   app.set_version_flag("--version", std::string(ARSURF_VERSION));
   app.require_subcommand(0, 1);

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "arsurf/core/memory.h"
 #include "arsurf/io/cloud_io.h"
 #include "bench_clouds.h"
 #include "bench_method.h"
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
   // Belt and braces for "single-threaded": none of the classes used spawns threads, but a PCL or Eigen built with
   // OpenMP would read this before its first parallel region.
   setenv("OMP_NUM_THREADS", "1", 1);
+  // Every method, ours and PCL's, runs with the allocator keeping freed memory (see keepFreedMemory): repeated
+  // runs then measure the work, not this virtual machine's page faults.
+  arsurf::core::keepFreedMemory();
 
   CLI::App app{"arsurf_bench: times ours and PCL's segmentations on the same clouds, with peak memory and quality"};
   int repeats = 5;

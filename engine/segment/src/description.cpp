@@ -4,11 +4,11 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <thread>
-#include <unordered_set>
 
 #include "arsurf/core/geometry.h"
 
@@ -99,22 +99,51 @@ class PixelFootprint {
   double scale_ = 0.0;
 };
 
-// Area of an unorganized surface: each supervoxel's points projected on its own tangent plane, counted in square
-// cells of `cell` metres (a cell is covered when a point falls in it).
-double scatteredArea(const core::Cloud& cloud, const SupervoxelGraph& graph, std::uint32_t sv, float cell) {
-  const Eigen::Vector3f n = graph.normals[sv];
-  const Eigen::Vector3f a = n.unitOrthogonal();
-  const Eigen::Vector3f b = n.cross(a);
-  const Eigen::Vector3f c = graph.centroids[sv];
-  std::unordered_set<std::uint64_t> cells;
-  for (std::uint32_t p : graph.points(sv)) {
-    const Eigen::Vector3f d = cloud.positions[p] - c;
-    const auto x = static_cast<std::int64_t>(std::floor(a.dot(d) / cell));
-    const auto y = static_cast<std::int64_t>(std::floor(b.dot(d) / cell));
-    cells.insert((static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(y & 0xFFFFFFFF));
+// Areas of an unorganized cloud's supervoxels: each one's points projected on its own tangent plane, counted in
+// square cells of `cell` metres (a cell is covered when a point falls in it). One pass over the points in cloud
+// order (a scan's neighbouring points share a supervoxel: its frame is looked up once per run); supervoxels are
+// small, so each one's cells are marked in a 32×32 bitmap about its centroid, and the few cells beyond it (a large
+// supervoxel's) are counted by sorting.
+std::vector<double> supervoxelAreas(const core::Cloud& cloud, const SupervoxelGraph& graph, float cell) {
+  constexpr std::int64_t kSide = 32, kHalf = kSide / 2;
+  constexpr std::int64_t kFarBits = 20, kFarMask = (std::int64_t(1) << kFarBits) - 1;
+  const std::size_t m = graph.size();
+  std::vector<std::uint32_t> bits(m * std::size_t(kSide), 0);
+  std::vector<std::uint64_t> far;  // supervoxel << 40 | cell x << 20 | cell y (20 bits each, two's complement)
+  std::int32_t run = -1;
+  Eigen::Vector3f c = Eigen::Vector3f::Zero(), a = c, b = c;
+  std::uint32_t* rows = nullptr;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const std::int32_t sv = graph.pointToSupervoxel[i];
+    if (sv < 0) continue;
+    if (sv != run) {
+      run = sv;
+      const Eigen::Vector3f n = graph.normals[std::size_t(sv)];
+      a = n.unitOrthogonal(), b = n.cross(a), a /= cell, b /= cell;
+      c = graph.centroids[std::size_t(sv)];
+      rows = bits.data() + std::size_t(sv) * std::size_t(kSide);
+    }
+    const Eigen::Vector3f d = cloud.positions[i] - c;
+    const auto x = static_cast<std::int64_t>(std::floor(a.dot(d))) + kHalf;
+    const auto y = static_cast<std::int64_t>(std::floor(b.dot(d))) + kHalf;
+    if (x >= 0 && y >= 0 && x < kSide && y < kSide)
+      rows[y] |= 1u << x;
+    else
+      far.push_back((std::uint64_t(sv) << (2 * kFarBits)) | (std::uint64_t(x & kFarMask) << kFarBits) |
+                    std::uint64_t(y & kFarMask));
   }
+  std::vector<double> area(m, 0.0);
   const double c2 = static_cast<double>(cell) * static_cast<double>(cell);
-  return static_cast<double>(cells.size()) * c2;
+  for (std::size_t sv = 0; sv < m; ++sv) {
+    std::size_t covered = 0;
+    for (std::size_t r = 0; r < std::size_t(kSide); ++r)
+      covered += std::size_t(std::popcount(bits[sv * std::size_t(kSide) + r]));
+    area[sv] = static_cast<double>(covered) * c2;
+  }
+  std::sort(far.begin(), far.end());
+  far.erase(std::unique(far.begin(), far.end()), far.end());
+  for (std::uint64_t k : far) area[std::size_t(k >> (2 * kFarBits))] += c2;
+  return area;
 }
 
 }  // namespace
@@ -253,9 +282,8 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   }
 
   if (!cloud.organized()) {
-    for (std::size_t sv = 0; sv < graph.size(); ++sv)
-      if (refined.labelOf[sv] != 0)
-        area[refined.labelOf[sv]] += scatteredArea(cloud, graph, static_cast<std::uint32_t>(sv), kAreaCell);
+    const std::vector<double> svArea = supervoxelAreas(cloud, graph, kAreaCell);
+    for (std::size_t sv = 0; sv < graph.size(); ++sv) area[refined.labelOf[sv]] += svArea[sv];
   }
 
   const Eigen::Vector3f up = upDirection(cloud, params);
@@ -339,9 +367,10 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     }
   } else {
     // Each supervoxel's covered area, shared among the labels of its points in proportion to their counts.
+    const std::vector<double> svArea = supervoxelAreas(cloud, graph, kAreaCell);
     for (std::size_t sv = 0; sv < graph.size(); ++sv) {
       if (graph.pointCount(sv) == 0) continue;
-      const double a = scatteredArea(cloud, graph, static_cast<std::uint32_t>(sv), kAreaCell);
+      const double a = svArea[sv];
       for (std::uint32_t p : graph.points(sv))
         if (out.labels[p] != 0 && out.labels[p] <= m) area[out.labels[p]] += a / graph.pointCount(sv);
     }

@@ -8,6 +8,7 @@
 
 #include "arsurf/core/sensor_noise.h"
 #include "arsurf/segment/supervoxels.h"
+#include "fast_common.h"
 
 namespace arsurf::segment {
 namespace {
@@ -24,45 +25,8 @@ constexpr std::int32_t kInvalid = -1, kUnassigned = -2;
 
 bool continuous(float za, float zb) { return std::abs(za - zb) <= kDepthStep * std::min(za, zb); }
 
-// Whether the smallest eigenvalue of the symmetric 3×3 matrix with upper triangle (a, b, c; d, e; f) is at most
-// t: exactly when the matrix minus tI is not positive definite, which Sylvester's criterion (every leading
-// principal minor positive) tells with a few products and no eigen-decomposition.
-bool smallestEigenvalueAtMost(double a, double b, double c, double d, double e, double f, double t) {
-  a -= t, d -= t, f -= t;
-  const double minor2 = a * d - b * b;
-  const double det = a * (d * f - e * e) - b * (b * f - c * e) + c * (b * e - c * d);
-  return !(a > 0.0 && minor2 > 0.0 && det > 0.0);
-}
-
-// Sums of points: count, Σp and the upper triangle of Σppᵀ, in double about the camera origin. Organized clouds
-// are in the camera frame, within metres of the origin, where double keeps the variances of a 64×64-pixel cell
-// (~1e-6 m² against Σz²/n ~ 10 m²) to 1e-9 of themselves. Merging is adding.
-struct Sums {
-  double n = 0, x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-
-  void add(const Eigen::Vector3f& p) {
-    const double px = p.x(), py = p.y(), pz = p.z();
-    n += 1, x += px, y += py, z += pz;
-    xx += px * px, xy += px * py, xz += px * pz, yy += py * py, yz += py * pz, zz += pz * pz;
-  }
-  Sums& operator+=(const Sums& o) {
-    n += o.n, x += o.x, y += o.y, z += o.z;
-    xx += o.xx, xy += o.xy, xz += o.xz, yy += o.yy, yz += o.yz, zz += o.zz;
-    return *this;
-  }
-  // Whether the smallest eigenvalue of the covariance (the mean squared distance to the least-squares plane) is
-  // at most t.
-  bool planeVarianceAtMost(double t) const {
-    const double mx = x / n, my = y / n, mz = z / n;
-    return smallestEigenvalueAtMost(xx / n - mx * mx, xy / n - mx * my, xz / n - mx * mz, yy / n - my * my,
-                                    yz / n - my * mz, zz / n - mz * mz, t);
-  }
-  core::Moments moments() const {
-    Eigen::Matrix3d ss;
-    ss << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-    return core::Moments::fromSums(Eigen::Vector3d::Zero(), n, {x, y, z}, ss);
-  }
-};
+using fast::Sums;
+using fast::smallestEigenvalueAtMost;
 
 // One 4×4 block: the sums of its valid points, and where depth breaks (neighbouring valid pixels whose depths are
 // not continuous) run: between two of its pixels, across its left border, across its top border.
@@ -111,8 +75,7 @@ class FastBuilder final : public SupervoxelBuilder {
 
   core::Result<SupervoxelGraph> build(const core::Cloud& cloud, const core::SupervoxelParams& params,
                                       const core::Progress& progress) const override {
-    if (!cloud.organized())
-      return core::makeError("fast supervoxels need an organized (depth-camera) cloud; choose VCCS (--supervoxels vccs)");
+    if (!cloud.organized()) return fast::buildOctreeSupervoxels(cloud, params, progress);
     if (progress.cancelled()) return core::makeError("cancelled");
     Build b(cloud, params);
     if (!b.gather()) return core::makeError("supervoxels: the cloud has no valid points");
@@ -277,65 +240,32 @@ class FastBuilder final : public SupervoxelBuilder {
     // distance, exact from its moments — when they fit it within 3 σ; only supervoxels of a quarter cell or more
     // take others in, so nothing chains.
     void absorbSmall() {
-      const std::size_t m = g_.moments.size();
-      const double small = 0.25 * double(cellBlocks_ * cellBlocks_ * kBlock * kBlock);
-      auto count = [&](std::size_t s) { return double(g_.pointOffsets[s + 1] - g_.pointOffsets[s]); };
-      // Adjacency as compressed rows, both directions.
-      std::vector<std::uint32_t> offsets(m + 1, 0), adj(2 * edges_.size());
-      for (auto [a, b] : edges_) ++offsets[a + 1], ++offsets[b + 1];
-      for (std::size_t i = 0; i < m; ++i) offsets[i + 1] += offsets[i];
-      {
-        std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-        for (auto [a, b] : edges_) adj[fill[a]++] = b, adj[fill[b]++] = a;
-      }
-      std::vector<core::Plane> planes(m);
-      std::vector<bool> host(m);
-      for (std::size_t s = 0; s < m; ++s) {
-        host[s] = count(s) >= small;
-        if (host[s]) planes[s] = g_.moments[s].pca().plane();
-      }
-      std::vector<std::uint32_t> into(m);
-      bool any = false;
-      for (std::size_t s = 0; s < m; ++s) {
-        into[s] = std::uint32_t(s);
-        if (host[s]) continue;
-        const double sigma = noise_.sigma(double(g_.moments[s].mean().z()));
-        double best = 9.0 * sigma * sigma;
-        for (std::uint32_t k = offsets[s]; k < offsets[s + 1]; ++k) {
-          const std::uint32_t t = adj[k];
-          if (!host[t]) continue;
-          const double d = g_.moments[s].meanSquaredDistance(planes[t]);
-          if (d <= best) best = d, into[s] = t;
-        }
-        any = any || into[s] != s;
-      }
-      if (!any) return;
-      // Renumber the hosts and the rest that stay, in order; each old point list is copied, as a run, to the end
-      // of its new owner's (a host's list: its own points, then those it took in; none of the stages reads the
-      // points in cloud order), and its points' assignment rewritten on the way.
-      std::vector<std::int32_t> id(m, -1);
-      std::int32_t next = 0;
-      for (std::size_t s = 0; s < m; ++s)
-        if (into[s] == s) id[s] = next++;
-      std::vector<core::Moments> moments(static_cast<std::size_t>(next));
-      std::vector<std::uint32_t> pointOffsets(static_cast<std::size_t>(next) + 1, 0);
-      for (std::size_t s = 0; s < m; ++s) {
-        const auto d = std::size_t(id[into[s]]);
-        moments[d].merge(g_.moments[s]);
-        pointOffsets[d + 1] += std::uint32_t(count(s));
-      }
-      for (std::size_t i = 0; i < std::size_t(next); ++i) pointOffsets[i + 1] += pointOffsets[i];
+      const std::vector<std::uint32_t> into = fast::absorptionTargets(
+          g_.moments, edges_, 0.25 * double(cellBlocks_ * cellBlocks_ * kBlock * kBlock),
+          [&](const core::Moments& m) { return square(3.0 * noise_.sigma(double(m.mean().z()))); });
+      const std::vector<std::uint32_t> counts = [&] {
+        std::vector<std::uint32_t> c(g_.moments.size());
+        for (std::size_t s = 0; s < c.size(); ++s) c[s] = g_.pointCount(s);
+        return c;
+      }();
+      const std::vector<std::int32_t> id = fast::mergeAbsorbed(into, g_.moments, edges_);
+      if (g_.moments.size() == counts.size()) return;
+      // Each old point list is copied, as a run, to the end of its new owner's (a host's list: its own points,
+      // then those it took in; none of the stages reads the points in cloud order), and its points' assignment
+      // rewritten on the way.
+      const std::size_t next = g_.moments.size(), m = counts.size();
+      std::vector<std::uint32_t> pointOffsets(next + 1, 0);
+      for (std::size_t s = 0; s < m; ++s) pointOffsets[std::size_t(id[s]) + 1] += counts[s];
+      for (std::size_t i = 0; i < next; ++i) pointOffsets[i + 1] += pointOffsets[i];
       std::vector<std::uint32_t> fill(pointOffsets.begin(), pointOffsets.end() - 1);
       std::vector<std::uint32_t> indices(pointOffsets.back());
       auto& a = g_.pointToSupervoxel;
       for (std::size_t s = 0; s < m; ++s) {
-        const auto d = id[into[s]];
+        const auto d = id[s];
         std::uint32_t* out = indices.data() + fill[std::size_t(d)];
         for (std::uint32_t p : g_.points(s)) *out++ = p, a[p] = d;
-        fill[std::size_t(d)] += g_.pointCount(s);
+        fill[std::size_t(d)] += counts[s];
       }
-      for (auto& [x, y] : edges_) x = std::uint32_t(id[into[x]]), y = std::uint32_t(id[into[y]]);
-      g_.moments = std::move(moments);
       g_.pointOffsets = std::move(pointOffsets);
       g_.pointIndices = std::move(indices);
     }

@@ -73,17 +73,27 @@ void finishSupervoxelGraph(const core::Cloud& cloud, SupervoxelGraph& g,
     g.inPlaneVariance[s] = fit.eigenvalues.y();
   }
 
-  // Adjacency: drop self loops and out-of-range ends, symmetrize, sort, deduplicate.
-  const std::size_t n = edges.size();
-  for (std::size_t i = 0; i < n; ++i) edges.emplace_back(edges[i].second, edges[i].first);
+  // Adjacency: both directions of each edge in its rows (a counting sort by the first end, no global sort: builders
+  // list an edge as often as their pieces touch), then each row sorted and its duplicates dropped.
   std::erase_if(edges, [m](const auto& e) { return e.first == e.second || e.first >= m || e.second >= m; });
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<std::uint32_t> start(m + 1, 0);
+  for (auto [a, b] : edges) ++start[a + 1], ++start[b + 1];
+  for (std::size_t i = 0; i < m; ++i) start[i + 1] += start[i];
+  std::vector<std::uint32_t> all(start[m]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (auto [a, b] : edges) all[fill[a]++] = b, all[fill[b]++] = a;
+  }
   g.adjOffsets.assign(m + 1, 0);
-  for (auto [a, b] : edges) ++g.adjOffsets[a + 1];
-  for (std::size_t i = 0; i < m; ++i) g.adjOffsets[i + 1] += g.adjOffsets[i];
-  g.adjIndices.resize(edges.size());
-  for (std::size_t i = 0; i < edges.size(); ++i) g.adjIndices[i] = edges[i].second;  // sorted by first, then second
+  g.adjIndices.clear();
+  g.adjIndices.reserve(all.size());
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto row = all.begin() + start[i], end = all.begin() + start[i + 1];
+    std::sort(row, end);
+    g.adjIndices.insert(g.adjIndices.end(), row, std::unique(row, end));
+    g.adjOffsets[i + 1] = static_cast<std::uint32_t>(g.adjIndices.size());
+  }
+  g.adjIndices.shrink_to_fit();
 }
 
 }  // namespace arsurf::segment

@@ -9,22 +9,12 @@
 #include "arsurf/scene/builtin.h"
 #include "arsurf/segment/pipeline.h"
 #include "arsurf/segment/supervoxels.h"
+#include "graph_checks.h"
 
 namespace arsurf::segment {
 namespace {
 
-// The share of points whose ground-truth label is their supervoxel's most common one (1 − under-segmentation).
-double purity(const SupervoxelGraph& g, const core::Cloud& c) {
-  std::size_t agree = 0, total = 0;
-  for (std::size_t s = 0; s < g.size(); ++s) {
-    std::map<std::uint32_t, std::size_t> counts;
-    for (std::uint32_t p : g.points(s)) ++counts[c.labels[p]];
-    std::size_t best = 0;
-    for (const auto& [label, n] : counts) best = std::max(best, n);
-    agree += best, total += g.pointCount(s);
-  }
-  return total ? double(agree) / double(total) : 0.0;
-}
+using test::purity;
 
 TEST(FastSupervoxels, OnTheRoomAreWellFormedAndAsPureAsVccs) {
   auto room = scene::makeBuiltin("room");
@@ -56,13 +46,7 @@ TEST(FastSupervoxels, OnTheRoomAreWellFormedAndAsPureAsVccs) {
   EXPECT_LT(g.size(), vccs->size() * 2);
 }
 
-TEST(FastSupervoxels, RefuseUnorganizedCloudsAndStopWhenCancelled) {
-  core::Cloud flat;
-  flat.positions = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
-  flat.width = 3;
-  auto r = makeFastBuilder()->build(flat, {}, core::Progress());
-  ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("organized"), std::string::npos) << r.error().message;
+TEST(FastSupervoxels, StopWhenCancelled) {
   auto room = scene::makeBuiltin("room?width=160&height=120");
   ASSERT_TRUE(room.ok());
   core::Progress cancelled;
@@ -141,39 +125,7 @@ TEST(FastSupervoxels, GraphsAreWellFormedOnRandomSmallImages) {
       continue;
     }
     ++built;
-    const SupervoxelGraph& g = r.value();
-    ASSERT_EQ(g.pointToSupervoxel.size(), c.size());
-    ASSERT_EQ(g.pointOffsets.size(), g.size() + 1);
-    ASSERT_EQ(g.adjOffsets.size(), g.size() + 1);
-    ASSERT_EQ(g.pointOffsets.back(), g.pointIndices.size());
-    std::vector<int> listed(c.size(), 0);
-    for (std::size_t s = 0; s < g.size(); ++s) {
-      EXPECT_GE(g.pointCount(s), 3u);
-      EXPECT_NEAR(g.normals[s].norm(), 1.0f, 1e-3f) << "trial " << trial;
-      // The moments gathered block by block are those of the supervoxel's own points.
-      core::Moments direct;
-      for (std::uint32_t p : g.points(s)) direct.add(c.positions[p]);
-      EXPECT_NEAR(g.moments[s].weight(), direct.weight(), 1e-9);
-      EXPECT_LT((g.moments[s].mean() - direct.mean()).norm(), 1e-5f) << "trial " << trial;
-      EXPECT_LT((g.moments[s].covariance() - direct.covariance()).norm(), 1e-7 + 1e-5 * direct.covariance().norm())
-          << "trial " << trial;
-      for (std::uint32_t p : g.points(s)) {
-        ASSERT_LT(p, c.size());
-        EXPECT_TRUE(c.isValid(p));
-        EXPECT_EQ(g.pointToSupervoxel[p], std::int32_t(s));
-        ++listed[p];
-      }
-      for (std::uint32_t t : g.neighbours(s)) {
-        ASSERT_LT(t, g.size());
-        EXPECT_NE(t, s);
-        const auto back = g.neighbours(t);
-        EXPECT_TRUE(std::find(back.begin(), back.end(), std::uint32_t(s)) != back.end());
-      }
-    }
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      EXPECT_LE(listed[i], 1);
-      EXPECT_EQ(listed[i] == 1, g.pointToSupervoxel[i] >= 0) << "trial " << trial << " point " << i;
-    }
+    test::expectWellFormed(r.value(), c, trial);
   }
   EXPECT_GT(built, 200);
 }

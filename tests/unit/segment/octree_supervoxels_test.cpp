@@ -1,0 +1,155 @@
+// The fast builder on unorganized clouds (the octree over hashed cells): well-formed graphs on random clouds, the
+// adjacency it promises, whole cells on a plane, purity on the built-in room taken as a model, and clear errors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "arsurf/core/rng.h"
+#include "arsurf/scene/builtin.h"
+#include "arsurf/segment/pipeline.h"
+#include "arsurf/segment/supervoxels.h"
+#include "graph_checks.h"
+
+namespace arsurf::segment {
+namespace {
+
+core::Cloud unorganized(std::vector<Eigen::Vector3f> points) {
+  core::Cloud c;
+  c.positions = std::move(points);
+  c.width = std::uint32_t(c.positions.size());
+  c.height = 1;
+  return c;
+}
+
+// A prebuilt model's form of a cloud: its valid points only, in one row, with no camera.
+core::Cloud asModel(const core::Cloud& c) {
+  core::Cloud m;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c.isValid(i)) continue;
+    m.positions.push_back(c.positions[i]);
+    m.labels.push_back(c.labels[i]);
+  }
+  m.width = std::uint32_t(m.positions.size());
+  m.height = 1;
+  return m;
+}
+
+// Random clouds: planes at any angle, sphere caps, uniform fog, clusters of identical points; with missing points,
+// sometimes far from the origin, sometimes with a sensor. Beyond being well-formed, the graph keeps the builder's
+// promise about adjacency: two assigned points closer than a subcube (seedResolution / 4) on every axis lie in
+// subcubes that touch, so their supervoxels are the same or neighbours.
+TEST(OctreeSupervoxels, GraphsAreWellFormedOnRandomClouds) {
+  core::Rng rng(11);
+  const core::SupervoxelParams params;
+  const float sub = params.seedResolution / 4.0f;
+  int built = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Eigen::Vector3f> pts;
+    const int n = 1 + int(rng.uniform() * 1500.0);
+    const int kind = trial % 4;
+    const Eigen::Vector3f offset = rng.uniform() < 0.2 ? Eigen::Vector3f(1e4f, -3e3f, 50.0f) : Eigen::Vector3f::Zero();
+    const Eigen::Vector3f normal = Eigen::Vector3f(float(rng.normal()), float(rng.normal()), float(rng.normal())).normalized();
+    const Eigen::Vector3f u = normal.unitOrthogonal(), v = normal.cross(u);
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector3f p;
+      if (kind == 0) {  // a plane with a little noise
+        p = u * float(rng.uniform(-0.3, 0.3)) + v * float(rng.uniform(-0.3, 0.3)) + normal * float(0.002 * rng.normal());
+      } else if (kind == 1) {  // a sphere of 6 cm
+        p = Eigen::Vector3f(float(rng.normal()), float(rng.normal()), float(rng.normal())).normalized() * 0.06f;
+      } else if (kind == 2) {  // fog
+        p = Eigen::Vector3f(float(rng.uniform()), float(rng.uniform()), float(rng.uniform())) * 0.3f;
+      } else {  // a few clusters of identical points
+        p = Eigen::Vector3f(float(int(rng.uniform() * 4.0)), 0.0f, 0.0f) * 0.05f;
+      }
+      pts.push_back(rng.uniform() < 0.05 ? core::missingPoint() : Eigen::Vector3f(p + offset));
+    }
+    core::Cloud c = unorganized(std::move(pts));
+    if (rng.uniform() < 0.3) c.viewpoint = offset + Eigen::Vector3f(0.0f, 0.0f, -2.0f);
+    auto r = makeFastBuilder()->build(c, params, core::Progress());
+    if (!r.ok()) {
+      EXPECT_EQ(c.validCount(), 0u) << "only a cloud without valid points is refused: " << r.error().message;
+      continue;
+    }
+    ++built;
+    const SupervoxelGraph& g = r.value();
+    test::expectWellFormed(g, c, trial);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const std::int32_t si = g.pointToSupervoxel[i];
+      if (si < 0) continue;
+      for (std::size_t j = i + 1; j < c.size(); ++j) {
+        const std::int32_t sj = g.pointToSupervoxel[j];
+        if (sj < 0 || sj == si) continue;
+        if (((c.positions[i] - c.positions[j]).cwiseAbs().array() < 0.999f * sub).all()) {
+          const auto nb = g.neighbours(std::size_t(si));
+          EXPECT_TRUE(std::find(nb.begin(), nb.end(), std::uint32_t(sj)) != nb.end())
+              << "trial " << trial << ": points " << i << " and " << j << " touch but their supervoxels are not neighbours";
+        }
+      }
+    }
+  }
+  EXPECT_GT(built, 150);
+}
+
+// A flat, noise-free square of 40 × 40 cm sampled every millimetre, axis-aligned from the cloud's lower corner: it
+// fills exactly 5 × 5 cells of the default 8 cm, each one plane, so each cell is one supervoxel of 80 × 80 points,
+// and the 25 are neighbours as the squares of a 5 × 5 grid are (8-connected: 72 edges).
+TEST(OctreeSupervoxels, KeepAPlanesCellsWhole) {
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 400; ++i)
+    for (int j = 0; j < 400; ++j) pts.emplace_back(0.001f * float(i) + 0.0005f, 0.001f * float(j) + 0.0005f, 1.0f);
+  const core::Cloud c = unorganized(std::move(pts));
+  auto r = makeFastBuilder()->build(c, {}, core::Progress());
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r->size(), 25u);
+  for (std::size_t s = 0; s < r->size(); ++s) {
+    EXPECT_EQ(r->pointCount(s), 6400u);
+    EXPECT_GT(std::abs(r->normals[s].z()), 0.9999f);
+  }
+  EXPECT_EQ(r->edgeCount(), 72u);
+  EXPECT_DOUBLE_EQ(r->nominalPoints, 6400.0);
+}
+
+// The built-in room (ground-truth labels) as a prebuilt model would come: its valid points, unorganized, no camera.
+TEST(OctreeSupervoxels, OnTheRoomModelAreAsPureAsVccs) {
+  auto room = scene::makeBuiltin("room");
+  ASSERT_TRUE(room.ok());
+  const core::Cloud c = asModel(room->cloud);
+  core::SupervoxelParams params;
+  auto fast = makeFastBuilder()->build(c, params, core::Progress());
+  auto vccs = makeVccsBuilder()->build(c, params, core::Progress());
+  ASSERT_TRUE(fast.ok()) << fast.error().message;
+  ASSERT_TRUE(vccs.ok()) << vccs.error().message;
+  test::expectWellFormed(fast.value(), c, 0);
+  std::size_t assigned = 0;
+  for (std::int32_t a : fast->pointToSupervoxel) assigned += a >= 0 ? 1 : 0;
+  const double pf = test::purity(fast.value(), c), pv = test::purity(vccs.value(), c);
+  std::printf("fast: %zu supervoxels, purity %.4f, %.1f %% of points; VCCS: %zu, purity %.4f\n", fast->size(), pf,
+              100.0 * double(assigned) / double(c.size()), vccs->size(), pv);
+  EXPECT_GE(pf, pv - 0.005) << "as pure as VCCS's, to half a percent";
+  EXPECT_GT(double(assigned), 0.99 * double(c.size())) << "nearly every point in a supervoxel";
+}
+
+TEST(OctreeSupervoxels, SayWhatIsWrong) {
+  auto none = makeFastBuilder()->build(unorganized({core::missingPoint(), core::missingPoint()}), {}, core::Progress());
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.error().message.find("no valid points"), std::string::npos) << none.error().message;
+  // 2²¹ subcubes of 2 cm a side: 42 km.
+  auto wide = makeFastBuilder()->build(unorganized({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5e4f, 0, 0}}), {}, core::Progress());
+  ASSERT_FALSE(wide.ok());
+  EXPECT_NE(wide.error().message.find("spans"), std::string::npos) << wide.error().message;
+  // Three points in three cells: no supervoxel, which the pipeline reports.
+  core::DetectParams fast;
+  fast.supervoxels.method = core::SupervoxelParams::Method::Fast;
+  auto sparse = detectSurfaces(unorganized({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), fast);
+  ASSERT_FALSE(sparse.ok());
+  EXPECT_NE(sparse.error().message.find("no supervoxel"), std::string::npos) << sparse.error().message;
+  core::Progress cancelled;
+  cancelled.cancel();
+  auto stopped = makeFastBuilder()->build(asModel(scene::makeBuiltin("room?width=160&height=120")->cloud), {}, cancelled);
+  ASSERT_FALSE(stopped.ok());
+  EXPECT_EQ(stopped.error().message, "cancelled");
+}
+
+}  // namespace
+}  // namespace arsurf::segment
