@@ -51,7 +51,7 @@ void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args) {
   cmd.add_option("--spatial-weight", sv.spatialWeight, "VCCS spatial weight")->capture_default_str();
   cmd.add_option("--normal-weight", sv.normalWeight, "VCCS normal weight")->capture_default_str();
   cmd.add_option("--supervoxels", args.supervoxels,
-                 "supervoxel builder: vccs (PCL's VCCS, the paper's) or fast (image-space cells; organized clouds)")
+                 "supervoxel builder: vccs (PCL's VCCS, the paper's) or fast (image cells for depth frames, an octree for other clouds)")
       ->check(CLI::IsMember({"vccs", "fast"}))
       ->capture_default_str();
   cmd.add_option("--camera-transform", cameraTransform,

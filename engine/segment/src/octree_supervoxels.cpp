@@ -1,4 +1,4 @@
-// Fast supervoxels for unorganized clouds (prebuilt models, merged scans): an octree two levels deep over a hashed
+// Fast supervoxels for unorganized clouds (prebuilt models, merged scans): an octree one level deep over a hashed
 // grid of cells, split where it is not planar. No PCL, no per-point allocation: three passes over the points
 // (bounds, keys, grouping) and one over each cell's points; adjacency from the cells' occupancy bit masks.
 #include <algorithm>
@@ -14,8 +14,13 @@
 namespace arsurf::segment::fast {
 namespace {
 
-// A cell of seedResolution is cut in 4×4×4 subcubes, one bit each of a 64-bit mask (bit sx + 4 sy + 16 sz); the
-// octree's nodes are the cell (all 64), its octants (2×2×2 subcubes) and the subcubes.
+// A cell of seedResolution is cut in 4×4×4 subcubes, one bit each of a 64-bit mask (bit sx + 4 sy + 16 sz). The
+// octree's nodes are the cell (all 64) and its octants (2×2×2 subcubes); the subcubes are the resolution at which
+// pieces are told apart and neighbours found, and they carry the sums. The octants are not split further: where a
+// model's noise is unknown and above the plane tolerance (a far wall's σ of 2.6 cm in the built-in room taken as a
+// model), every node would fail the plane test, and subcube leaves would hold a fixed share of a cell's points
+// that turned into ever more supervoxels of their own as the density grew (6,000 at 0.25 M points, 32,000 at 4 M,
+// with Hoover 9/10 falling to 7/10); octant leaves keep the count and the scores the same at every density.
 constexpr int kSide = 4;
 constexpr std::uint64_t kOctant0 = 0x0000000000330033ull;  // the subcubes of octant (0, 0, 0)
 constexpr std::uint32_t kMinPoints = 3;                    // fewer have no defined normal
@@ -226,8 +231,8 @@ class Build {
     }
   }
 
-  // Each cell's octree: the cell kept whole if its points are one plane, else each octant if its points are, else
-  // its subcubes; each node kept is cut into its 26-connected groups of occupied subcubes, each a supervoxel.
+  // Each cell's octree: the cell kept whole if its points are one plane, else its octants; each node kept is cut
+  // into its 26-connected groups of occupied subcubes, each a supervoxel.
   bool partition(const core::Progress& progress) {
     const std::size_t cells = cellKeys_.size();
     subOwner_.assign(subKeys_.size(), -1);
@@ -387,17 +392,11 @@ class Build {
     } else {
       for (int o = 0; o < 8; ++o) {
         const int shift = 2 * (o & 1) + 2 * kSide * ((o >> 1) & 1) + 2 * kSide * kSide * (o >> 2);
-        const std::uint64_t octant = (kOctant0 << shift) & mask;
-        if (!octant) continue;
-        const Sums s = sumOf(octant);
-        if (s.n < double(kMinPoints) || std::has_single_bit(octant) || planar(s, corner))
-          keep(octant, false);
-        else
-          for (std::uint64_t m = octant; m; m &= m - 1) keep(m & (~m + 1), false);
+        if (const std::uint64_t octant = (kOctant0 << shift) & mask) keep(octant, false);
       }
     }
-    // A subcube of one or two points (a noisy surface's stragglers, where the cell was cut to its subcubes) joins
-    // the largest supervoxel of its cell that it touches; with none, its points are in no supervoxel.
+    // A group of one or two points (a noisy surface's stragglers) joins the largest supervoxel of its cell that it
+    // touches; with none, its points are in no supervoxel.
     for (std::uint64_t m = tiny; m; m &= m - 1) {
       const std::uint64_t bit = m & (~m + 1), near = dilate(bit);
       std::size_t best = groups_.size();

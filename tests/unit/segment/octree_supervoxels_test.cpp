@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "arsurf/core/rng.h"
+#include "arsurf/eval/metrics.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/segment/pipeline.h"
 #include "arsurf/segment/supervoxels.h"
@@ -128,6 +129,41 @@ TEST(OctreeSupervoxels, OnTheRoomModelAreAsPureAsVccs) {
               100.0 * double(assigned) / double(c.size()), vccs->size(), pv);
   EXPECT_GE(pf, pv - 0.005) << "as pure as VCCS's, to half a percent";
   EXPECT_GT(double(assigned), 0.99 * double(c.size())) << "nearly every point in a supervoxel";
+}
+
+// The bar for the fast path, on unorganized clouds: the surfaces grown from its supervoxels score as well
+// as those grown from VCCS's against the ground truth (Hoover T = 0.8, IoU-matched F1 at 0.75, as the benchmark
+// scores), here on the built-in scenes taken as models. The F1 is far above VCCS's (0.478 against 0.407 when this
+// was written); the Hoover count is one region short (31 of 38 against 32: on room?seed=3 the table top is grown
+// into the floor through a table leg's foot, an octant that holds both), so one region is allowed here, and no
+// more. Which scene loses a region swings with small changes (a tolerance of one voxel instead of half gives
+// 9/10 on seed 3 and 6/10 on seed 2), so the sum over six scenes is what is asserted.
+TEST(OctreeSupervoxels, OnBuiltinModelsFindAsManyRegionsAsVccs) {
+  int correct[2] = {0, 0}, regions = 0;
+  double f1[2] = {0.0, 0.0};
+  int scenes = 0;
+  for (const char* spec : {"room", "room?seed=2", "room?seed=3", "occluded", "sphere", "cylinder"}) {
+    auto scene = scene::makeBuiltin(spec);
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    const core::Cloud model = asModel(scene->cloud);
+    for (int k = 0; k < 2; ++k) {
+      core::DetectParams params;
+      params.supervoxels.method = k == 0 ? core::SupervoxelParams::Method::Fast : core::SupervoxelParams::Method::Vccs;
+      auto seg = detectSurfaces(model, params);
+      ASSERT_TRUE(seg.ok()) << seg.error().message;
+      const eval::EvalReport r = eval::evaluate(model.labels, seg->labels, eval::EvalOptions{0.8, 0.75, 0});
+      correct[k] += r.hoover.correct;
+      f1[k] += r.match.f1;
+      if (k == 0) regions += r.hoover.groundTruthRegions;
+      std::printf("%-12s %-4s Hoover %d/%d, F1 %.3f\n", spec, k == 0 ? "fast" : "VCCS", r.hoover.correct,
+                  r.hoover.groundTruthRegions, r.match.f1);
+    }
+    ++scenes;
+  }
+  std::printf("models: fast Hoover %d of %d, mean F1 %.3f; VCCS Hoover %d, mean F1 %.3f\n", correct[0], regions,
+              f1[0] / scenes, correct[1], f1[1] / scenes);
+  EXPECT_GE(correct[0], correct[1] - 1);
+  EXPECT_GE(f1[0], f1[1]);
 }
 
 TEST(OctreeSupervoxels, SayWhatIsWrong) {

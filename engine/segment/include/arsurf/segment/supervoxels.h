@@ -38,9 +38,9 @@ std::unique_ptr<SupervoxelBuilder> makeVccsBuilder();
 // a full cell's pixels.
 // Unorganized clouds: cubic cells of seedResolution in a hash table, each kept whole if its points are within a
 // tolerance of one plane (2 σ of the sensor's noise at their range when the cloud has a sensor, else half of
-// voxelResolution), else split into octants, and those that are not planar into 4×4×4 subcubes; each node cut
-// into its 26-connected groups of occupied subcubes, and those under a quarter of a typical whole cell absorbed as
-// above; neighbours where their subcubes touch. The graph's nominalPoints is the median whole cell's points.
+// voxelResolution), else split into octants; each node cut into its 26-connected groups of occupied subcubes (a
+// quarter of a cell a side), and those under a quarter of a typical whole cell absorbed as above; neighbours where
+// their subcubes touch. The graph's nominalPoints is the median whole cell's points.
 std::unique_ptr<SupervoxelBuilder> makeFastBuilder();
 
 // The builder that SupervoxelParams::method names, chosen at each build.
