@@ -64,17 +64,17 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   // the plane (its smaller in-plane spread) with noise σ, a normal is good to about σ / (s·√N) radians.
   scratch.clear();
   constexpr double kMaxNormalError = 0.1745;  // 10° in radians
-  for (int pass = 0; pass < 2 && scratch.empty(); ++pass)
-    for (std::uint32_t sv : s.supervoxels) {
-      const double sigma = sigmaAt(graph.centroids[sv]);
-      const double spread2N = graph.inPlaneVariance.empty() ? 0.0
-                                                            : double(graph.inPlaneVariance[sv]) * graph.pointCount(sv);
-      if (pass == 0 && !graph.inPlaneVariance.empty() &&
-          spread2N * kMaxNormalError * kMaxNormalError < sigma * sigma)
-        continue;
-      scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
-                           graph.pointCount(sv));
+  constexpr float kMinAspect = 3.0f;
+  for (std::uint32_t sv : s.supervoxels) {
+    const double sigma = sigmaAt(graph.centroids[sv]);
+    if (!graph.inPlaneVariance.empty()) {
+      const double spread2N = double(graph.inPlaneVariance[sv]) * graph.pointCount(sv);
+      if (spread2N * kMaxNormalError * kMaxNormalError < sigma * sigma) continue;
+      if (graph.inPlaneVariance[sv] < kMinAspect * kMinAspect * graph.planeVariance[sv]) continue;
     }
+    scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
+                         graph.pointCount(sv));
+  }
   s.normalSpreadDeg = weightedQuantile(scratch, 9, 10);
 
   const bool flat = s.normalizedRms <= params.planeRmsSigmas && s.normalSpreadDeg <= params.planeNormalSpreadDeg;

@@ -64,6 +64,7 @@ void finishSupervoxelGraph(const core::Cloud& cloud, SupervoxelGraph& g,
   g.centroids.resize(m);
   g.normals.resize(m);
   g.inPlaneVariance.resize(m);
+  g.planeVariance.resize(m);
   const auto origin = cloud.sensorOrigin();
   g.orientedNormals = origin.has_value();
   for (std::size_t s = 0; s < m; ++s) {
@@ -71,6 +72,7 @@ void finishSupervoxelGraph(const core::Cloud& cloud, SupervoxelGraph& g,
     g.centroids[s] = fit.centroid;
     g.normals[s] = origin ? core::orientToward(fit.normal, fit.centroid, *origin) : fit.normal;
     g.inPlaneVariance[s] = fit.eigenvalues.y();
+    g.planeVariance[s] = fit.eigenvalues.z();
   }
 
   // Adjacency: both directions of each edge in its rows (a counting sort by the first end, no global sort: builders

@@ -23,29 +23,41 @@ struct Totals {
   double f1 = 0.0, tableIou = 0.0;
 };
 
+// The growing's seeds are drawn at random, and on frames of 3 to 5 regions one draw moves a cloud's F1 by up to
+// ±0.4, so each cloud is scored at growing seeds 1 to kSeeds (the supervoxels are built once, the pipeline re-runs
+// only the growing and what follows).
+constexpr int kSeeds = 10;
+
 // One cloud with its ground truth, detected with each builder at otherwise default parameters; scored as the
 // benchmark scores it (Hoover T = 0.8, IoU-matched F1 at 0.75; mOSD's table = label 1 once its parts are merged).
 void score(const core::Cloud& cloud, const std::vector<std::uint32_t>& truth, bool hasTable, Method method,
            Totals& t) {
-  core::DetectParams params;
-  params.supervoxels.method = method;
-  auto seg = segment::detectSurfaces(cloud, params);
-  ASSERT_TRUE(seg.ok()) << seg.error().message;
-  const eval::EvalReport r = eval::evaluate(truth, seg->labels, eval::EvalOptions{0.8, 0.75, 0});
-  t.correct += r.hoover.correct;
-  t.regions += r.hoover.groundTruthRegions;
-  t.f1 += r.match.f1;
-  ++t.frames;
-  if (!hasTable) return;
-  for (const auto& g : r.regions)
-    if (g.label == 1) t.tableIou += g.bestIou;
-  ++t.tables;
+  segment::Pipeline pipeline;
+  pipeline.setCloud(std::shared_ptr<const core::Cloud>(std::shared_ptr<const core::Cloud>(), &cloud));
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    core::DetectParams params;
+    params.supervoxels.method = method;
+    params.growing.seed = std::uint64_t(seed);
+    pipeline.setParams(params);
+    const core::Status s = pipeline.update(core::Progress());
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    const eval::EvalReport r = eval::evaluate(truth, pipeline.result()->labels, eval::EvalOptions{0.8, 0.75, 0});
+    t.correct += r.hoover.correct;
+    t.regions += r.hoover.groundTruthRegions;
+    t.f1 += r.match.f1;
+    ++t.frames;
+    if (!hasTable) continue;
+    for (const auto& g : r.regions)
+      if (g.label == 1) t.tableIou += g.bestIou;
+    ++t.tables;
+  }
 }
 
 // The bar for making the fast builder the default is that its scores are at least VCCS's on every
 // measure. Two hold and are asserted here: as many ground-truth regions found whole (Hoover correct), and the
-// table found as well. The third, the mean IoU F1, does not yet — the fast path still splits off a few more small
-// surfaces (0.451 against 0.457 when this test was written) — so it is printed, and VCCS stays the default.
+// table found as well. The third, the mean IoU F1, does not yet — the fast path still splits off more small
+// surfaces (over seeds 1–10: 0.429 against 0.447 when this was written; 0.454 against 0.457 at seed 1 alone) — so
+// it is printed, and VCCS stays the default.
 TEST(FastSupervoxels, FindAsManyRegionsAndTheTableAsWellAsVccs) {
   ARSURF_REQUIRE_DATA(dir, "organized/mosd");
   Totals fast, vccs;
@@ -63,9 +75,9 @@ TEST(FastSupervoxels, FindAsManyRegionsAndTheTableAsWellAsVccs) {
     score(scene->cloud, scene->cloud.labels, false, Method::Vccs, vccs);
   }
   for (const auto& [name, t] : {std::pair{"fast", fast}, std::pair{"VCCS", vccs}})
-    std::printf("%-4s: Hoover correct %d of %d regions, mean IoU F1 %.3f, mean table IoU %.3f (%d frames)\n", name,
+    std::printf("%-4s: Hoover correct %d of %d regions, mean IoU F1 %.3f, mean table IoU %.3f (%d runs)\n", name,
                 t.correct, t.regions, t.f1 / t.frames, t.tableIou / t.tables, t.frames);
-  EXPECT_EQ(fast.frames, 51);
+  EXPECT_EQ(fast.frames, 51 * kSeeds);
   EXPECT_GE(fast.correct, vccs.correct);
   EXPECT_GE(fast.tableIou / fast.tables, vccs.tableIou / vccs.tables);
 }

@@ -21,6 +21,7 @@ struct SupervoxelGraph {
   std::vector<Eigen::Vector3f> normals;    // unit; toward the sensor when `orientedNormals`
   std::vector<core::Moments> moments;      // first and second moments of each supervoxel's points
   std::vector<float> inPlaneVariance;      // the middle eigenvalue of each one's covariance (m²): its narrower spread
+  std::vector<float> planeVariance;        // the smallest (m²): its points' mean squared distance to their own plane
   std::vector<std::uint32_t> pointOffsets{0}, pointIndices;  // points of i: [pointOffsets[i], pointOffsets[i+1])
   std::vector<std::uint32_t> adjOffsets{0}, adjIndices;      // neighbours of i, sorted, symmetric, no self loops
   std::vector<std::int32_t> pointToSupervoxel;               // per cloud point; -1 = in no supervoxel
