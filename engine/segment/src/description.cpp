@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "arsurf/core/geometry.h"
+#include "lanes.h"
 
 namespace arsurf::segment {
 namespace {
@@ -75,6 +76,18 @@ class PixelFootprint {
     if (np * np >= kMinCosine * kMinCosine * range2) return scale_ * z * z * z / np;
     return range2 > 0.0 ? scale_ * z * z * z / (kMinCosine * std::sqrt(range2)) : 0.0;  // grazing: capped
   }
+  // Four pixels' footprints over 1/(fx·fy) (scale() is that factor), in float lanes, 0 where `counted` is false.
+  V4 unscaled(const Points4& p, const Eigen::Vector3f& n, M4 counted) const {
+    V4 np = n.x() * p.x + n.y() * p.y + n.z() * p.z;
+    np = np < 0.0f ? -np : np;
+    const V4 range2 = p.x * p.x + p.y * p.y + p.z * p.z, z3 = p.z * p.z * p.z;
+    const M4 seen = np * np >= float(kMinCosine * kMinCosine) * range2;
+    V4 f = z3 / (seen ? np : lanes(1.0f));
+    for (int k = 0; k < 4; ++k)  // grazing: capped (rare)
+      if (!seen[k]) f[k] = range2[k] > 0.0f ? z3[k] / (float(kMinCosine) * std::sqrt(range2[k])) : 0.0f;
+    return counted ? f : lanes(0.0f);
+  }
+  double scale() const { return scale_; }
 
  private:
   static constexpr double kMinCosine = 0.0871557;  // cos 85°
@@ -198,53 +211,62 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   const bool organized = cloud.organized();
   const PixelFootprint footprint(cloud);
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  // A run of `count` points of one supervoxel (of normal nrm) in surface l: their extent along the surface's axes
+  // (the rows of A) about its centroid o, and for organized clouds the sum of their pixels' footprints, added to
+  // r's. Four points at a time; the last group is padded with the run's last point, which cannot move a minimum or
+  // a maximum, and whose footprint is masked off.
+  auto measureRun = [&](const Eigen::Vector3f* p, std::size_t count, const Eigen::Matrix3f& A, const Eigen::Vector3f& o,
+                        const Eigen::Vector3f& nrm, Range& r, std::uint32_t l) {
+    const float big = std::numeric_limits<float>::max();
+    V4 lo0 = lanes(big), lo1 = lo0, lo2 = lo0, hi0 = lanes(-big), hi1 = hi0, hi2 = hi0, area = lanes(0.0f);
+    auto add = [&](const Points4& q, M4 counted) {
+      const V4 dx = q.x - o.x(), dy = q.y - o.y(), dz = q.z - o.z();
+      const V4 e0 = A(0, 0) * dx + A(0, 1) * dy + A(0, 2) * dz, e1 = A(1, 0) * dx + A(1, 1) * dy + A(1, 2) * dz,
+               e2 = A(2, 0) * dx + A(2, 1) * dy + A(2, 2) * dz;
+      lo0 = lanesMin(lo0, e0), lo1 = lanesMin(lo1, e1), lo2 = lanesMin(lo2, e2);
+      hi0 = lanesMax(hi0, e0), hi1 = lanesMax(hi1, e1), hi2 = lanesMax(hi2, e2);
+      if (organized) area += footprint.unscaled(q, nrm, counted);
+    };
+    std::size_t k = 0;
+    for (; k + 4 <= count; k += 4) add(Points4(p + k), M4{-1, -1, -1, -1});
+    if (k < count) {
+      const Eigen::Vector3f last = p[count - 1];
+      const Eigen::Vector3f tail[4] = {p[k], k + 1 < count ? p[k + 1] : last, k + 2 < count ? p[k + 2] : last, last};
+      const std::int32_t left = std::int32_t(count - k);
+      add(Points4(tail), M4{-1, left > 1 ? -1 : 0, left > 2 ? -1 : 0, 0});
+    }
+    r.lo[l] = r.lo[l].cwiseMin(Eigen::Vector3f(horizontalMin(lo0), horizontalMin(lo1), horizontalMin(lo2)));
+    r.hi[l] = r.hi[l].cwiseMax(Eigen::Vector3f(horizontalMax(hi0), horizontalMax(hi1), horizontalMax(hi2)));
+    if (organized) r.area[l] += footprint.scale() * double(horizontalSum(area));
+  };
   auto pass = [&](std::size_t begin, std::size_t end, Range& r) {
     r.lo.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
     r.hi.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
     r.area.assign(m + 1, 0.0);
-    // Neighbouring points mostly share a supervoxel: its label, curvature, surface frame and normal are looked up
-    // once per run of points, and the run's extent and area summed in registers.
-    std::int32_t run = -2;
-    std::uint32_t l = 0;
-    float k = 0.0f;
-    Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();
-    Eigen::Vector3f at = Eigen::Vector3f::Zero(), normal = Eigen::Vector3f::UnitZ(), lo, hi;
-    double a = 0.0;
-    auto flush = [&] {
-      if (run < 0 || l == 0) return;
-      r.lo[l] = r.lo[l].cwiseMin(lo);
-      r.hi[l] = r.hi[l].cwiseMax(hi);
-      r.area[l] += a;
-    };
-    for (std::size_t i = begin; i < end; ++i) {
-      const std::int32_t sv = graph.pointToSupervoxel[i];
-      if (sv != run) {
-        flush();
-        run = sv;
-        if (sv >= 0) {
-          l = refined.labelOf[static_cast<std::size_t>(sv)];
-          k = svCurv[static_cast<std::size_t>(sv)];
-          axes = axesT[l], at = origin[l], normal = graph.normals[static_cast<std::size_t>(sv)];
-          lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
-          hi = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
-          a = 0.0;
-        }
-      }
+    // Neighbouring points mostly share a supervoxel: the pass goes run by run (a run: consecutive points of one
+    // supervoxel), looks up its label, curvature, surface frame and normal once, and projects and measures its
+    // points four at a time in float lanes.
+    const std::int32_t* assigned = graph.pointToSupervoxel.data();
+    const Eigen::Vector3f* pos = cloud.positions.data();
+    for (std::size_t i = begin; i < end;) {
+      const std::int32_t sv = assigned[i];
+      std::size_t j = i + 1;
+      while (j < end && assigned[j] == sv) ++j;
       if (sv < 0) {
-        out.labels[i] = 0;
-        out.curvature[i] = cloud.isValid(i) ? 0.0f : nan;
+        for (std::size_t k = i; k < j; ++k) {
+          out.labels[k] = 0;
+          out.curvature[k] = cloud.isValid(k) ? 0.0f : nan;
+        }
+        i = j;
         continue;
       }
-      out.labels[i] = l;
-      out.curvature[i] = k;
-      if (l == 0) continue;
-      const Eigen::Vector3f& p = cloud.positions[i];
-      const Eigen::Vector3f q = axes * (p - at);
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-      if (organized) a += footprint(p, normal);
+      const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
+      std::fill(out.labels.begin() + std::ptrdiff_t(i), out.labels.begin() + std::ptrdiff_t(j), l);
+      std::fill(out.curvature.begin() + std::ptrdiff_t(i), out.curvature.begin() + std::ptrdiff_t(j),
+                svCurv[static_cast<std::size_t>(sv)]);
+      if (l != 0) measureRun(pos + i, j - i, axesT[l], origin[l], graph.normals[static_cast<std::size_t>(sv)], r, l);
+      i = j;
     }
-    flush();
   };
   // A thread pays for its start (~50 µs) only on frame-sized clouds.
   const std::size_t parts = n >= 65536 ? std::size_t(std::clamp(params.threads, 1, 8)) : 1;

@@ -9,6 +9,7 @@
 #include "arsurf/core/sensor_noise.h"
 #include "arsurf/segment/supervoxels.h"
 #include "fast_common.h"
+#include "lanes.h"
 
 namespace arsurf::segment {
 namespace {
@@ -35,9 +36,6 @@ struct Block {
   bool innerBreak = false, leftBreak = false, upBreak = false;
 };
 
-// Four pixels of a block row in float lanes (GCC vector extensions: SSE on x86-64, NEON on ARM).
-using V4 = float __attribute__((vector_size(16)));
-using M4 = std::int32_t __attribute__((vector_size(16)));  // lane masks: −1 true, 0 false
 
 // Whether the depths z and their neighbours' nz are not continuous, lane by lane (false where either is NaN).
 inline M4 broke(V4 z, V4 nz) {
@@ -131,8 +129,8 @@ class FastBuilder final : public SupervoxelBuilder {
           for (int bx = 0; bx < whole; ++bx) {
             const std::size_t i = base + std::size_t(bx * kBlock);
             const Eigen::Vector3f* p = pos + i;
-            const V4 px{p[0].x(), p[1].x(), p[2].x(), p[3].x()}, py{p[0].y(), p[1].y(), p[2].y(), p[3].y()},
-                pz{p[0].z(), p[1].z(), p[2].z(), p[3].z()};
+            const Points4 four(p);
+            const V4 px = four.x, py = four.y, pz = four.z;
             const M4 ok = px == px;  // false for NaN: a missing point
             if (!(ok[0] | ok[1] | ok[2] | ok[3])) {
               left = std::numeric_limits<float>::quiet_NaN();

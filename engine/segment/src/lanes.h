@@ -1,0 +1,27 @@
+// Four floats in one register (GCC vector extensions: SSE on x86-64, NEON on ARM), for the per-point passes.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace arsurf::segment {
+
+using V4 = float __attribute__((vector_size(16)));
+using M4 = std::int32_t __attribute__((vector_size(16)));  // lane masks: −1 true, 0 false
+
+// Four consecutive points as three lanes of x, y and z.
+struct Points4 {
+  V4 x, y, z;
+  explicit Points4(const Eigen::Vector3f* p)
+      : x{p[0].x(), p[1].x(), p[2].x(), p[3].x()}, y{p[0].y(), p[1].y(), p[2].y(), p[3].y()},
+        z{p[0].z(), p[1].z(), p[2].z(), p[3].z()} {}
+};
+
+inline V4 lanes(float v) { return V4{v, v, v, v}; }
+inline V4 lanesMin(V4 a, V4 b) { return a < b ? a : b; }
+inline V4 lanesMax(V4 a, V4 b) { return a > b ? a : b; }
+inline float horizontalMin(V4 v) { return std::min(std::min(v[0], v[1]), std::min(v[2], v[3])); }
+inline float horizontalMax(V4 v) { return std::max(std::max(v[0], v[1]), std::max(v[2], v[3])); }
+inline float horizontalSum(V4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
+}  // namespace arsurf::segment
