@@ -1,20 +1,15 @@
 // Small-supervoxel absorption, shared by the fast builders.
 #include "fast_common.h"
 
+#include "graph_rows.h"
+
 namespace arsurf::segment::fast {
 
 std::vector<std::uint32_t> absorptionTargets(const std::vector<core::Moments>& moments, const Edges& edges,
                                              double smallPoints,
                                              const std::function<double(const core::Moments&)>& maxMeanSquaredDistance) {
   const std::size_t m = moments.size();
-  // Adjacency as compressed rows, both directions.
-  std::vector<std::uint32_t> offsets(m + 1, 0), adj(2 * edges.size());
-  for (auto [a, b] : edges) ++offsets[a + 1], ++offsets[b + 1];
-  for (std::size_t i = 0; i < m; ++i) offsets[i + 1] += offsets[i];
-  {
-    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (auto [a, b] : edges) adj[fill[a]++] = b, adj[fill[b]++] = a;
-  }
+  const EdgeRows rows = bothWayRows(m, edges);
   std::vector<core::Plane> planes(m);
   std::vector<bool> host(m);
   for (std::size_t s = 0; s < m; ++s) {
@@ -26,8 +21,8 @@ std::vector<std::uint32_t> absorptionTargets(const std::vector<core::Moments>& m
     into[s] = std::uint32_t(s);
     if (host[s]) continue;
     double best = maxMeanSquaredDistance(moments[s]);
-    for (std::uint32_t k = offsets[s]; k < offsets[s + 1]; ++k) {
-      const std::uint32_t t = adj[k];
+    for (std::uint32_t k = rows.start[s]; k < rows.start[s + 1]; ++k) {
+      const std::uint32_t t = rows.all[k];
       if (!host[t]) continue;
       const double d = moments[s].meanSquaredDistance(planes[t]);
       if (d <= best) best = d, into[s] = t;

@@ -241,19 +241,15 @@ class FastBuilder final : public SupervoxelBuilder {
       const std::vector<std::uint32_t> into = fast::absorptionTargets(
           g_.moments, edges_, 0.25 * double(cellBlocks_ * cellBlocks_ * kBlock * kBlock),
           [&](const core::Moments& m) { return square(3.0 * noise_.sigma(double(m.mean().z()))); });
-      const std::vector<std::uint32_t> counts = [&] {
-        std::vector<std::uint32_t> c(g_.moments.size());
-        for (std::size_t s = 0; s < c.size(); ++s) c[s] = g_.pointCount(s);
-        return c;
-      }();
+      const std::size_t m = g_.moments.size();
       const std::vector<std::int32_t> id = fast::mergeAbsorbed(into, g_.moments, edges_);
-      if (g_.moments.size() == counts.size()) return;
-      // Each old point list is copied, as a run, to the end of its new owner's (a host's list: its own points,
-      // then those it took in; none of the stages reads the points in cloud order), and its points' assignment
-      // rewritten on the way.
-      const std::size_t next = g_.moments.size(), m = counts.size();
+      if (g_.moments.size() == m) return;
+      // Each old point list (the old offsets stand until the end) is copied, as a run, to the end of its new
+      // owner's (a host's list: its own points, then those it took in; none of the stages reads the points in
+      // cloud order), and its points' assignment rewritten on the way.
+      const std::size_t next = g_.moments.size();
       std::vector<std::uint32_t> pointOffsets(next + 1, 0);
-      for (std::size_t s = 0; s < m; ++s) pointOffsets[std::size_t(id[s]) + 1] += counts[s];
+      for (std::size_t s = 0; s < m; ++s) pointOffsets[std::size_t(id[s]) + 1] += g_.pointCount(s);
       for (std::size_t i = 0; i < next; ++i) pointOffsets[i + 1] += pointOffsets[i];
       std::vector<std::uint32_t> fill(pointOffsets.begin(), pointOffsets.end() - 1);
       std::vector<std::uint32_t> indices(pointOffsets.back());
@@ -262,7 +258,7 @@ class FastBuilder final : public SupervoxelBuilder {
         const auto d = id[s];
         std::uint32_t* out = indices.data() + fill[std::size_t(d)];
         for (std::uint32_t p : g_.points(s)) *out++ = p, a[p] = d;
-        fill[std::size_t(d)] += counts[s];
+        fill[std::size_t(d)] += g_.pointCount(s);
       }
       g_.pointOffsets = std::move(pointOffsets);
       g_.pointIndices = std::move(indices);

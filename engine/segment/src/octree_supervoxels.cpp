@@ -10,6 +10,7 @@
 
 #include "arsurf/core/sensor_noise.h"
 #include "fast_common.h"
+#include "graph_rows.h"
 
 namespace arsurf::segment::fast {
 namespace {
@@ -243,7 +244,7 @@ class Build {
         progress.report("supervoxels", 0.5f + 0.3f * float(c) / float(cells));
       }
       cellOctree(c);
-      groupStart_[c + 1] = std::uint32_t(groups_.size());
+      groupStart_[c + 1] = std::uint32_t(groupMask_.size());
     }
     return true;
   }
@@ -255,9 +256,9 @@ class Build {
       const std::uint64_t key = cellKeys_[c];
       const std::uint32_t g0 = groupStart_[c], g1 = groupStart_[c + 1];
       for (std::uint32_t i = g0; i < g1; ++i) {
-        const std::uint64_t near = dilate(groups_[i].mask);
+        const std::uint64_t near = dilate(groupMask_[i]);
         for (std::uint32_t j = i + 1; j < g1; ++j)
-          if (near & groups_[j].mask) edges_.emplace_back(groups_[i].id, groups_[j].id);
+          if (near & groupMask_[j]) edges_.emplace_back(i, j);
       }
       for (const auto& d : kForward) {
         const std::int64_t x = std::int64_t(keyAxis(key, 0)) + d[0], y = std::int64_t(keyAxis(key, 1)) + d[1],
@@ -266,10 +267,10 @@ class Build {
         const std::uint32_t o = cells_.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
         if (o == kNoCell || !(spill(cellMask_[c], d[0], d[1], d[2]) & cellMask_[o])) continue;
         for (std::uint32_t i = g0; i < g1; ++i) {
-          const std::uint64_t near = spill(groups_[i].mask, d[0], d[1], d[2]);
+          const std::uint64_t near = spill(groupMask_[i], d[0], d[1], d[2]);
           if (!(near & cellMask_[o])) continue;
           for (std::uint32_t j = groupStart_[o]; j < groupStart_[o + 1]; ++j)
-            if (near & groups_[j].mask) edges_.emplace_back(groups_[i].id, groups_[j].id);
+            if (near & groupMask_[j]) edges_.emplace_back(i, j);
         }
       }
     }
@@ -294,20 +295,10 @@ class Build {
       for (auto& o : subOwner_) o = o < 0 ? -1 : id[std::size_t(o)];
     }
 
-    const std::size_t n = cloud_.size(), m = moments_.size();
     auto& a = g_.pointToSupervoxel;
-    a.resize(n);
-    g_.pointOffsets.assign(m + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t s = subOf_[i];
-      a[i] = s == kNoCell ? -1 : subOwner_[s];
-      if (a[i] >= 0) ++g_.pointOffsets[std::size_t(a[i]) + 1];
-    }
-    for (std::size_t s = 0; s < m; ++s) g_.pointOffsets[s + 1] += g_.pointOffsets[s];
-    g_.pointIndices.resize(g_.pointOffsets[m]);
-    std::vector<std::uint32_t> fill(g_.pointOffsets.begin(), g_.pointOffsets.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      if (a[i] >= 0) g_.pointIndices[fill[std::size_t(a[i])]++] = std::uint32_t(i);
+    a.resize(cloud_.size());
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = subOf_[i] == kNoCell ? -1 : subOwner_[subOf_[i]];
+    listPoints(g_, moments_.size());
     g_.moments = std::move(moments_);
   }
 
@@ -318,10 +309,6 @@ class Build {
   }
 
  private:
-  struct Group {
-    std::uint64_t mask;  // its subcubes in its cell
-    std::uint32_t id;    // its supervoxel
-  };
 
   static constexpr std::uint64_t cellKey(std::uint64_t subKey) {
     return packKey(keyAxis(subKey, 0) / kSide, keyAxis(subKey, 1) / kSide, keyAxis(subKey, 2) / kSide);
@@ -382,10 +369,10 @@ class Build {
         if (wholeCell && group == node) wholeCounts_.push_back(std::uint32_t(s.n));
         own(group, id);
         moments_.push_back(s.moments(corner));
-        groups_.push_back({group, id});
+        groupMask_.push_back(group);
       }
     };
-    const std::size_t first = groups_.size();
+    const std::size_t first = groupMask_.size();
     const Sums all = sumOf(mask);
     if (all.n < double(kMinPoints) || planar(all, corner)) {
       keep(mask, true);
@@ -399,13 +386,14 @@ class Build {
     // touches; with none, its points are in no supervoxel.
     for (std::uint64_t m = tiny; m; m &= m - 1) {
       const std::uint64_t bit = m & (~m + 1), near = dilate(bit);
-      std::size_t best = groups_.size();
-      for (std::size_t k = first; k < groups_.size(); ++k)
-        if ((groups_[k].mask & near) && (best == groups_.size() || moments_[k].weight() > moments_[best].weight())) best = k;
-      if (best == groups_.size()) continue;
-      own(bit, groups_[best].id);
+      const std::size_t none = groupMask_.size();
+      std::size_t best = none;
+      for (std::size_t k = first; k < groupMask_.size(); ++k)
+        if ((groupMask_[k] & near) && (best == none || moments_[k].weight() > moments_[best].weight())) best = k;
+      if (best == none) continue;
+      own(bit, std::uint32_t(best));
       moments_[best].merge(sub[std::size_t(std::countr_zero(bit))]->moments(corner));
-      groups_[best].mask |= bit;
+      groupMask_[best] |= bit;
     }
   }
 
@@ -422,8 +410,8 @@ class Build {
   CellTable cells_{0};
   std::vector<std::uint64_t> cellKeys_, cellMask_;       // per cell: its coordinates, its occupied subcubes
   std::vector<std::uint32_t> cellSubStart_, cellSubs_;   // per cell: its subcubes in bit order
-  std::vector<std::uint32_t> groupStart_;                // per cell: its supervoxels' groups in groups_
-  std::vector<Group> groups_;
+  std::vector<std::uint32_t> groupStart_;  // per cell: its first supervoxel (they are numbered cell by cell)
+  std::vector<std::uint64_t> groupMask_;   // per supervoxel until absorption: its subcubes in its cell
   std::vector<core::Moments> moments_;      // per supervoxel
   std::vector<std::uint32_t> wholeCounts_;  // the points of each cell kept whole as one supervoxel
   Edges edges_;

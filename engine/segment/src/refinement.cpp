@@ -59,15 +59,17 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   s.normalizedRms = weightedQuantile(scratch, 1, 2);
 
   // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
-  // slivers at depth edges have few points and noisy normals, and must not make a wall "curved". A supervoxel
-  // whose normal is uncertain by more than 10° is left out (unless all are): fitted to N points spread by s in
-  // the plane (its smaller in-plane spread) with noise σ, a normal is good to about σ / (s·√N) radians.
+  // slivers at depth edges have few points and noisy normals, and must not make a wall "curved". Left out: a
+  // supervoxel whose normal is uncertain by more than 10° — fitted to N points spread by s in the plane (its
+  // smaller in-plane spread) with noise σ, a normal is good to about σ / (s·√N) radians — and one that is not a
+  // plate, its s under 3 times its thickness (far from the sensor, where the noise is as wide as the patch, the
+  // fitted normal turns toward the view ray). With none left, the spread is 0: the RMS test alone decides.
   scratch.clear();
   constexpr double kMaxNormalError = 0.1745;  // 10° in radians
   constexpr float kMinAspect = 3.0f;
   for (std::uint32_t sv : s.supervoxels) {
-    const double sigma = sigmaAt(graph.centroids[sv]);
-    if (!graph.inPlaneVariance.empty()) {
+    if (!graph.inPlaneVariance.empty()) {  // filled by finishSupervoxelGraph, with planeVariance
+      const double sigma = sigmaAt(graph.centroids[sv]);
       const double spread2N = double(graph.inPlaneVariance[sv]) * graph.pointCount(sv);
       if (spread2N * kMaxNormalError * kMaxNormalError < sigma * sigma) continue;
       if (graph.inPlaneVariance[sv] < kMinAspect * kMinAspect * graph.planeVariance[sv]) continue;

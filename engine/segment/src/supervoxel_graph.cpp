@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "graph_rows.h"
+
 namespace arsurf::segment {
 
 SupervoxelGraph buildSupervoxelGraph(const core::Cloud& cloud, std::vector<std::int32_t> assignment,
@@ -30,15 +32,8 @@ SupervoxelGraph buildSupervoxelGraph(const core::Cloud& cloud, std::vector<std::
   }
   const auto m = static_cast<std::size_t>(next);
 
-  // Points as compressed rows (counting sort keeps each supervoxel's points in cloud order).
-  g.pointOffsets.assign(m + 1, 0);
-  for (std::int32_t a : assignment)
-    if (a >= 0) ++g.pointOffsets[static_cast<std::size_t>(a) + 1];
-  for (std::size_t i = 0; i < m; ++i) g.pointOffsets[i + 1] += g.pointOffsets[i];
-  g.pointIndices.resize(g.pointOffsets[m]);
-  std::vector<std::uint32_t> fill(g.pointOffsets.begin(), g.pointOffsets.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    if (assignment[i] >= 0) g.pointIndices[fill[static_cast<std::size_t>(assignment[i])]++] = static_cast<std::uint32_t>(i);
+  g.pointToSupervoxel = std::move(assignment);
+  listPoints(g, m);
 
   g.moments.resize(m);
   for (std::size_t sv = 0; sv < m; ++sv)
@@ -53,7 +48,6 @@ SupervoxelGraph buildSupervoxelGraph(const core::Cloud& cloud, std::vector<std::
     if (ra < 0 || rb < 0) continue;
     e.emplace_back(static_cast<std::uint32_t>(ra), static_cast<std::uint32_t>(rb));
   }
-  g.pointToSupervoxel = std::move(assignment);
   finishSupervoxelGraph(cloud, g, std::move(e));
   return g;
 }
@@ -78,19 +72,12 @@ void finishSupervoxelGraph(const core::Cloud& cloud, SupervoxelGraph& g,
   // Adjacency: both directions of each edge in its rows (a counting sort by the first end, no global sort: builders
   // list an edge as often as their pieces touch), then each row sorted and its duplicates dropped.
   std::erase_if(edges, [m](const auto& e) { return e.first == e.second || e.first >= m || e.second >= m; });
-  std::vector<std::uint32_t> start(m + 1, 0);
-  for (auto [a, b] : edges) ++start[a + 1], ++start[b + 1];
-  for (std::size_t i = 0; i < m; ++i) start[i + 1] += start[i];
-  std::vector<std::uint32_t> all(start[m]);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (auto [a, b] : edges) all[fill[a]++] = b, all[fill[b]++] = a;
-  }
+  EdgeRows rows = bothWayRows(m, edges);
   g.adjOffsets.assign(m + 1, 0);
   g.adjIndices.clear();
-  g.adjIndices.reserve(all.size());
+  g.adjIndices.reserve(rows.all.size());
   for (std::size_t i = 0; i < m; ++i) {
-    const auto row = all.begin() + start[i], end = all.begin() + start[i + 1];
+    const auto row = rows.all.begin() + rows.start[i], end = rows.all.begin() + rows.start[i + 1];
     std::sort(row, end);
     g.adjIndices.insert(g.adjIndices.end(), row, std::unique(row, end));
     g.adjOffsets[i + 1] = static_cast<std::uint32_t>(g.adjIndices.size());
