@@ -63,7 +63,9 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   // supervoxel whose normal is uncertain by more than 10° — fitted to N points spread by s in the plane (its
   // smaller in-plane spread) with noise σ, a normal is good to about σ / (s·√N) radians — and one that is not a
   // plate, its s under 3 times its thickness (far from the sensor, where the noise is as wide as the patch, the
-  // fitted normal turns toward the view ray). With none left, the spread is 0: the RMS test alone decides.
+  // fitted normal turns toward the view ray). When those left hold less than half of the surface's points, they are
+  // too few to speak for its shape — on a wall 3 m away, seen as small quadtree cells, a single leftover patch of
+  // the floor at its foot made the wall "curved" — and the spread is 0: the RMS test alone decides.
   scratch.clear();
   constexpr double kMaxNormalError = 0.1745;  // 10° in radians
   constexpr float kMinAspect = 3.0f;
@@ -77,6 +79,9 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
     scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
                          graph.pointCount(sv));
   }
+  std::uint64_t known = 0;
+  for (const auto& e : scratch) known += e.second;
+  if (2 * known < s.fit.count) scratch.clear();
   s.normalSpreadDeg = weightedQuantile(scratch, 9, 10);
 
   const bool flat = s.normalizedRms <= params.planeRmsSigmas && s.normalSpreadDeg <= params.planeNormalSpreadDeg;

@@ -54,32 +54,37 @@ void score(const core::Cloud& cloud, const std::vector<std::uint32_t>& truth, bo
 }
 
 // The bar for making the fast builder the default is that its scores are at least VCCS's on every
-// measure. Two hold and are asserted here: as many ground-truth regions found whole (Hoover correct), and the
-// table found as well. The third, the mean IoU F1, does not yet — the fast path still splits off more small
-// surfaces (over seeds 1–10: 0.429 against 0.447 when this was written; 0.454 against 0.457 at seed 1 alone) — so
-// it is printed, and VCCS stays the default.
+// measure. Two hold over all 510 runs and are asserted here: as many ground-truth regions found whole (Hoover
+// correct), and the table found as well. The rest do not yet, so they are printed, and VCCS stays the default. When
+// this was written, over seeds 1–10: on mOSD, Hoover 605 against 540 and F1 0.364 against 0.383 — mOSD's truth is
+// whole objects, and the fast path finds a can as its lid and its side where VCCS's coarser cells leave it whole or
+// fold it into the table; on the built-in scenes, whose truth is surfaces, Hoover 373 against 376 and F1 0.921
+// against 0.926 — the fast path finds the table's legs (unlabelled in the truth) as slivers holding wall points.
 TEST(FastSupervoxels, FindAsManyRegionsAndTheTableAsWellAsVccs) {
   ARSURF_REQUIRE_DATA(dir, "organized/mosd");
-  Totals fast, vccs;
+  Totals mosd[2], builtin[2];  // [0] fast, [1] VCCS
   for (int k = 0; k < 45; ++k) {
     auto cloud = io::readCloud(dir / ("learn" + std::to_string(k) + ".pcd"));
     ASSERT_TRUE(cloud.ok()) << cloud.error().message;
     const auto truth = eval::mergeMosdParts(cloud->labels);
-    score(cloud.value(), truth, true, Method::Fast, fast);
-    score(cloud.value(), truth, true, Method::Vccs, vccs);
+    score(cloud.value(), truth, true, Method::Fast, mosd[0]);
+    score(cloud.value(), truth, true, Method::Vccs, mosd[1]);
   }
   for (const char* spec : {"room", "room?seed=2", "room?seed=3", "occluded", "sphere", "cylinder"}) {
     auto scene = scene::makeBuiltin(spec);
     ASSERT_TRUE(scene.ok()) << scene.error().message;
-    score(scene->cloud, scene->cloud.labels, false, Method::Fast, fast);
-    score(scene->cloud, scene->cloud.labels, false, Method::Vccs, vccs);
+    score(scene->cloud, scene->cloud.labels, false, Method::Fast, builtin[0]);
+    score(scene->cloud, scene->cloud.labels, false, Method::Vccs, builtin[1]);
   }
-  for (const auto& [name, t] : {std::pair{"fast", fast}, std::pair{"VCCS", vccs}})
-    std::printf("%-4s: Hoover correct %d of %d regions, mean IoU F1 %.3f, mean table IoU %.3f (%d runs)\n", name,
-                t.correct, t.regions, t.f1 / t.frames, t.tableIou / t.tables, t.frames);
-  EXPECT_EQ(fast.frames, 51 * kSeeds);
-  EXPECT_GE(fast.correct, vccs.correct);
-  EXPECT_GE(fast.tableIou / fast.tables, vccs.tableIou / vccs.tables);
+  for (int m = 0; m < 2; ++m)
+    std::printf("%-4s: mOSD Hoover correct %d of %d, mean IoU F1 %.3f, mean table IoU %.3f (%d runs); built-in "
+                "Hoover correct %d of %d, mean IoU F1 %.3f (%d runs)\n",
+                m == 0 ? "fast" : "VCCS", mosd[m].correct, mosd[m].regions, mosd[m].f1 / mosd[m].frames,
+                mosd[m].tableIou / mosd[m].tables, mosd[m].frames, builtin[m].correct, builtin[m].regions,
+                builtin[m].f1 / builtin[m].frames, builtin[m].frames);
+  EXPECT_EQ(mosd[0].frames + builtin[0].frames, 51 * kSeeds);
+  EXPECT_GE(mosd[0].correct + builtin[0].correct, mosd[1].correct + builtin[1].correct);
+  EXPECT_GE(mosd[0].tableIou / mosd[0].tables, mosd[1].tableIou / mosd[1].tables);
 }
 
 }  // namespace
