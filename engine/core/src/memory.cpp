@@ -1,5 +1,8 @@
 #include "arsurf/core/memory.h"
 
+// Any C library header defines __GLIBC__ on glibc; the test below needs one first, or it is silently false.
+#include <cstdlib>
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif

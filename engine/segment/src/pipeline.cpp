@@ -91,6 +91,16 @@ core::Status Pipeline::update(const core::Progress& progress) {
   return {};
 }
 
+core::Segmentation Pipeline::takeResult() {
+  published_.result.reset();
+  // describe_.out was made as a mutable Segmentation (update), so taking it back as one is sound.
+  auto seg = std::const_pointer_cast<core::Segmentation>(std::move(describe_.out));
+  describe_ = {};
+  if (!seg) return {};
+  if (seg.use_count() > 1) return *seg;
+  return std::move(*seg);
+}
+
 core::Result<core::Segmentation> detectSurfaces(const core::Cloud& cloud, const core::DetectParams& params,
                                                 const core::Progress& progress) {
   Pipeline p;
@@ -98,7 +108,7 @@ core::Result<core::Segmentation> detectSurfaces(const core::Cloud& cloud, const 
   p.setCloud(std::shared_ptr<const core::Cloud>(std::shared_ptr<const core::Cloud>(), &cloud));
   p.setParams(params);
   if (auto s = p.update(progress); !s) return s.error();
-  return *p.result();
+  return p.takeResult();
 }
 
 }  // namespace arsurf::segment

@@ -101,5 +101,23 @@ TEST_F(PipelineTest, CancelledUpdateKeepsThePreviousResult) {
   EXPECT_EQ(pipeline_->result(), before);
 }
 
+// detectSurfaces hands its result over with takeResult instead of copying it; a caller still holding the shared
+// result must keep it whole, and the pipeline must describe again (and only describe) on its next update.
+TEST_F(PipelineTest, TakeResultMovesWhenUnsharedAndCopiesWhenShared) {
+  const std::vector<std::uint32_t> labels = pipeline_->result()->labels;
+  auto shared = pipeline_->result();
+  const core::Segmentation copied = pipeline_->takeResult();
+  EXPECT_EQ(copied.labels, labels);
+  EXPECT_EQ(shared->labels, labels);
+  EXPECT_EQ(pipeline_->result(), nullptr);
+  shared.reset();
+
+  ASSERT_TRUE(pipeline_->update().ok());
+  EXPECT_EQ(pipeline_->runCounts(), (RC{1, 1, 1, 2}));
+  const core::Segmentation moved = pipeline_->takeResult();
+  EXPECT_EQ(moved.labels, labels);
+  EXPECT_TRUE(Pipeline().takeResult().labels.empty());
+}
+
 }  // namespace
 }  // namespace arsurf::segment

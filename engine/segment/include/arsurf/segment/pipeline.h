@@ -50,6 +50,9 @@ class Pipeline {
   const Snapshot& snapshot() const { return published_; }
   std::shared_ptr<const core::Segmentation> result() const { return published_.result; }
   RunCounts runCounts() const { return runs_; }
+  // Moves the last published result out instead of copying it when nothing outside the pipeline shares it (else
+  // copies it); the pipeline then holds no result, and its next update describes again. Empty before any update.
+  core::Segmentation takeResult();
 
  private:
   template <class P, class O>
