@@ -93,11 +93,13 @@ class PixelFootprint {
   static constexpr double kMinCosine = 0.0871557;  // cos 85°
 
   // An organized cloud without intrinsics: its focal length in pixels, from the step of x/z (step 1) or y/z (step
-  // = width) between neighbouring valid pixels, the median over a sample of every 7th pixel; 0 when none.
+  // = width) between neighbouring valid pixels, the median over a sample of every 61st pixel; 0 when none. (It runs
+  // with every description. Every 7th took 0.5 ms a frame; on the organized clouds of shared/data every 61st gives
+  // the same focal length to 0.03 %.)
   static double pitch(const core::Cloud& cloud, std::size_t step) {
     std::vector<double> d;
     const bool across = step == 1;
-    for (std::size_t i = 0; i + step < cloud.size(); i += 7) {
+    for (std::size_t i = 0; i + step < cloud.size(); i += 61) {
       if (across && (i + 1) % cloud.width == 0) continue;
       const Eigen::Vector3f &a = cloud.positions[i], &b = cloud.positions[i + step];
       if (!cloud.isValid(i) || !cloud.isValid(i + step) || a.z() <= 0.0f || b.z() <= 0.0f) continue;
