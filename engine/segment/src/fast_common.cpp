@@ -10,12 +10,10 @@ std::vector<std::uint32_t> absorptionTargets(const std::vector<core::Moments>& m
                                              const std::function<double(const core::Moments&)>& maxMeanSquaredDistance) {
   const std::size_t m = moments.size();
   const EdgeRows rows = bothWayRows(m, edges);
+  // A host's plane is fitted when a small neighbour first asks for it: most hosts have none.
   std::vector<core::Plane> planes(m);
-  std::vector<bool> host(m);
-  for (std::size_t s = 0; s < m; ++s) {
-    host[s] = moments[s].weight() >= smallPoints;
-    if (host[s]) planes[s] = moments[s].pca().plane();
-  }
+  std::vector<char> host(m), fitted(m, 0);
+  for (std::size_t s = 0; s < m; ++s) host[s] = moments[s].weight() >= smallPoints;
   std::vector<std::uint32_t> into(m);
   for (std::size_t s = 0; s < m; ++s) {
     into[s] = std::uint32_t(s);
@@ -24,6 +22,7 @@ std::vector<std::uint32_t> absorptionTargets(const std::vector<core::Moments>& m
     for (std::uint32_t k = rows.start[s]; k < rows.start[s + 1]; ++k) {
       const std::uint32_t t = rows.all[k];
       if (!host[t]) continue;
+      if (!fitted[t]) planes[t] = moments[t].pca().plane(), fitted[t] = 1;
       const double d = moments[s].meanSquaredDistance(planes[t]);
       if (d <= best) best = d, into[s] = t;
     }
