@@ -241,7 +241,7 @@ class FastBuilder final : public SupervoxelBuilder {
     // take others in, so nothing chains.
     void absorbSmall() {
       const std::vector<std::uint32_t> into = fast::absorptionTargets(
-          g_.moments, edges_, 0.25 * double(cellBlocks_ * cellBlocks_ * kBlock * kBlock),
+          g_.moments, edges_, 0.25 * cellPixels(),
           [&](const core::Moments& m) { return square(3.0 * noise_.sigma(double(m.mean().z()))); });
       const std::size_t m = g_.moments.size();
       const std::vector<std::int32_t> id = fast::mergeAbsorbed(into, g_.moments, edges_);
@@ -267,13 +267,15 @@ class FastBuilder final : public SupervoxelBuilder {
     }
 
     SupervoxelGraph finish() {
-      g_.nominalPoints = double(cellBlocks_ * cellBlocks_ * kBlock * kBlock);  // a full cell
+      g_.nominalPoints = cellPixels();
       finishSupervoxelGraph(cloud_, g_, std::move(edges_));
       return std::move(g_);
     }
 
    private:
     static double square(double v) { return v * v; }
+    // The pixels of a full cell: the size small supervoxels are measured against, and the graph's nominalPoints.
+    double cellPixels() const { return double(cellBlocks_ * cellBlocks_ * kBlock * kBlock); }
 
     const Block& block(int bx, int by) const { return blocks_[std::size_t(by) * std::size_t(bw_) + std::size_t(bx)]; }
 
