@@ -12,7 +12,7 @@ target_compile_options(arsurf_imgui_gl PRIVATE -include glad/gl.h)
 target_link_libraries(arsurf_imgui_gl PUBLIC PkgConfig::IMGUI arsurf_glad)
 
 # The viewer without main(): the worker and panels, linked by the executable and by the viewer tests.
-add_library(arsurf_viewer STATIC input.cpp viewer/detection_worker.cpp viewer/history.cpp
+add_library(arsurf_viewer STATIC input.cpp live/frame_source.cpp live/live_session.cpp viewer/detection_worker.cpp viewer/history.cpp
                                  viewer/navigation.cpp viewer/viewer.cpp viewer/window.cpp)
 target_include_directories(arsurf_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arsurf_viewer PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::ar arsurf::nav arsurf::render
@@ -22,6 +22,6 @@ target_link_libraries(arsurf_viewer PUBLIC Threads::Threads)
 arsurf_warnings(arsurf_viewer)
 
 add_executable(arsurf main.cpp detect_command.cpp eval_command.cpp render_command.cpp place_command.cpp
-                      path_command.cpp)
+                      path_command.cpp live_command.cpp)
 target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval CLI11::CLI11 nlohmann_json::nlohmann_json)
 arsurf_warnings(arsurf)

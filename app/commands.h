@@ -76,6 +76,19 @@ struct PathOptions {
 // Exit 0 with a path, 1 when there is none (or on an error).
 int runPath(const PathOptions& o);
 
+struct LiveCommandOptions {
+  DetectOptions detect;          // input = the SOURCE (a folder, builtin:NAME, openni2[:URI]); fast supervoxels
+  long frames = 0;               // stop after this many processed frames; 0 = at the source's end (or Ctrl-C)
+  bool headless = false;         // no window: print the rates, write --json
+  std::string record;            // record every received frame into this folder; empty = none
+  std::string json;              // every processed frame's surface ids, and the rates; empty = none
+  std::string rate = "realtime"; // realtime (the recording's own pace; newest frame wins) or max (every frame)
+  bool loop = false;             // start a recording over at its end
+  double fps = 30.0;             // the pace of recordings without times (and of the built-in walk)
+};
+// Exit 0 when frames were processed; 1 on an error (no device, a bad folder) or when none could be.
+int runLive(const LiveCommandOptions& o);
+
 // Prints "arsurf: error: <message>" to stderr and returns 1.
 int fail(const std::string& message);
 

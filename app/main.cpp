@@ -33,15 +33,15 @@ std::string builtinList() {
   return s;
 }
 
-void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args) {
+void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args,
+                      const char* inputHelp = "cloud (.pcd .ply), depth image (.png .tif .tiff .pgm) or builtin:NAME") {
   std::string& up = args.up;
   std::string& intrinsics = args.intrinsics;
   std::string& cameraTransform = args.cameraTransform;
   auto& sv = o.params.supervoxels;
   auto& g = o.params.growing;
   auto& r = o.params.refine;
-  cmd.add_option("INPUT", o.input, "cloud (.pcd .ply), depth image (.png .tif .tiff .pgm) or builtin:NAME")
-      ->capture_default_str();
+  cmd.add_option("INPUT", o.input, inputHelp)->capture_default_str();
   cmd.add_option("--mu", g.mu, "curved weighting μ in [0, 1]: 0 planar, higher lets surfaces bend")->capture_default_str();
   cmd.add_option("--angle", g.angleDeg, "growing threshold angle, degrees (t = cos angle)")->capture_default_str();
   cmd.add_option("--seed", g.seed, "random seed of the seed picking")->capture_default_str();
@@ -235,6 +235,28 @@ int main(int argc, char** argv) {
   pathCmd->add_option("--height", path.height, "screenshot pixels")->capture_default_str();
   pathCmd->footer(builtinList());
 
+  arsurf::app::LiveCommandOptions live;
+  DetectArgs liveArgs;
+  liveArgs.supervoxels = "fast";  // a live stream needs the fast path's few milliseconds a frame
+  CLI::App* liveCmd = app.add_subcommand(
+      "live", "detect a recorded sequence, a built-in camera walk or a depth camera frame after frame, with stable "
+              "surface ids");
+  addDetectOptions(*liveCmd, live.detect, liveArgs,
+                   "a folder of frames (PCD/PLY files, NAME_depth images, or RGB-D pairs with rgbd.match / "
+                   "associations.txt), builtin:NAME (its camera walk), or openni2[:URI] (a depth camera)");
+  liveCmd->add_option("--frames", live.frames, "stop after N processed frames (default: at the end of the source)");
+  liveCmd->add_flag("--headless", live.headless, "no window: print the rates, write --json");
+  liveCmd->add_option("--record", live.record, "record every frame the source gives into this (new or empty) folder");
+  liveCmd->add_option("--json", live.json, "each processed frame's surface ids and timings, and the rates, as JSON");
+  liveCmd->add_option("--rate", live.rate, "realtime: play recordings at their own pace (the newest frame wins); "
+                                           "max: every frame, as fast as possible")
+      ->check(CLI::IsMember({"realtime", "max"}))
+      ->capture_default_str();
+  liveCmd->add_flag("--loop", live.loop, "play a recording over and over (the built-in walk always loops)");
+  liveCmd->add_option("--fps", live.fps, "the pace of recordings without times, frames per second")
+      ->capture_default_str();
+  liveCmd->footer(builtinList());
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -312,6 +334,19 @@ int main(int argc, char** argv) {
     if (!(path.snapM > 0.0f && path.snapM <= 100.0f)) return usage("--snap must be in (0, 100] m");
     if (auto st = arsurf::nav::validate(path.nav); !st) return usage(st.error().message);
     return arsurf::app::runPath(path);
+  }
+  if (liveCmd->parsed()) {
+    if (auto bad = applyDetectArgs(liveArgs, live.detect)) return usage(*bad);
+    if (live.frames < 0) return usage("--frames must be 0 (all) or more");
+    if (!(live.fps > 0.0 && live.fps <= 1000.0)) return usage("--fps must be in (0, 1000] frames per second");
+    if (!live.headless) {
+      const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+      if (!display)
+        return usage("no display to open the viewer on: run 'arsurf live " + live.detect.input +
+                     " --headless' (add --frames N, --json FILE), or start it under xvfb-run");
+      return usage("the viewer does not open live sources yet: run 'arsurf live " + live.detect.input + " --headless'");
+    }
+    return arsurf::app::runLive(live);
   }
   if (evalCmd->parsed()) {
     if (!(eval.tolerance > 0.5 && eval.tolerance <= 1.0)) return usage("--tolerance must be in (0.5, 1]");

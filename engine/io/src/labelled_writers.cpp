@@ -1,4 +1,5 @@
-// writeLabelledPly / writeLabelledPcd: a cloud with the detector's label and curvature per point.
+// writeLabelledPly / writeLabelledPcd: a cloud with the detector's label and curvature per point; writeCloudPcd:
+// the cloud alone (recordings).
 #include <bit>
 #include <cstring>
 #include <locale>
@@ -6,6 +7,7 @@
 #include <string>
 
 #include "arsurf/io/cloud_io.h"
+#include "arsurf/io/sequence.h"
 #include "file_access.h"
 
 // Both formats are written by hand rather than through PCL's writers: each is a short text header and a packed
@@ -80,10 +82,18 @@ core::Status writeLabelledPly(const std::filesystem::path& path, const core::Clo
   return writeAtomically(path, [&](std::ostream& os) { return writeAll(os, out, name); });
 }
 
-core::Status writeLabelledPcd(const std::filesystem::path& path, const core::Cloud& cloud,
-                              const core::Segmentation& seg) {
+namespace {
+
+// A binary PCD of `cloud` (organized layout and missing points kept): x y z [rgb], with `seg`'s label and curvature
+// per point when it is given.
+core::Status writePcd(const std::filesystem::path& path, const core::Cloud& cloud, const core::Segmentation* seg) {
   const std::string name = detail::displayName(path);
-  if (auto s = checkSizes(name, cloud, seg); !s) return s;
+  if (seg) {
+    if (auto s = checkSizes(name, cloud, *seg); !s) return s;
+  } else if (cloud.hasColors() && cloud.colors.size() != cloud.size()) {
+    return core::makeError(name + ": the cloud has " + std::to_string(cloud.colors.size()) + " colours for " +
+                           std::to_string(cloud.size()) + " points");
+  }
   std::uint64_t width = cloud.width, height = cloud.height;
   if (!cloud.organized()) {
     width = cloud.size();
@@ -94,18 +104,22 @@ core::Status writeLabelledPcd(const std::filesystem::path& path, const core::Clo
   }
   const bool rgb = cloud.hasColors();
   const Eigen::Vector3f vp = cloud.viewpoint.value_or(Eigen::Vector3f::Zero());
+  std::string fields = "x y z", sizes = "4 4 4", types = "F F F", counts = "1 1 1";
+  const auto field = [&](const char* f, const char* type) {
+    fields += std::string(" ") + f, sizes += " 4", types += std::string(" ") + type, counts += " 1";
+  };
+  if (rgb) field("rgb", "U");
+  if (seg) field("label", "U"), field("curvature", "F");
 
   std::ostringstream header;
   header.imbue(std::locale::classic());
   header.precision(9);
-  header << "# .PCD v0.7 - Point Cloud Data file format (written by arsurf: label 0 = no surface)\n"
-         << "VERSION 0.7\n"
-         << (rgb ? "FIELDS x y z rgb label curvature\nSIZE 4 4 4 4 4 4\nTYPE F F F U U F\nCOUNT 1 1 1 1 1 1\n"
-                 : "FIELDS x y z label curvature\nSIZE 4 4 4 4 4\nTYPE F F F U F\nCOUNT 1 1 1 1 1\n")
-         << "WIDTH " << width << "\nHEIGHT " << height << "\nVIEWPOINT " << vp.x() << ' ' << vp.y() << ' ' << vp.z()
-         << " 1 0 0 0\nPOINTS " << cloud.size() << "\nDATA binary\n";
+  header << "# .PCD v0.7 - Point Cloud Data file format (written by arsurf" << (seg ? ": label 0 = no surface" : "")
+         << ")\nVERSION 0.7\nFIELDS " << fields << "\nSIZE " << sizes << "\nTYPE " << types << "\nCOUNT " << counts
+         << "\nWIDTH " << width << "\nHEIGHT " << height << "\nVIEWPOINT " << vp.x() << ' ' << vp.y() << ' '
+         << vp.z() << " 1 0 0 0\nPOINTS " << cloud.size() << "\nDATA binary\n";
   std::string out = header.str();
-  out.reserve(out.size() + cloud.size() * (rgb ? 24 : 20));
+  out.reserve(out.size() + cloud.size() * (12 + (rgb ? 4 : 0) + (seg ? 8 : 0)));
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const bool valid = cloud.isValid(i);
     // A missing point stays missing in every coordinate, whatever partial values it held.
@@ -117,10 +131,23 @@ core::Status writeLabelledPcd(const std::filesystem::path& path, const core::Clo
       const core::Rgb& c = cloud.colors[i];
       putLe(out, static_cast<std::uint32_t>((std::uint32_t{c.r} << 16) | (std::uint32_t{c.g} << 8) | c.b));
     }
-    putLe(out, valid ? seg.labels[i] : 0u);
-    putLe(out, valid ? seg.curvature[i] : std::numeric_limits<float>::quiet_NaN());
+    if (seg) {
+      putLe(out, valid ? seg->labels[i] : 0u);
+      putLe(out, valid ? seg->curvature[i] : std::numeric_limits<float>::quiet_NaN());
+    }
   }
   return writeAtomically(path, [&](std::ostream& os) { return writeAll(os, out, name); });
+}
+
+}  // namespace
+
+core::Status writeLabelledPcd(const std::filesystem::path& path, const core::Cloud& cloud,
+                              const core::Segmentation& seg) {
+  return writePcd(path, cloud, &seg);
+}
+
+core::Status writeCloudPcd(const std::filesystem::path& path, const core::Cloud& cloud) {
+  return writePcd(path, cloud, nullptr);
 }
 
 }  // namespace arsurf::io

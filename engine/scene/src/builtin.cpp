@@ -1,6 +1,10 @@
 // Built-in scenes: the list, spec parsing and dispatch to the scene builders and the ray caster.
 #include "arsurf/scene/builtin.h"
 
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
 #include "ray_caster.h"
 #include "scene_spec.h"
 #include "scenes.h"
@@ -12,8 +16,23 @@ namespace {
 constexpr int kMinSize = 16, kMaxSize = 4096;
 constexpr double kMinRadius = 0.02, kMaxRadius = 0.7;  // m: the fixtures' object stays clear of camera and wall
 
-// The keys every scene takes: seed, noise, width, height.
-core::Result<SensorOptions> readSensor(const SceneSpec& spec, std::uint64_t& seed) {
+// The camera walk (`walk=K`: frame K of it): a hand-held sweep at 30 fps that repeats every kWalkPeriod frames —
+// the camera steps up to kWalkStrafe metres to its right and back to its left, turning up to kWalkTurnDeg the other
+// way so the scene stays in view. Its fastest frame-to-frame motion, 2.1 cm and 0.42°, is a slow walk's.
+constexpr int kWalkPeriod = 120, kMaxWalk = 1 << 20;
+constexpr double kWalkStrafe = 0.4, kWalkTurnDeg = 8.0;
+
+void applyWalk(World& w, int k) {
+  const double phase = 2.0 * std::numbers::pi * double(k) / kWalkPeriod;
+  Eigen::Vector3d right = w.cameraRotation.col(0);
+  right = (right - right.dot(w.up) * w.up).normalized();
+  w.cameraPosition += right * (kWalkStrafe * std::sin(phase));
+  const double turn = kWalkTurnDeg * std::numbers::pi / 180.0 * std::sin(phase);
+  w.cameraRotation = Eigen::AngleAxisd(turn, w.up).toRotationMatrix() * w.cameraRotation;
+}
+
+// The keys every scene takes: seed, noise, width, height, walk.
+core::Result<SensorOptions> readSensor(const SceneSpec& spec, std::uint64_t& seed, int& walk) {
   auto s = spec.getUint64("seed", 1);
   if (!s) return s.error();
   seed = s.value();
@@ -23,11 +42,14 @@ core::Result<SensorOptions> readSensor(const SceneSpec& spec, std::uint64_t& see
   if (!width) return width.error();
   auto height = spec.getInt("height", 480, kMinSize, kMaxSize);
   if (!height) return height.error();
+  auto k = spec.getInt("walk", 0, 0, kMaxWalk);
+  if (!k) return k.error();
+  walk = k.value();
   SensorOptions o;
   o.width = width.value();
   o.height = height.value();
   o.noise = noise.value();
-  o.seed = streamSeed(seed, 2);
+  o.seed = streamSeed(seed, 2 + 1000 * std::uint64_t(walk));  // each frame of a walk has noise of its own
   return o;
 }
 
@@ -54,12 +76,13 @@ core::Result<BuiltinScene> makeBuiltin(std::string_view specText) {
     for (const auto& s : builtinScenes()) list += (list.empty() ? "" : ", ") + s.name;
     return core::makeError(spec.where() + ": unknown scene '" + name + "' (scenes: " + list + ")");
   }
-  const core::Status keys = hasRadius ? spec.checkKeys({"seed", "noise", "width", "height", "radius"})
-                                      : spec.checkKeys({"seed", "noise", "width", "height"});
+  const core::Status keys = hasRadius ? spec.checkKeys({"seed", "noise", "width", "height", "walk", "radius"})
+                                      : spec.checkKeys({"seed", "noise", "width", "height", "walk"});
   if (!keys) return keys.error();
 
   std::uint64_t seed = 1;
-  auto sensor = readSensor(spec, seed);
+  int walk = 0;
+  auto sensor = readSensor(spec, seed, walk);
   if (!sensor) return sensor.error();
 
   World world;
@@ -72,6 +95,7 @@ core::Result<BuiltinScene> makeBuiltin(std::string_view specText) {
     if (!radius) return radius.error();
     world = name == "sphere" ? makeSphereWorld(seed, radius.value()) : makeCylinderWorld(seed, radius.value());
   }
+  if (walk > 0) applyWalk(world, walk);
   return render(world, sensor.value());
 }
 

@@ -3,5 +3,5 @@ arsurf_test(cli_tests SOURCES cli_test.cpp LIBS arsurf::io arsurf::segment arsur
 # The tests run the executable itself (ARSURF_CLI_PATH), so building them must build it too.
 add_dependencies(cli_tests arsurf)
 
-# The viewer's GL-free parts: the detection worker and the undo history.
-arsurf_test(viewer_unit_tests SOURCES worker_test.cpp history_test.cpp LIBS arsurf_viewer)
+# The viewer's GL-free parts: the detection worker, the undo history and live streams.
+arsurf_test(viewer_unit_tests SOURCES worker_test.cpp history_test.cpp live_test.cpp LIBS arsurf_viewer)

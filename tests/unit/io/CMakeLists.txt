@@ -1,5 +1,5 @@
 # Unit tests of arsurf_io: small PCD / PLY / image files written into scratch folders, then read back.
 arsurf_test(io_tests
   SOURCES pcd_reader_test.cpp ply_reader_test.cpp rgbd_reader_test.cpp writer_test.cpp gltf_reader_test.cpp
-          gltf_writer_test.cpp
+          gltf_writer_test.cpp sequence_test.cpp
   LIBS arsurf::io PkgConfig::PNG PkgConfig::TIFF nlohmann_json::nlohmann_json)

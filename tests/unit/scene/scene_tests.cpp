@@ -140,6 +140,28 @@ TEST(BuiltinScenes, NoiseOffKeepsTheLayoutOfTheSameSeed) {
   EXPECT_EQ(a.cloud.colors, b.cloud.colors);
 }
 
+TEST(BuiltinScenes, TheWalkSeesTheSameRoomFromACameraThatTurnsAndComesBack) {
+  // Frame 0 of the walk is the still view; frame 30 is a quarter period on, where the camera has turned its full 8°
+  // about "up": the walls (vertical) turn by 8° in the camera frame, the floor's normal (along up) not at all; frame
+  // 120 is one whole period on, the still view's geometry again. Without noise, so the clouds compare exactly.
+  const BuiltinScene still = make("room?noise=0"), first = make("room?noise=0&walk=0");
+  EXPECT_EQ(0, std::memcmp(still.cloud.positions.data(), first.cloud.positions.data(),
+                           still.cloud.size() * sizeof(Eigen::Vector3f)));
+  const BuiltinScene quarter = make("room?noise=0&walk=30"), lap = make("room?noise=0&walk=120");
+  const double deg = 180.0 / 3.14159265358979;
+  auto angle = [&](const BuiltinScene& a, const BuiltinScene& b, const char* name) {
+    return deg * std::acos(std::clamp(double(get(a, name).normal.dot(get(b, name).normal)), -1.0, 1.0));
+  };
+  EXPECT_NEAR(angle(still, quarter, "wall-left"), 8.0, 0.01);
+  EXPECT_NEAR(angle(still, quarter, "wall-right"), 8.0, 0.01);
+  EXPECT_NEAR(angle(still, quarter, "floor"), 0.0, 0.01);
+  EXPECT_NEAR(angle(still, lap, "wall-left"), 0.0, 0.01);
+  EXPECT_NEAR(get(still, "floor").d, get(lap, "floor").d, 1e-5);
+  // With noise, every frame has its own.
+  const BuiltinScene n0 = make("room?walk=0"), n120 = make("room?walk=120");
+  EXPECT_NE(0, std::memcmp(n0.cloud.positions.data(), n120.cloud.positions.data(), n0.cloud.size() * sizeof(Eigen::Vector3f)));
+}
+
 TEST(BuiltinScenes, CloudIsAnOrganizedKinectFrame) {
   // Kinect v1 intrinsics at 640x480 (fx = fy = 525, principal point at the image centre), scaled with the size.
   const BuiltinScene s = make("room");

@@ -18,9 +18,9 @@ std::string errorOf(const std::string& spec) {
 #define EXPECT_HAS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 TEST(BuiltinSpec, AcceptsEveryDocumentedKey) {
-  // The keys of builtin.h: seed, noise, width, height for all; radius for the sphere and cylinder fixtures.
+  // The keys of builtin.h: seed, noise, width, height, walk for all; radius for the sphere and cylinder fixtures.
   for (const std::string spec :
-       {"room?seed=2&noise=0&width=32&height=24", "occluded?width=16&height=4096&noise=1",
+       {"room?seed=2&noise=0&width=32&height=24&walk=7", "occluded?width=16&height=4096&noise=1",
         "sphere?radius=0.1&width=20&height=20", "cylinder?radius=0.5&seed=18446744073709551615&width=40&height=30"}) {
     auto r = makeBuiltin(spec);
     EXPECT_TRUE(r.ok()) << spec << ": " << (r.ok() ? "" : r.error().message);
@@ -40,9 +40,9 @@ TEST(BuiltinSpec, UnknownSceneIsNamedWithTheChoices) {
 
 TEST(BuiltinSpec, UnknownKeyIsNamedWithTheKeys) {
   // The brief's example message.
-  EXPECT_EQ(errorOf("room?sed=3"), "builtin:room: unknown key 'sed' (keys: seed, noise, width, height)");
+  EXPECT_EQ(errorOf("room?sed=3"), "builtin:room: unknown key 'sed' (keys: seed, noise, width, height, walk)");
   EXPECT_HAS(errorOf("room?radius=0.2"), "unknown key 'radius'");  // radius is only for sphere and cylinder
-  EXPECT_HAS(errorOf("sphere?depth=2"), "(keys: seed, noise, width, height, radius)");
+  EXPECT_HAS(errorOf("sphere?depth=2"), "(keys: seed, noise, width, height, walk, radius)");
 }
 
 TEST(BuiltinSpec, MalformedValuesAreNamed) {

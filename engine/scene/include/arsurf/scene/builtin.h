@@ -50,7 +50,9 @@ std::vector<SceneInfo> builtinScenes();
 
 // Makes a scene from a spec "NAME[?key=value&...]" (without the "builtin:" prefix), e.g. "room", "room?seed=3",
 // "room?seed=2&noise=0". Keys: seed (jitters the layout and the noise), noise (1 = Kinect noise, 0 = none),
-// width/height (image size). An unknown name, key or a bad value is an error that names it.
+// width/height (image size), walk (frame K of the camera walk that `arsurf live builtin:NAME` plays: the same scene
+// seen from a camera that sweeps sideways and back every 120 frames, with each frame's own noise; 0 = the still
+// view). An unknown name, key or a bad value is an error that names it.
 core::Result<BuiltinScene> makeBuiltin(std::string_view spec);
 
 // True for "builtin:..." inputs.

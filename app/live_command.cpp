@@ -1,0 +1,156 @@
+// `arsurf live`: a sequence, a built-in walk or a device detected frame after frame — headless here, or in the
+// viewer — with the rates, the latency and (as JSON) every frame's tracked surface ids.
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "arsurf/io/cloud_io.h"
+#include "commands.h"
+#include "live/live_session.h"
+
+namespace arsurf::app {
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+extern "C" void onInterrupt(int) { interrupted.store(true); }
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
+}
+
+nlohmann::json frameJson(const LiveFrame& f) {
+  nlohmann::json surfaces = nlohmann::json::array();
+  for (const auto& s : f.snapshot.result->surfaces)
+    surfaces.push_back({{"id", s.key},
+                        {"label", s.id},
+                        {"type", std::string(core::toString(s.type))},
+                        {"orientation", std::string(core::toString(s.orientation))},
+                        {"points", s.pointCount}});
+  return {{"index", f.frame.index},     {"name", f.frame.name},         {"time", f.frame.time},
+          {"latency_ms", f.latencyMs}, {"detect_ms", f.detectMs},      {"surfaces", std::move(surfaces)}};
+}
+
+}  // namespace
+
+int runLive(const LiveCommandOptions& o) {
+  if (!o.json.empty()) {
+    const std::filesystem::path dir = std::filesystem::absolute(o.json).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) return fail(o.json + ": the folder " + dir.string() + " does not exist");
+  }
+  SourceOptions so;
+  so.rgbd = o.detect.rgbd;
+  so.fps = o.fps;
+  so.pace = o.rate == "max" ? SequencePlayer::Pace::AsFastAsPossible : SequencePlayer::Pace::RealTime;
+  so.loop = o.loop;
+  auto source = openSource(o.detect.input, so);
+  if (!source) return fail(source.error().message);
+  const std::string described = source.value()->describe();
+
+  // Every processed frame is kept (as JSON) for the report; the main thread is told when --frames are done.
+  std::mutex mutex;
+  std::condition_variable done;
+  std::vector<nlohmann::json> frames;
+  std::vector<double> latencies, detects;
+  std::uint64_t count = 0;
+  std::set<std::uint32_t> keys;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<std::chrono::steady_clock::time_point> firstAnswer, lastAnswer;
+
+  LiveOptions lo;
+  lo.params = o.detect.params;
+  if (!o.record.empty()) lo.record = o.record;
+  lo.onFrame = [&](const LiveFrame& f) {
+    std::lock_guard lock(mutex);
+    if (o.frames > 0 && count >= std::uint64_t(o.frames)) return;
+    ++count;
+    latencies.push_back(f.latencyMs);
+    detects.push_back(f.detectMs);
+    for (const auto& s : f.snapshot.result->surfaces) keys.insert(s.key);
+    if (!o.json.empty()) frames.push_back(frameJson(f));
+    const auto now = std::chrono::steady_clock::now();
+    if (!firstAnswer) firstAnswer = now;
+    lastAnswer = now;
+    if (o.frames > 0 && count >= std::uint64_t(o.frames)) done.notify_all();
+  };
+  lo.onSkipped = [](const std::string& m) { std::fprintf(stderr, "arsurf: warning: %s (frame skipped)\n", m.c_str()); };
+  auto session = LiveSession::start(std::move(source.value()), std::move(lo));
+  if (!session) return fail(session.error().message);
+  std::printf("live: %s\n", described.c_str());
+  std::fflush(stdout);
+
+  interrupted.store(false);
+  auto previous = std::signal(SIGINT, onInterrupt);
+  for (;;) {
+    {
+      std::unique_lock lock(mutex);
+      if (done.wait_for(lock, std::chrono::milliseconds(50), [&] { return o.frames > 0 && count >= std::uint64_t(o.frames); }))
+        break;
+    }
+    if (interrupted.load() || session.value()->stats().ended) break;
+  }
+  session.value()->stop();
+  std::signal(SIGINT, previous);
+  const LiveStats st = session.value()->stats();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::lock_guard lock(mutex);
+  // Rates over the whole run: the input's from the frames the source gave, the processed from first to last answer.
+  const double inputFps = seconds > 0.0 ? double(st.received) / seconds : 0.0;
+  const double span = firstAnswer ? std::chrono::duration<double>(*lastAnswer - *firstAnswer).count() : 0.0;
+  const double processedFps = count > 1 && span > 0.0 ? double(count - 1) / span : 0.0;
+  std::printf("processed %llu frames in %.2f s: input %.1f fps, processed %.1f fps; latency median %.1f ms, p95 %.1f "
+              "ms; detection median %.1f ms; %llu dropped, %llu skipped; %zu surface ids\n",
+              static_cast<unsigned long long>(count), seconds, inputFps, processedFps, percentile(latencies, 0.5),
+              percentile(latencies, 0.95), percentile(detects, 0.5), static_cast<unsigned long long>(st.dropped),
+              static_cast<unsigned long long>(st.skipped), keys.size());
+  if (!o.record.empty()) std::printf("recorded %llu frames into %s\n", static_cast<unsigned long long>(st.received), o.record.c_str());
+  const bool recordingFailed = st.endMessage.rfind("recording stopped", 0) == 0;
+  if (recordingFailed) std::fprintf(stderr, "arsurf: error: %s\n", st.endMessage.c_str());
+
+  if (!o.json.empty()) {
+    nlohmann::json j = {{"source", o.detect.input},
+                        {"described", described},
+                        {"frames", frames},
+                        {"stats",
+                         {{"received", st.received},
+                          {"processed", count},
+                          {"dropped", st.dropped},
+                          {"skipped", st.skipped},
+                          {"input_fps", inputFps},
+                          {"processed_fps", processedFps},
+                          {"latency_ms_median", percentile(latencies, 0.5)},
+                          {"latency_ms_p95", percentile(latencies, 0.95)},
+                          {"detect_ms_median", percentile(detects, 0.5)},
+                          {"surface_ids", keys.size()}}},
+                        {"errors", st.errors}};
+    const std::string text = j.dump(1) + "\n";
+    auto s = io::writeAtomically(
+        o.json,
+        [&](std::ostream& os) -> core::Status {
+          os << text;
+          if (!os) return core::makeError(o.json + ": writing failed (disk full?)");
+          return {};
+        },
+        false);
+    if (!s) return fail(s.error().message);
+    std::printf("wrote %s\n", o.json.c_str());
+  }
+  if (recordingFailed) return 1;
+  if (count == 0) return fail(o.detect.input + ": no frame could be processed" +
+                              (st.errors.empty() ? std::string() : " (last: " + st.errors.back() + ")"));
+  return 0;
+}
+
+}  // namespace arsurf::app
