@@ -344,7 +344,18 @@ int main(int argc, char** argv) {
       if (!display)
         return usage("no display to open the viewer on: run 'arsurf live " + live.detect.input +
                      " --headless' (add --frames N, --json FILE), or start it under xvfb-run");
-      return usage("the viewer does not open live sources yet: run 'arsurf live " + live.detect.input + " --headless'");
+      arsurf::app::ViewerOptions vo;
+      vo.start.input = live.detect.input;
+      vo.start.params = live.detect.params;
+      vo.configDir = arsurf::app::defaultConfigDir();
+      arsurf::app::SourceOptions so;
+      so.rgbd = live.detect.rgbd;
+      so.fps = live.fps;
+      so.pace = live.rate == "max" ? arsurf::app::SequencePlayer::Pace::AsFastAsPossible
+                                   : arsurf::app::SequencePlayer::Pace::RealTime;
+      so.loop = live.loop;
+      vo.live = arsurf::app::ViewerOptions::Live{live.detect.input, so, live.record, false};
+      return arsurf::app::runWindow(vo, arsurf::app::ScreenshotOptions{});
     }
     return arsurf::app::runLive(live);
   }

@@ -28,11 +28,8 @@ core::Result<std::unique_ptr<LiveSession>> LiveSession::start(std::unique_ptr<Fr
                                                               LiveOptions options) {
   if (auto bad = core::validate(options.params)) return core::makeError(*bad);
   std::unique_ptr<LiveSession> s(new LiveSession(std::move(source), std::move(options)));
-  if (s->options_.record) {
-    auto r = io::SequenceRecorder::create(*s->options_.record);
-    if (!r) return r.error();
-    s->recorder_ = std::move(r.value());
-  }
+  if (s->options_.record)
+    if (auto r = s->startRecording(*s->options_.record); !r) return r.error();
   s->reader_ = std::thread([p = s.get()] { p->read(); });
   s->detector_ = std::thread([p = s.get()] { p->detect(); });
   return s;
@@ -76,11 +73,22 @@ void LiveSession::read() {
     ++stats_.received;
     pushTime(arrivals_, now);
     if (recorder_) {
-      lock.unlock();  // writing a frame takes milliseconds: the detector may take the waiting one meanwhile
-      auto written = recorder_->write(*e.frame.cloud, e.frame.time);
+      if (recordStart_ < 0.0) recordStart_ = e.frame.time;
+      // Writing a frame takes milliseconds: the detector may take the waiting frame meanwhile. The recorder is
+      // only ever written here, on the reader, and only replaced under the lock by start/stopRecording, which
+      // wait for no write: the write goes to the recorder it started with.
+      std::optional<io::SequenceRecorder> rec = std::move(recorder_);
+      recorder_.reset();  // (a moved-from optional still holds a value)
+      const double at = e.frame.time - recordStart_;
+      lock.unlock();
+      auto written = rec->write(*e.frame.cloud, at);
       lock.lock();
+      if (!recorder_ && !stopRecording_) recorder_ = std::move(rec);  // not stopped or replaced meanwhile
+      stopRecording_ = false;
       if (!written) {  // a recording that cannot be written stops the stream: what was shown must not be lost
         stats_.endMessage = "recording stopped: " + written.error().message;
+        recorder_.reset();
+        recordingTo_.reset();
         break;
       }
     }
@@ -103,7 +111,6 @@ void LiveSession::detect() {
   for (;;) {
     Pending job;
     core::DetectParams params;
-    bool reset = false;
     {
       std::unique_lock lock(mutex_);
       wake_.wait(lock, [&] { return stopping_ || waiting_ || readerDone_; });
@@ -112,11 +119,8 @@ void LiveSession::detect() {
       waiting_.reset();
       detecting_ = true;
       params = params_;
-      reset = resetTracks_;
-      resetTracks_ = false;
       taken_.notify_all();
     }
-    if (reset) tracker.reset();
     const auto t0 = Clock::now();
     pipeline.setCloud(job.frame.cloud);
     pipeline.setParams(params);
@@ -128,6 +132,7 @@ void LiveSession::detect() {
       status = tracker.track(*job.frame.cloud, *seg);
       out.snapshot = pipeline.snapshot();
       out.snapshot.result = std::move(seg);
+      out.runs = pipeline.runCounts();
     }
     const auto t1 = Clock::now();
     if (status) {
@@ -177,9 +182,27 @@ core::Status LiveSession::setParams(const core::DetectParams& params) {
   return {};
 }
 
-void LiveSession::resetTracks() {
+core::Status LiveSession::startRecording(const std::filesystem::path& folder) {
+  auto r = io::SequenceRecorder::create(folder);
+  if (!r) return r.error();
   std::lock_guard lock(mutex_);
-  resetTracks_ = true;
+  recorder_ = std::move(r.value());
+  recordingTo_ = folder;
+  recordStart_ = -1.0;
+  stopRecording_ = false;
+  return {};
+}
+
+void LiveSession::stopRecording() {
+  std::lock_guard lock(mutex_);
+  recordingTo_.reset();
+  if (recorder_) recorder_.reset();
+  else stopRecording_ = true;  // a write in progress: its recorder is not put back
+}
+
+std::optional<std::filesystem::path> LiveSession::recording() const {
+  std::lock_guard lock(mutex_);
+  return recordingTo_;
 }
 
 bool LiveSession::waitEnded(double timeoutSeconds) {

@@ -31,6 +31,7 @@ struct LiveFrame {
   std::uint64_t sequence = 0;            // 1, 2, …: the order of processing
   double latencyMs = 0.0;                // from the frame's arrival to its result
   double detectMs = 0.0;                 // the detection alone
+  segment::Pipeline::RunCounts runs;     // the session pipeline's stage runs so far
 };
 
 struct LiveStats {
@@ -71,8 +72,11 @@ class LiveSession {
   LiveStats stats() const;
   // New detection parameters: the next frame is detected with them. Refused (with the message) when invalid.
   core::Status setParams(const core::DetectParams& params);
-  // Forget the tracks (after a seek): the next frame's surfaces get new keys.
-  void resetTracks();
+  // Recording from now on into `folder` (a new or empty one; refused, changing nothing, otherwise), and its end.
+  // Times in the recording start from its first frame.
+  core::Status startRecording(const std::filesystem::path& folder);
+  void stopRecording();
+  std::optional<std::filesystem::path> recording() const;
   // Stops the source and both threads; idempotent.
   void stop();
   // Blocks until the source ended and every frame is answered, or `timeoutSeconds` pass; true when it ended.
@@ -91,16 +95,17 @@ class LiveSession {
 
   std::unique_ptr<FrameSource> source_;
   LiveOptions options_;
-  std::optional<io::SequenceRecorder> recorder_;
-
   mutable std::mutex mutex_;
+  std::optional<io::SequenceRecorder> recorder_;  // guarded by mutex_; written by the reader only
   std::condition_variable wake_;     // a frame waits, the source ended, or stop
   std::condition_variable taken_;    // the waiting frame was taken (lossless sources wait on it)
   std::condition_variable ended_;
   std::optional<Pending> waiting_;
   std::optional<LiveFrame> newest_;
   bool readerDone_ = false, stopping_ = false, detecting_ = false;
-  bool resetTracks_ = false;
+  double recordStart_ = -1.0;  // the source time of the recording's first frame (-1: none yet)
+  bool stopRecording_ = false;  // stopRecording() came during a write
+  std::optional<std::filesystem::path> recordingTo_;
   core::DetectParams params_;
   LiveStats stats_;
   std::deque<Clock::time_point> arrivals_, answers_;  // for the rates

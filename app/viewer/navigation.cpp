@@ -48,9 +48,31 @@ void Navigation::setScene(std::shared_ptr<const core::Cloud> cloud, std::shared_
   cloud_ = std::move(cloud);
   seg_ = std::move(seg);
   clearMap();
+  mapToCurrent_ = Eigen::Isometry3f::Identity();
   spawn_.reset(), goal_.reset();
   if (newCloud) spawnAt_.reset(), goalAt_.reset(), obstacles_.clear();  // they belonged to the old cloud
   if (enabled_ && cloud_) startBuild();
+}
+
+void Navigation::followScene(std::shared_ptr<const core::Cloud> cloud, std::shared_ptr<const core::Segmentation> seg,
+                             const Eigen::Isometry3f& motion) {
+  if (cloud == cloud_ && seg == seg_) return;
+  cloud_ = std::move(cloud);
+  seg_ = std::move(seg);
+  if (spawnAt_) spawnAt_ = motion * *spawnAt_;
+  if (goalAt_) goalAt_ = motion * *goalAt_;
+  for (auto& o : obstacles_) o.base = motion * o.base;
+  mapToCurrent_ = motion * mapToCurrent_;
+  tiles_.reset();
+  bool building;
+  {
+    std::lock_guard lock(mutex_);
+    building = building_ || delivered_;
+    if (building) sinceBuild_ = motion * sinceBuild_;
+  }
+  if (!enabled_ || !cloud_) return;
+  if (building) scenePending_ = true;
+  else startBuild();
 }
 
 void Navigation::setParams(const nav::NavParams& params) {
@@ -64,8 +86,10 @@ void Navigation::startBuild() {
   if (progress_) progress_->cancel();
   if (thread_.joinable()) thread_.join();  // a cancelled build stops at its next stage
   auto progress = std::make_shared<core::Progress>();
+  scenePending_ = false;
   {
     std::lock_guard lock(mutex_);
+    sinceBuild_ = Eigen::Isometry3f::Identity();
     building_ = true;
     delivered_ = false;
     built_.reset();
@@ -92,16 +116,22 @@ void Navigation::takeBuilt() {
     delivered_ = false;
     map_ = std::move(built_);
     error_ = builtError_;
+    mapToCurrent_ = sinceBuild_;  // the map is of the frame the build started on
   }
   tiles_.reset();
   spawn_ = spawnAt_ ? snap(*spawnAt_) : std::nullopt;
   goal_ = goalAt_ ? snap(*goalAt_) : std::nullopt;
   blocked_ = blockedBy(obstacles_);
   replan(true);  // one plan on the new map, with the towers already blocked
+  if (scenePending_ && enabled_ && cloud_) startBuild();  // a live stream's newest frame waited for this build
 }
 
 std::vector<std::uint8_t> Navigation::blockedBy(const std::vector<nav::Obstacle>& obstacles) const {
-  return map_ ? nav::blockedMask(*map_, obstacles) : std::vector<std::uint8_t>{};
+  if (!map_) return {};
+  std::vector<nav::Obstacle> inMap = obstacles;  // the towers stand in the current frame; the map is of its own
+  const Eigen::Isometry3f toMap = mapToCurrent_.inverse();
+  for (auto& o : inMap) o.base = toMap * o.base;
+  return nav::blockedMask(*map_, inMap);
 }
 
 bool Navigation::waitIdle(double timeoutSeconds) {
@@ -115,7 +145,7 @@ bool Navigation::waitIdle(double timeoutSeconds) {
 }
 
 std::optional<std::uint32_t> Navigation::snap(const Eigen::Vector3f& p) const {
-  return map_ ? map_->nearestNode(p, kSnapM) : std::nullopt;
+  return map_ ? map_->nearestNode(mapToCurrent_.inverse() * p, kSnapM) : std::nullopt;
 }
 
 core::Status Navigation::setEnd(bool spawn, const Eigen::Vector3f& p) {
@@ -221,17 +251,23 @@ Navigation::Status Navigation::status() const {
   return s;
 }
 
+// Everything is drawn in the current frame: a live stream's map, built on an earlier frame, where the camera's
+// motion since puts it.
 void Navigation::addOverlays(render::Overlays& o, bool showWalkable) const {
   if (!map_) return;
+  const Eigen::Isometry3f& m2c = mapToCurrent_;
   if (showWalkable) {
     if (!tiles_) tiles_ = std::make_shared<const core::Model>(nav::walkableTiles(*map_, blocked_));
-    o.models.push_back({tiles_, Eigen::Matrix4f::Identity()});
+    o.models.push_back({tiles_, m2c.matrix()});
   }
   const auto& pos = map_->graph.position;
-  if (spawn_) o.markers.push_back({pos[*spawn_], {80, 220, 255}, 16.0f});
-  if (goal_) o.markers.push_back({pos[*goal_], path_ || !spawn_ ? core::Rgb{255, 90, 60} : core::Rgb{255, 0, 0}, 16.0f});
+  if (spawn_) o.markers.push_back({m2c * pos[*spawn_], {80, 220, 255}, 16.0f});
+  if (goal_)
+    o.markers.push_back({m2c * pos[*goal_], path_ || !spawn_ ? core::Rgb{255, 90, 60} : core::Rgb{255, 0, 0}, 16.0f});
   if (!smooth_ || smooth_->nodes.size() < 2) return;
-  o.paths.push_back({nav::pathPoints(*map_, *smooth_), {255, 196, 36}, 5.0f});
+  std::vector<Eigen::Vector3f> line = nav::pathPoints(*map_, *smooth_);
+  for (auto& p : line) p = m2c * p;
+  o.paths.push_back({std::move(line), {255, 196, 36}, 5.0f});
   if (!walker_) return;
   const auto [at, dir] = walkerPosition();
   const Eigen::Vector3f up = map_->up.direction;
@@ -243,7 +279,7 @@ void Navigation::addOverlays(render::Overlays& o, bool showWalkable) const {
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
   m.topLeftCorner<3, 3>() = s * r;
   m.block<3, 1>(0, 3) = at - s * (r * base);
-  o.models.push_back({walker_, m});
+  o.models.push_back({walker_, m2c.matrix() * m});
 }
 
 }  // namespace arsurf::app

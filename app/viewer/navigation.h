@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -35,6 +36,12 @@ class Navigation {
   // The shown scene: when it changes (a new cloud, new surfaces), the map is rebuilt in the background and the
   // spawn and goal snap again onto the new map.
   void setScene(std::shared_ptr<const core::Cloud> cloud, std::shared_ptr<const core::Segmentation> seg);
+  // A new frame of a live stream: the same world, the camera moved by `motion` (the previous frame's camera
+  // coordinates → this one's). The spawn and goal move with it and stay; a map build in progress is not cancelled:
+  // the newest frame waits for it (older ones are dropped), so the map follows as fast as it can be built, and
+  // until then the last map is drawn where the motion puts it.
+  void followScene(std::shared_ptr<const core::Cloud> cloud, std::shared_ptr<const core::Segmentation> seg,
+                   const Eigen::Isometry3f& motion);
   void setParams(const nav::NavParams& params);
   const nav::NavParams& params() const { return params_; }
 
@@ -89,6 +96,10 @@ class Navigation {
   std::shared_ptr<const nav::NavMap> built_;  // handed over by the thread
   std::string builtError_;
   bool building_ = false, delivered_ = false;
+  // Live streams: the map's frame → the current frame; the motion since the build in progress started; whether a
+  // newer frame waits for that build.
+  Eigen::Isometry3f mapToCurrent_ = Eigen::Isometry3f::Identity(), sinceBuild_ = Eigen::Isometry3f::Identity();
+  bool scenePending_ = false;
 
   std::optional<Eigen::Vector3f> spawnAt_, goalAt_;  // as the user gave them (kept across rebuilds)
   std::optional<std::uint32_t> spawn_, goal_;

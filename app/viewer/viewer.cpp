@@ -10,12 +10,14 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <thread>
 
 #include "arsurf/ar/placement.h"
 #include "arsurf/core/mesh.h"
@@ -30,6 +32,7 @@
 #include "arsurf/scene/builtin.h"
 #include "arsurf/scene/models.h"
 #include "arsurf/segment/edits.h"
+#include "arsurf/segment/tracking.h"
 
 namespace arsurf::app {
 namespace {
@@ -75,6 +78,7 @@ struct Viewer::State {
     ar::Placement placement;
     std::uint32_t surface = 0;
     float heightM = 0.0f, yawDeg = 0.0f;
+    std::uint32_t surfaceKey = 0;  // the surface's tracked key: which surface it stands on in a live stream's frames
   };
   std::vector<Placed> placed;
   int placedSelected = -1;
@@ -94,6 +98,15 @@ struct Viewer::State {
   bool showWalkable = true;
   enum class NavPick { None, Spawn, Goal } navPick = NavPick::None;
   nav::NavParams navParams;  // as the sliders set it; applied when a slider is released
+
+  // A live stream, when one is open: its session, the player's controls (recordings), what the last shown frame was.
+  std::unique_ptr<LiveSession> live;
+  SequencePlayer* player = nullptr;
+  std::string liveSource;
+  std::optional<SourceFrame> liveFrame;
+  double liveLatencyMs = 0.0;
+  bool liveFirst = false;
+  char recordPath[1024] = "arsurf-recording";
 
   char openPath[1024] = "";
   char exportStem[1024] = "arsurf-scene";
@@ -133,7 +146,130 @@ struct Viewer::State {
     }, false);
   }
 
-  void ask() { lastGeneration = worker.request(wanted); }
+  // New parameters or input: to the live session (from its next frame on) or to the worker.
+  void ask() {
+    if (live) {
+      if (auto st = live->setParams(wanted.params); !st) message = st.error().message, messageIsError = true;
+      return;
+    }
+    lastGeneration = worker.request(wanted);
+  }
+
+  core::Status openLive(const ViewerOptions::Live& l) {
+    auto source = openSource(l.source, l.options);
+    if (!source) {
+      message = source.error().message;  // the scene shown stays
+      messageIsError = true;
+      return source.error();
+    }
+    auto* p = dynamic_cast<SequencePlayer*>(source.value().get());
+    if (p && l.paused) p->pause(), p->seek(0);
+    LiveOptions lo;
+    lo.params = wanted.params;
+    if (!l.record.empty()) lo.record = l.record;
+    auto session = LiveSession::start(std::move(source.value()), std::move(lo));
+    if (!session) {
+      message = session.error().message;
+      messageIsError = true;
+      return session.error();
+    }
+    closeLive();
+    worker.cancel();
+    live = std::move(session.value());
+    player = p;
+    liveSource = l.source;
+    liveFirst = true;
+    std::snprintf(openPath, sizeof openPath, "%s", l.source.c_str());
+    message.clear();
+    return {};
+  }
+
+  void closeLive() {
+    if (live) live->stop();
+    live.reset();
+    player = nullptr;
+    liveFrame.reset();
+  }
+
+  // The newest frame of the live stream: shown with its tracked surfaces; from the second frame on, the placed
+  // models, the selection and the navigation follow their surfaces (by key) and the camera's motion, estimated
+  // from the planes both frames show.
+  void takeLive() {
+    auto f = live->poll();
+    if (!f) return;
+    const bool first = liveFirst || !hasScene;
+    liveFirst = false;
+    const auto seg = f->snapshot.result;
+    Eigen::Isometry3f motion = Eigen::Isometry3f::Identity();
+    std::vector<std::uint32_t> selectedKeys;
+    if (!first && detected) {
+      if (auto m = segment::planeMotion(detected->surfaces, seg->surfaces)) {
+        motion.linear() = m->rotation;
+        motion.translation() = m->translation;
+      }
+      for (std::uint32_t id : selection)
+        if (const core::Surface* sf = surface(id)) selectedKeys.push_back(sf->key);
+    }
+    scene.cloud = f->snapshot.cloud;
+    scene.supervoxels = f->snapshot.supervoxels;
+    scene.segmentation = detected = seg;
+    shown.ok = true;
+    shown.request = wanted;
+    shown.request.input = liveSource;
+    shown.snapshot = f->snapshot;
+    shown.runs = f->runs;
+    hasScene = true;
+    hoverStale = true;
+    liveLatencyMs = f->latencyMs;
+    liveFrame = std::move(f->frame);
+    if (first) {
+      cameraPending = true;
+      hovered = 0;
+      selection.clear();
+      history = History(DocumentState{history.current().params, {}});
+      placed.clear();
+      placedSelected = -1;
+      scene.overlays = nullptr;
+      navigation.setScene(scene.cloud, seg);
+    } else {
+      selection.clear();
+      for (std::uint32_t key : selectedKeys)
+        for (const auto& sf : seg->surfaces)
+          if (sf.key == key) selection.push_back(sf.id);
+      for (Placed& p : placed) follow(p, motion, *seg);
+      navigation.followScene(scene.cloud, seg, motion);
+    }
+    renderer->setScene(scene);
+    updateOverlays();
+  }
+
+  // A placed model in a new frame: moved by the camera's motion, then set back onto its surface's plane (so the
+  // motion's errors do not add up over the frames): shifted along the normal onto the plane and turned so its up
+  // is the plane's normal. Its turn about the normal stays: it keeps facing the way it faced in the room. A model
+  // whose surface this frame does not show stands where the motion puts it.
+  void follow(Placed& p, const Eigen::Isometry3f& motion, const core::Segmentation& seg) {
+    p.placement.pose = motion.matrix() * p.placement.pose;
+    p.placement.position = motion * p.placement.position;
+    p.placement.normal = (motion.linear() * p.placement.normal).normalized();
+    p.surface = 0;
+    for (const auto& sf : seg.surfaces)
+      if (sf.key == p.surfaceKey) p.surface = sf.id;
+    if (p.surface == 0) return;
+    const core::Surface& sf = seg.surfaces[p.surface - 1];
+    if (sf.type != core::SurfaceType::Plane) return;
+    Eigen::Vector3f n = sf.plane.head<3>();
+    float d = sf.plane.w();
+    if (n.dot(p.placement.normal) < 0.0f) n = -n, d = -d;
+    const Eigen::Vector3f at = p.placement.position;
+    const Eigen::Vector3f onPlane = at - (n.dot(at) + d) * n;
+    const Eigen::Matrix3f turn = Eigen::Quaternionf::FromTwoVectors(p.placement.normal, n).toRotationMatrix();
+    Eigen::Matrix4f fix = Eigen::Matrix4f::Identity();
+    fix.topLeftCorner<3, 3>() = turn;
+    fix.block<3, 1>(0, 3) = onPlane - turn * at;
+    p.placement.pose = fix * p.placement.pose;
+    p.placement.position = onPlane;
+    p.placement.normal = n;
+  }
 
   void fitCamera() {
     if (!scene.cloud) return;
@@ -156,6 +292,11 @@ struct Viewer::State {
   }
 
   void takeNews() {
+    if (live) {
+      (void)worker.poll();  // an answer from before the stream opened is not news any more
+      takeLive();
+      return;
+    }
     auto out = worker.poll();
     if (!out) return;
     if (!out->ok) {
@@ -193,7 +334,7 @@ struct Viewer::State {
   // The shown segmentation: the detection with the document's edits on top — when the detection is the one the
   // edits were made on (same parameters); while a slider is dragged the edits wait.
   void applyEdits() {
-    if (!detected) return;
+    if (!detected || live) return;  // a live stream shows each frame as detected (the edit tools are off)
     std::shared_ptr<const core::Segmentation> seg = detected;
     const DocumentState& doc = history.current();
     if (!doc.edits.empty() && shown.request.params == doc.params) {
@@ -369,6 +510,8 @@ struct Viewer::State {
                          st.stage.c_str());
       ImGui::SameLine();
       if (ImGui::Button("Cancel")) worker.cancel();
+    } else if (live) {
+      ImGui::TextWrapped("live: %s", live->source().describe().c_str());
     } else if (hasScene) {
       ImGui::TextDisabled("%s", shown.request.input.c_str());
     } else {
@@ -388,6 +531,13 @@ struct Viewer::State {
     ImGui::SameLine();
     if (ImGui::Button("Open") || enter) openInput(openPath);
     ImGui::TextDisabled(".pcd .ply, a depth image, or drop a file on the window");
+    if (ImGui::Button("Open live")) {
+      // A live stream needs the fast supervoxels' few milliseconds a frame.
+      wanted.params.supervoxels.method = core::SupervoxelParams::Method::Fast;
+      (void)openLive({openPath, {}, "", false});  // an error shows in the panel
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("play the path above as a stream: a folder of frames, builtin:NAME (its camera walk) or openni2");
     ImGui::TextUnformatted("Built-in:");
     for (const auto& b : scene::builtinScenes()) {
       ImGui::SameLine();
@@ -402,6 +552,7 @@ struct Viewer::State {
   }
 
   void openInput(const std::string& input) {
+    closeLive();
     std::snprintf(openPath, sizeof openPath, "%s", input.c_str());
     wanted.input = input;
     ask();
@@ -585,6 +736,10 @@ struct Viewer::State {
   // Merge, delete, kind, split by box, and undo/redo — on the selection (click a surface, Ctrl+click for more).
   void editTools() {
     using Op = segment::Edit::Op;
+    if (live) {
+      ImGui::TextDisabled("editing works on a still cloud: a live stream is detected afresh every frame");
+      return;
+    }
     if (selection.empty()) {
       ImGui::TextDisabled("click a surface to select it, Ctrl+click for more");
     } else {
@@ -650,6 +805,7 @@ struct Viewer::State {
     if (moving) {
       placed[static_cast<std::size_t>(placedSelected)].placement = fit.value();
       placed[static_cast<std::size_t>(placedSelected)].surface = id;
+      placed[static_cast<std::size_t>(placedSelected)].surfaceKey = scene.segmentation->surfaces[id - 1].key;
     } else {
       auto model = loadModel(placeWhat);
       if (!model) {
@@ -658,6 +814,7 @@ struct Viewer::State {
         return;
       }
       placed.push_back({placeWhat, std::make_shared<const core::Model>(std::move(model.value())), fit.value(), id});
+      placed.back().surfaceKey = scene.segmentation->surfaces[id - 1].key;
       placedSelected = static_cast<int>(placed.size()) - 1;
     }
     message.clear();
@@ -737,7 +894,7 @@ struct Viewer::State {
       auto model = loadModel(what);
       if (!fit || !model) return;
       placed.push_back({what, std::make_shared<const core::Model>(std::move(model.value())), fit.value(), id, heightM,
-                        yawDeg});
+                        yawDeg, seg.surfaces[id - 1].key});
     };
     stand(raised, "builtin:tower", 0.3f, 0.0f);
     stand(floor, "builtin:walker", 0.3f, 180.0f);
@@ -887,6 +1044,45 @@ struct Viewer::State {
     }
   }
 
+  // The stream: rates and latency, the player's controls for recordings, recording.
+  void livePanel() {
+    if (!live || !ImGui::CollapsingHeader("Live", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const LiveStats st = live->stats();
+    if (liveFrame) ImGui::Text("frame %zu  %s", liveFrame->index, liveFrame->name.c_str());
+    ImGui::Text("input %.1f fps, processed %.1f fps, latency %.0f ms", st.inputFps, st.processedFps, liveLatencyMs);
+    ImGui::TextDisabled("%llu frames, %llu processed, %llu dropped, %llu skipped",
+                        static_cast<unsigned long long>(st.received), static_cast<unsigned long long>(st.processed),
+                        static_cast<unsigned long long>(st.dropped), static_cast<unsigned long long>(st.skipped));
+    if (!st.errors.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.errors.back().c_str());
+    if (st.ended) ImGui::TextDisabled("%s", st.endMessage.empty() ? "the recording has ended" : st.endMessage.c_str());
+    if (player) {
+      const SequencePlayer::State ps = player->state();
+      if (ImGui::Button(ps.paused ? "Play" : "Pause")) ps.paused ? player->play() : player->pause();
+      ImGui::SameLine();
+      ImGui::BeginDisabled(!ps.paused);
+      if (ImGui::Button("Step")) player->step();
+      ImGui::EndDisabled();
+      ImGui::SameLine();
+      bool loop = ps.loop;
+      if (ImGui::Checkbox("loop", &loop)) player->setLoop(loop);
+      int at = static_cast<int>(liveFrame ? liveFrame->index : 0);
+      ImGui::SliderInt("frame", &at, 0, static_cast<int>(ps.length) - 1);
+      if (ImGui::IsItemDeactivatedAfterEdit()) player->seek(static_cast<std::size_t>(at));
+    }
+    if (const auto rec = live->recording()) {
+      ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "recording into %s", rec->string().c_str());
+      ImGui::SameLine();
+      if (ImGui::Button("Stop recording")) live->stopRecording();
+    } else {
+      ImGui::SetNextItemWidth(-70);
+      ImGui::InputText("##record", recordPath, sizeof recordPath);
+      ImGui::SameLine();
+      if (ImGui::Button("Record")) {
+        if (auto r = live->startRecording(recordPath); !r) message = r.error().message, messageIsError = true;
+      }
+    }
+  }
+
   void exportPanel() {
     if (!ImGui::CollapsingHeader("Export")) return;
     ImGui::SetNextItemWidth(-1);
@@ -941,6 +1137,7 @@ core::Status Viewer::init(render::GlProcLoader load) {
   auto r = render::Renderer::create(load);
   if (!r) return r.error();
   s_->renderer = std::move(r.value());
+  if (s_->options.live) return s_->openLive(*s_->options.live);
   s_->ask();
   return {};
 }
@@ -960,6 +1157,7 @@ void Viewer::setParams(const core::DetectParams& params) {
 }
 
 bool Viewer::settle(double timeoutSeconds) {
+  if (s_->live) return waitLive(1, timeoutSeconds);  // a stream: its first frame at least
   bool idle = s_->worker.waitIdle(timeoutSeconds);
   s_->takeNews();
   if (s_->navigation.enabled()) {
@@ -1009,6 +1207,44 @@ bool Viewer::removeModel(std::size_t k) {
 
 Navigation::Status Viewer::navigation() const { return s_->navigation.status(); }
 
+core::Status Viewer::openLive(const ViewerOptions::Live& live) { return s_->openLive(live); }
+
+std::optional<LiveStats> Viewer::liveStats() const {
+  if (!s_->live) return std::nullopt;
+  return s_->live->stats();
+}
+
+bool Viewer::livePlay(bool play) {
+  if (!s_->player) return false;
+  play ? s_->player->play() : s_->player->pause();
+  return true;
+}
+
+bool Viewer::liveStep() {
+  if (!s_->player) return false;
+  s_->player->step();
+  return true;
+}
+
+bool Viewer::waitLive(std::uint64_t frames, double timeoutSeconds) {
+  State& s = *s_;
+  if (!s.live) return false;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
+  while (s.live->stats().processed < frames) {
+    if (std::chrono::steady_clock::now() > until || s.live->stats().ended) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  s.takeNews();
+  if (s.navigation.enabled()) s.navigation.waitIdle(timeoutSeconds), s.drawOverlays();
+  return true;
+}
+
+std::vector<Viewer::PlacedModel> Viewer::placedModels() const {
+  std::vector<PlacedModel> out;
+  for (const auto& p : s_->placed) out.push_back({p.name, p.surface, p.surfaceKey, p.placement});
+  return out;
+}
+
 void Viewer::frame(int width, int height) {
   State& s = *s_;
   s.takeNews();
@@ -1020,6 +1256,7 @@ void Viewer::frame(int width, int height) {
   const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   ImGui::PushItemWidth(-170.0f);  // room for the labels right of the sliders
   s.statusLine();
+  s.livePanel();
   s.openPanel();
   s.detectPanel();
   s.viewPanel();

@@ -12,7 +12,9 @@
 #include "arsurf/core/result.h"
 #include "arsurf/render/renderer.h"
 #include "arsurf/segment/edits.h"
+#include "arsurf/ar/placement.h"
 #include "detection_worker.h"
+#include "live/live_session.h"
 #include "navigation.h"
 
 namespace arsurf::app {
@@ -26,6 +28,15 @@ struct ViewerOptions {
   std::optional<Eigen::Vector3f> spawn, goal;  // start with these enemy spawn and goal points (navigation on)
   bool demo = false;         // the AR demo: once the first scene is detected, stand the built-in tower on the largest
                              // raised horizontal surface (the table) and the walker on the floor (Viewer::placeDemo)
+  // A live source to open instead of `start.input` (`arsurf live SOURCE`): detected frame after frame with
+  // `start.params`, the models and paths following their surfaces.
+  struct Live {
+    std::string source;     // a folder of frames, builtin:NAME (its camera walk), openni2[:URI]
+    SourceOptions options;  // pace, loop, RGB-D options, the rate of untimed recordings
+    std::string record;     // record every frame into this folder from the start; empty = not
+    bool paused = false;    // a recording starts paused on its first frame
+  };
+  std::optional<Live> live;
 };
 
 class Viewer {
@@ -65,6 +76,23 @@ class Viewer {
   core::Status placeModel(const std::string& model, const Eigen::Vector3f& at);
   bool removeModel(std::size_t k);
   Navigation::Status navigation() const;
+
+  // Live streams, as the Live panel drives them: open one (the shown scene stays until its first frame), the
+  // session's rates, the player's controls (recordings only; false otherwise), and waiting until `frames` frames
+  // have been detected, then showing the newest (tests, screenshots).
+  core::Status openLive(const ViewerOptions::Live& live);
+  std::optional<LiveStats> liveStats() const;
+  bool livePlay(bool play);
+  bool liveStep();
+  bool waitLive(std::uint64_t frames, double timeoutSeconds);
+  // The placed AR models: the surface each stands on (its id in the shown frame, 0 when that surface is not in it;
+  // its tracked key) and where.
+  struct PlacedModel {
+    std::string model;
+    std::uint32_t surface = 0, surfaceKey = 0;
+    ar::Placement placement;
+  };
+  std::vector<PlacedModel> placedModels() const;
 
  private:
   struct State;

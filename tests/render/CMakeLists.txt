@@ -6,7 +6,7 @@ arsurf_test(render_gl_tests SOURCES renderer_test.cpp LIBS ${_render_libs} LABEL
 
 # The whole app (panels included): the off-screen golden, and the real window under Xvfb.
 add_executable(render_app_tests app_test.cpp)
-target_link_libraries(render_app_tests PRIVATE arsurf_test_support arsurf_golden_support arsurf_viewer)
+target_link_libraries(render_app_tests PRIVATE arsurf_test_support arsurf_golden_support arsurf_viewer arsurf::scene)
 arsurf_warnings(render_app_tests)
 add_dependencies(render_app_tests arsurf)
 add_test(NAME app.golden COMMAND render_app_tests --gtest_filter=AppGolden.*)
@@ -15,6 +15,8 @@ add_test(NAME app.editing COMMAND render_app_tests --gtest_filter=AppEditing.*)
 set_tests_properties(app.editing PROPERTIES LABELS "render" TIMEOUT 300)
 add_test(NAME app.navigation COMMAND render_app_tests --gtest_filter=AppNavigation.*)
 set_tests_properties(app.navigation PROPERTIES LABELS "render" TIMEOUT 300)
+add_test(NAME app.live COMMAND render_app_tests --gtest_filter=AppLive.*)
+set_tests_properties(app.live PROPERTIES LABELS "render" TIMEOUT 300)
 
 # Goldens change only through this target; review the new pictures in the diff before committing them.
 add_custom_target(update-goldens

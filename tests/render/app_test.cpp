@@ -12,6 +12,8 @@
 #include "arsurf/render/headless_context.h"
 #include "arsurf_test/data.h"
 #include "arsurf_test/golden.h"
+#include "arsurf/scene/builtin.h"
+#include "arsurf/segment/tracking.h"
 #include "viewer/window.h"
 
 namespace arsurf::test {
@@ -45,6 +47,109 @@ core::Image offscreenApp(const std::filesystem::path& png) {
 TEST(AppGolden, FullAppOffscreenMatchesGolden) {
   const auto dir = scratchDir("app-golden");
   EXPECT_TRUE(matchesGolden(offscreenApp(dir / "app.png"), "app", "viewer_room"));
+}
+
+// Records frames first, first + step, … of the built-in room's camera walk (640×480) into `dir`, at 30 fps.
+void recordWalk(const std::filesystem::path& dir, int frames, int step) {
+  auto rec = io::SequenceRecorder::create(dir);
+  ASSERT_TRUE(rec) << rec.error().message;
+  for (int k = 0; k < frames; ++k) {
+    auto s = scene::makeBuiltin("room?walk=" + std::to_string(k * step));
+    ASSERT_TRUE(s) << s.error().message;
+    ASSERT_TRUE(rec->write(s->cloud, k / 30.0));
+  }
+}
+
+// The viewer on a live stream, paused on its first frame (the built-in walk: the same frame every run): the Live
+// panel, the stream's surfaces in their tracked colours. The latency and the stage times are wall-clock numbers.
+TEST(AppGolden, LiveStreamOffscreenMatchesGolden) {
+  const auto dir = scratchDir("app-live-golden");
+  app::ScreenshotOptions shot;
+  shot.path = (dir / "app.png").string();
+  shot.width = kAppWidth;
+  shot.height = kAppHeight;
+  app::ViewerOptions o = roomViewer();
+  o.start.params.supervoxels.method = core::SupervoxelParams::Method::Fast;
+  app::SourceOptions so;
+  so.pace = app::SequencePlayer::Pace::AsFastAsPossible;
+  o.live = app::ViewerOptions::Live{"builtin:room", so, "", true};
+  ASSERT_EQ(app::runOffscreen(o, shot), 0);
+  auto img = io::readPng(dir / "app.png");
+  ASSERT_TRUE(img.ok());
+  EXPECT_TRUE(matchesGolden(img.value(), "app", "viewer_live"));
+}
+
+// The camera's true motion from frame `a` to frame `b` of the walk, from the ground truth's floor and walls (three
+// independent planes: planeMotion recovers a rigid motion from them exactly).
+segment::PlaneMotion trueMotion(int a, int b) {
+  auto planes = [](int k) {
+    std::vector<core::Surface> out;
+    auto s = scene::makeBuiltin("room?noise=0&walk=" + std::to_string(k));
+    EXPECT_TRUE(s);
+    std::uint32_t key = 0;
+    for (const char* name : {"floor", "wall-left", "wall-right"}) {
+      ++key;
+      for (const auto& g : s->surfaces)
+        if (g.name == name) {
+          core::Surface f;
+          f.id = f.key = key;
+          f.pointCount = 100000;
+          f.plane << g.normal, g.d;
+          out.push_back(f);
+        }
+    }
+    return out;
+  };
+  auto m = segment::planeMotion(planes(a), planes(b));
+  EXPECT_TRUE(m && m->fullRotation && m->fullTranslation);
+  return m ? *m : segment::PlaneMotion{};
+}
+
+// A tower stood on the table and the enemies' path on the floor stay where they are in the room while the camera
+// walks: checked against the camera's true motion, frame after frame of a recording played step by step.
+TEST(AppLive, ModelsFollowTheirSurfacesAsTheCameraMoves) {
+  const auto dir = scratchDir("app-live");
+  constexpr int kFrames = 8, kStep = 3;  // walk frames 0, 3, … 21: 6 cm and 1.3° a step at most
+  recordWalk(dir / "walk", kFrames, kStep);
+  auto ctx = render::HeadlessContext::create(64, 64);
+  ASSERT_TRUE(ctx.ok());
+  app::ViewerOptions o = roomViewer();
+  o.start.params.supervoxels.method = core::SupervoxelParams::Method::Fast;
+  app::SourceOptions so;
+  so.pace = app::SequencePlayer::Pace::AsFastAsPossible;
+  o.live = app::ViewerOptions::Live{(dir / "walk").string(), so, "", true};
+  app::Viewer v(o);
+  ASSERT_TRUE(v.init(render::HeadlessContext::procLoader()).ok());
+  ASSERT_TRUE(v.waitLive(1, 120.0));
+
+  // The tower on the table, where the ground truth puts the table top's centre in the first frame.
+  auto first = scene::makeBuiltin("room?walk=0");
+  ASSERT_TRUE(first);
+  Eigen::Vector3f tableCentre = Eigen::Vector3f::Zero();
+  std::size_t n = 0;
+  for (const auto& g : first->surfaces)
+    if (g.name == "table-top")
+      for (std::size_t i = 0; i < first->cloud.size(); ++i)
+        if (first->cloud.labels[i] == g.label) tableCentre += first->cloud.positions[i], ++n;
+  ASSERT_GT(n, 0u);
+  tableCentre /= float(n);
+  ASSERT_TRUE(v.placeModel("builtin:tower", tableCentre).ok());
+  const app::Viewer::PlacedModel start = v.placedModels().at(0);
+
+  for (int k = 1; k < kFrames; ++k) {
+    ASSERT_TRUE(v.liveStep());
+    ASSERT_TRUE(v.waitLive(std::uint64_t(k + 1), 120.0));
+    const app::Viewer::PlacedModel now = v.placedModels().at(0);
+    EXPECT_EQ(now.surfaceKey, start.surfaceKey) << "frame " << k;
+    ASSERT_NE(now.surface, 0u) << "the table is not in frame " << k;
+    EXPECT_EQ(v.shown()->surfaces[now.surface - 1].key, start.surfaceKey);
+    // Where the tower should be: its first position moved by the camera's true motion.
+    const Eigen::Vector3f want = trueMotion(0, k * kStep).apply(start.placement.position);
+    std::printf("frame %d: the tower is %.1f cm from where the room holds it (the camera moved %.1f cm)\n", k,
+                100.0 * double((now.placement.position - want).norm()),
+                100.0 * double((want - start.placement.position).norm()));
+    EXPECT_LT((now.placement.position - want).norm(), 0.02f) << "frame " << k;
+  }
 }
 
 // Run by ctest under xvfb-run: the real executable opens a GLFW window on the built-in room, draws three frames,

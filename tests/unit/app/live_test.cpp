@@ -197,6 +197,49 @@ TEST(Live, RecordingWritesEveryFrameTheSourceGaveAsAPlayableSequence) {
   EXPECT_NE(refused.error().message.find("already holds frames"), std::string::npos) << refused.error().message;
 }
 
+// Waits until `s` has processed `n` frames (false after 30 s).
+bool waitProcessed(LiveSession& s, std::uint64_t n) {
+  const auto t0 = Clock::now();
+  while (s.stats().processed < n)
+    if (Clock::now() - t0 > std::chrono::seconds(30)) return false;
+    else std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return true;
+}
+
+TEST(Live, RecordingCanStartAndStopWhileTheStreamRuns) {
+  const auto dir = test::scratchDir("live_record_mid");
+  record(dir / "in", 6);
+  auto seq = io::openSequence(dir / "in");
+  ASSERT_TRUE(seq);
+  auto player = std::make_unique<SequencePlayer>(std::move(seq.value()), SequencePlayer::Pace::AsFastAsPossible, false);
+  SequencePlayer* p = player.get();
+  p->pause();
+  p->seek(0);
+  auto s = LiveSession::start(std::move(player), tiles());
+  ASSERT_TRUE(s);
+  ASSERT_TRUE(waitProcessed(*s.value(), 1));
+  p->step();
+  ASSERT_TRUE(waitProcessed(*s.value(), 2));  // frames 0 and 1 shown, not recorded
+  ASSERT_TRUE(s.value()->startRecording(dir / "rec"));
+  EXPECT_EQ(s.value()->recording(), dir / "rec");
+  for (std::uint64_t k = 3; k <= 5; ++k) {
+    p->step();
+    ASSERT_TRUE(waitProcessed(*s.value(), k));  // frames 2, 3, 4 recorded
+  }
+  s.value()->stopRecording();
+  EXPECT_FALSE(s.value()->recording().has_value());
+  p->step();
+  ASSERT_TRUE(waitProcessed(*s.value(), 6));
+  auto rec = io::openSequence(dir / "rec");
+  ASSERT_TRUE(rec) << rec.error().message;
+  ASSERT_EQ(rec->size(), 3u);
+  EXPECT_NEAR(rec->frame(0).time, 0.0, 1e-9);  // the recording's own clock starts at its first frame
+  EXPECT_NEAR(rec->frame(2).time, 2 / 30.0, 2e-6);
+  auto c = rec->load(0);
+  ASSERT_TRUE(c);
+  expectSamePoints(*c, walkFrame(2));
+}
+
 // A sequence of n untimed frames at `fps` whose loads are counted.
 io::Sequence counted(int n, double fps, std::shared_ptr<std::atomic<int>> loads) {
   std::vector<io::Sequence::Frame> frames;
