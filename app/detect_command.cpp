@@ -84,7 +84,7 @@ int runDetect(const DetectOptions& o) {
   }
   if (!o.json.empty()) {
     t0 = std::chrono::steady_clock::now();
-    io::DetectionInfo info{o.input, "vccs", c.size(), valid};
+    io::DetectionInfo info{o.input, std::string(core::toString(o.params.supervoxels.method)), c.size(), valid};
     if (auto s = io::writeSurfacesJson(o.json, info, o.params, seg); !s) return fail(s.error().message);
     writeMs += msSince(t0);
     std::printf("wrote %s\n", o.json.c_str());

@@ -1100,7 +1100,8 @@ struct Viewer::State {
     if (ImGui::Button("PCD")) report(stem + ".pcd", io::writeLabelledPcd(stem + ".pcd", *scene.cloud, *scene.segmentation));
     ImGui::SameLine();
     if (ImGui::Button("JSON")) {
-      io::DetectionInfo info{shown.request.input, "vccs", scene.cloud->size(), scene.cloud->validCount()};
+      io::DetectionInfo info{shown.request.input, std::string(core::toString(shown.request.params.supervoxels.method)),
+                            scene.cloud->size(), scene.cloud->validCount()};
       report(stem + ".json", io::writeSurfacesJson(stem + ".json", info, shown.request.params, *scene.segmentation));
     }
     ImGui::SameLine();

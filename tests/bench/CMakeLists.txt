@@ -28,3 +28,11 @@ target_link_libraries(arsurf_nav_bench PRIVATE arsurf::nav arsurf::io arsurf::sc
 target_compile_definitions(arsurf_nav_bench PRIVATE ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}")
 arsurf_use_pcl(arsurf_nav_bench)
 arsurf_warnings(arsurf_nav_bench)
+
+# arsurf_live_bench: sustained frame rates on 640×480 sequences, ours (detection + tracking) against PCL's
+# OrganizedMultiPlane and VCCS+LCCP per frame, and the live session end to end. Not a test.
+add_executable(arsurf_live_bench live_bench.cpp bench_method.cpp pcl_methods.cpp)
+target_link_libraries(arsurf_live_bench PRIVATE arsurf_viewer CLI11::CLI11)
+target_compile_definitions(arsurf_live_bench PRIVATE ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}")
+arsurf_use_pcl(arsurf_live_bench)
+arsurf_warnings(arsurf_live_bench)

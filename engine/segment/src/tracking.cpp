@@ -76,7 +76,7 @@ core::Status SurfaceTracker::track(const core::Cloud& cloud, core::Segmentation&
     }
   }
   auto label = [&](std::uint64_t place) -> std::uint32_t {
-    if (byPixel) return cloud.isValid(std::size_t(place)) ? seg.labels[std::size_t(place)] : 0;
+    if (byPixel) return seg.labels[std::size_t(place)];
     const auto it = labelAt.find(place);
     return it == labelAt.end() ? 0 : it->second;
   };
@@ -147,22 +147,23 @@ core::Status SurfaceTracker::track(const core::Cloud& cloud, core::Segmentation&
   }
   counts_.live = std::uint32_t(tracks_.size());
 
-  // Remember where each surface was seen in this frame.
+  // Remember where each surface was seen in this frame (labels are 0 at missing points, so pixels need no check).
+  std::vector<std::vector<std::uint64_t>*> whereOf(nSurfaces);
   for (std::uint32_t s = 0; s < nSurfaces; ++s) {
-    auto& where = tracks_.at(keyOf[s]).where;
-    where.clear();
-    where.reserve(seg.surfaces[s].pointCount);
+    whereOf[s] = &tracks_.at(keyOf[s]).where;
+    whereOf[s]->clear();
+    whereOf[s]->reserve(seg.surfaces[s].pointCount);
   }
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const std::uint32_t l = seg.labels[i];
-    if (l == 0 || !cloud.isValid(i)) continue;
-    tracks_.at(keyOf[l - 1]).where.push_back(byPixel ? std::uint64_t(i) : placeOf[i]);
+    if (l == 0) continue;
+    if (byPixel) whereOf[l - 1]->push_back(i);
+    else if (cloud.isValid(i)) whereOf[l - 1]->push_back(placeOf[i]);
   }
   if (!byPixel)
-    for (std::uint32_t s = 0; s < nSurfaces; ++s) {
-      auto& where = tracks_.at(keyOf[s]).where;
-      std::sort(where.begin(), where.end());
-      where.erase(std::unique(where.begin(), where.end()), where.end());
+    for (auto* where : whereOf) {
+      std::sort(where->begin(), where->end());
+      where->erase(std::unique(where->begin(), where->end()), where->end());
     }
   return {};
 }

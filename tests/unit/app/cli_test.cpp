@@ -863,3 +863,13 @@ TEST_F(CliTest, LiveWithoutADeviceOrADisplaySaysWhatToDo) {
   EXPECT_EQ(window.exitCode, 2);
   EXPECT_TRUE(contains(window.err, "--headless")) << window.err;
 }
+
+// The JSON names the supervoxel builder that ran (it once said "vccs" whatever --supervoxels chose).
+TEST_F(CliTest, DetectJsonNamesTheSupervoxelBuilderThatRan) {
+  for (const std::string builder : {"vccs", "fast"}) {
+    const fs::path json = out_ / (builder + ".json");
+    const CliRun r = run({"detect", kRoomInput, "--supervoxels", builder, "--json", json.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(readFile(json))["supervoxel_builder"], builder);
+  }
+}

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "arsurf/core/sensor_noise.h"
 
@@ -13,8 +14,8 @@ namespace arsurf::core {
 // Stage 1, supervoxels (VCCS, Papon et al. 2013; METHOD.md §1).
 struct SupervoxelParams {
   enum class CameraTransform { Auto, On, Off };
-  // Vccs: PCL's VCCS, the paper's supervoxels. Fast: image-space cells split where not planar (organized clouds
-  // only; an experiment toward the speed targets, not yet the default).
+  // Vccs: PCL's VCCS, the paper's supervoxels (the default). Fast: image-space cells split where not planar for
+  // organized clouds, an octree of hashed cells for the others; what live streams use.
   enum class Method { Vccs, Fast };
   Method method = Method::Vccs;
   float voxelResolution = 0.015f;  // m, octree leaf size (in VCCS's camera space: ≈ 1.5 % of the depth)
@@ -26,6 +27,9 @@ struct SupervoxelParams {
   CameraTransform cameraTransform = CameraTransform::Auto;
   bool operator==(const SupervoxelParams&) const = default;
 };
+
+// "vccs" or "fast", as --supervoxels and the JSON's supervoxel_builder name them.
+inline std::string_view toString(SupervoxelParams::Method m) { return m == SupervoxelParams::Method::Fast ? "fast" : "vccs"; }
 
 // Stage 2, non-duplicated random seeds and agglomerative growing (METHOD.md §2–3).
 struct GrowingParams {
