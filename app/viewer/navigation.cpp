@@ -248,6 +248,9 @@ Navigation::Status Navigation::status() const {
   s.error = error_;
   s.replans = replans_;
   s.expansions = planner_ ? planner_->expansions() : 0;
+  s.spawnAt = spawnAt_;
+  s.goalAt = goalAt_;
+  s.mapToCurrent = mapToCurrent_;
   return s;
 }
 

@@ -65,6 +65,10 @@ class Navigation {
     bool hasEnds = false;              // spawn and goal both set
     std::string error;                 // the last build's error
     std::size_t replans = 0, expansions = 0;  // D* Lite re-plans and the nodes they expanded
+    // Where the spawn and goal are asked for, in the current frame, and where the map's frame is in it (a live
+    // stream's map is of the frame its build started on; identity otherwise).
+    std::optional<Eigen::Vector3f> spawnAt, goalAt;
+    Eigen::Isometry3f mapToCurrent = Eigen::Isometry3f::Identity();
   };
   Status status() const;
 

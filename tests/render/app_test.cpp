@@ -135,6 +135,10 @@ TEST(AppLive, ModelsFollowTheirSurfacesAsTheCameraMoves) {
   tableCentre /= float(n);
   ASSERT_TRUE(v.placeModel("builtin:tower", tableCentre).ok());
   const app::Viewer::PlacedModel start = v.placedModels().at(0);
+  // The enemies' spawn and goal on the floor (the points of AppNavigation's path, in the walk's first frame).
+  const Eigen::Vector3f spawn0(0.88f, 0.578f, 2.03f), goal0(-0.89f, -0.015f, 3.10f);
+  ASSERT_TRUE(v.setNavigation(spawn0, goal0).ok());
+  ASSERT_TRUE(v.navigation().path.has_value());
 
   for (int k = 1; k < kFrames; ++k) {
     ASSERT_TRUE(v.liveStep());
@@ -149,6 +153,15 @@ TEST(AppLive, ModelsFollowTheirSurfacesAsTheCameraMoves) {
                 100.0 * double((now.placement.position - want).norm()),
                 100.0 * double((want - start.placement.position).norm()));
     EXPECT_LT((now.placement.position - want).norm(), 0.02f) << "frame " << k;
+    // The spawn and goal move with the room too, and the path is planned again on this frame's floor: it starts
+    // at the spawn's node (within a 5 cm voxel's diagonal of the spawn).
+    const auto nav = v.navigation();
+    ASSERT_TRUE(nav.spawnAt && nav.goalAt && nav.map && nav.path) << "frame " << k;
+    const segment::PlaneMotion truth = trueMotion(0, k * kStep);
+    EXPECT_LT((*nav.spawnAt - truth.apply(spawn0)).norm(), 0.02f) << "frame " << k;
+    EXPECT_LT((*nav.goalAt - truth.apply(goal0)).norm(), 0.02f) << "frame " << k;
+    const Eigen::Vector3f pathStart = nav.mapToCurrent * nav.map->graph.position[nav.path->nodes.front()];
+    EXPECT_LT((pathStart - *nav.spawnAt).norm(), 0.09f) << "frame " << k;
   }
 }
 

@@ -115,7 +115,11 @@ core::Status writePcd(const std::filesystem::path& path, const core::Cloud& clou
   header.imbue(std::locale::classic());
   header.precision(9);
   header << "# .PCD v0.7 - Point Cloud Data file format (written by arsurf" << (seg ? ": label 0 = no surface" : "")
-         << ")\nVERSION 0.7\nFIELDS " << fields << "\nSIZE " << sizes << "\nTYPE " << types << "\nCOUNT " << counts
+         << ")\n";
+  // Gravity's "up", when known (built-in scenes, a source with an IMU): a comment line that arsurf reads back and
+  // other readers skip.
+  if (cloud.up) header << "# arsurf up " << cloud.up->x() << ' ' << cloud.up->y() << ' ' << cloud.up->z() << "\n";
+  header << "VERSION 0.7\nFIELDS " << fields << "\nSIZE " << sizes << "\nTYPE " << types << "\nCOUNT " << counts
          << "\nWIDTH " << width << "\nHEIGHT " << height << "\nVIEWPOINT " << vp.x() << ' ' << vp.y() << ' '
          << vp.z() << " 1 0 0 0\nPOINTS " << cloud.size() << "\nDATA binary\n";
   std::string out = header.str();

@@ -20,6 +20,18 @@ namespace arsurf::io::detail {
 
 namespace {
 
+// "# arsurf up X Y Z": the three numbers when they parse and make a unit vector (to 1e-3), else nothing.
+std::optional<std::array<float, 3>> parseUp(const std::vector<std::string_view>& tokens) {
+  std::array<float, 3> v{};
+  for (int a = 0; a < 3; ++a) {
+    const std::string_view t = tokens[std::size_t(3 + a)];
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v[std::size_t(a)]);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v[std::size_t(a)])) return std::nullopt;
+  }
+  const float n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (std::abs(n - 1.0f) > 1e-3f) return std::nullopt;
+  return v;
+}
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
@@ -84,6 +96,8 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
     const std::string where = name + ": line " + std::to_string(lineNo) + ": ";
 
     const auto tokens = splitTokens(line);
+    if (!tokens.empty() && tokens.front() == "#" && tokens.size() == 6 && tokens[1] == "arsurf" && tokens[2] == "up")
+      h.up = parseUp(tokens);
     if (line.empty() || (!tokens.empty() && tokens.front().front() == '#')) continue;
     // PCL's reader skips empty lines but stops at a line of blanks (leaving an empty cloud): refuse it.
     if (tokens.empty()) return core::makeError(where + "a line of only blanks inside the header");

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -24,6 +25,9 @@ struct PcdHeader {
   std::vector<PcdField> fields;
   std::uint64_t width = 0, height = 0, points = 0;
   std::array<double, 7> viewpoint{0, 0, 0, 1, 0, 0, 0};  // tx ty tz qw qx qy qz
+  // Gravity's "up" in the cloud's frame, from a comment line "# arsurf up X Y Z" (arsurf's recordings keep a
+  // source's known up so; PCL and other readers skip comments). Unset when absent or not a unit vector.
+  std::optional<std::array<float, 3>> up;
   PcdEncoding encoding = PcdEncoding::Ascii;
   std::uint64_t dataOffset = 0;  // byte offset of the body (just after the DATA line)
 

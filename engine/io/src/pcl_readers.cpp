@@ -47,7 +47,9 @@ core::Result<core::Cloud> readChecked(const std::filesystem::path& path, core::S
 core::Result<core::Cloud> readPcdFile(const std::filesystem::path& path) {
   auto header = readPcdHeader(path);
   if (!header) return header.error();
-  return readChecked<pcl::PCDReader>(path, checkPcdBody(path, header.value()), "PCD");
+  auto cloud = readChecked<pcl::PCDReader>(path, checkPcdBody(path, header.value()), "PCD");
+  if (cloud && header->up) cloud->up = Eigen::Vector3f((*header->up)[0], (*header->up)[1], (*header->up)[2]).normalized();
+  return cloud;
 }
 
 core::Result<core::Cloud> readPlyFile(const std::filesystem::path& path) {

@@ -24,6 +24,7 @@ core::Cloud frame(float z, std::uint8_t shade) {
       c.colors.push_back({shade, std::uint8_t(shade / 2), 7});
     }
   c.intrinsics = core::Intrinsics{500.0, 501.0, 1.5, 1.0};
+  c.up = Eigen::Vector3f(0.1f, -0.9f, 0.3f).normalized();  // a camera tilted as the built-in room's is
   return c;
 }
 
@@ -72,9 +73,27 @@ TEST(Sequence, ARecordingPlaysBackAsWrittenWithItsTimesAndCamera) {
     }
     ASSERT_TRUE(c->intrinsics.has_value());  // from the intrinsics.json the recorder wrote
     EXPECT_EQ(*c->intrinsics, *want.intrinsics);
+    ASSERT_TRUE(c->up.has_value());  // from the frame's "# arsurf up" comment: the walk's gravity, frame by frame
+    EXPECT_LT((*c->up - *want.up).norm(), 1e-6f);
   }
   // 3 intervals over 3.5/30 s.
   EXPECT_NEAR(seq->frameRate(), 3.0 / (3.5 / 30), 1e-3);
+}
+
+TEST(Sequence, OnlyAUnitUpCommentGivesTheCloudAnUp) {
+  const auto dir = test::scratchDir("seq_up");
+  ASSERT_TRUE(writeCloudPcd(dir / "a.pcd", frame(1.0f, 1)));
+  std::string bytes = test::readFile(dir / "a.pcd");
+  const std::size_t at = bytes.find("# arsurf up ");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t end = bytes.find('\n', at);
+  writeFile(dir / "b.pcd", bytes.substr(0, at) + "# arsurf up 0 2 0" + bytes.substr(end));  // not unit: ignored
+  writeFile(dir / "c.pcd", bytes.substr(0, at) + "# a comment" + bytes.substr(end));
+  auto a = readCloud(dir / "a.pcd"), b = readCloud(dir / "b.pcd"), c = readCloud(dir / "c.pcd");
+  ASSERT_TRUE(a && b && c);
+  EXPECT_TRUE(a->up.has_value());
+  EXPECT_FALSE(b->up.has_value());
+  EXPECT_FALSE(c->up.has_value());
 }
 
 TEST(Sequence, ARecorderRefusesAFolderThatHoldsFramesOrAFile) {
