@@ -3,11 +3,16 @@ if(NOT ARSURF_BUILD_BENCH)
   return()
 endif()
 
-# PCL is included by pcl_methods.cpp alone; the rest compiles without PCL's include paths' weight.
-add_executable(arsurf_bench bench_main.cpp bench_method.cpp bench_clouds.cpp isolated_run.cpp bench_report.cpp
-                            pcl_methods.cpp)
-target_link_libraries(arsurf_bench PRIVATE arsurf::core arsurf::segment arsurf::io arsurf::scene arsurf::eval
-                                           CLI11::CLI11)
+# The methods (ours and PCL's), compiled once for both benchmarks that run them. PCL is included by
+# pcl_methods.cpp alone; the rest compiles without PCL's include paths' weight.
+add_library(arsurf_bench_methods STATIC bench_method.cpp pcl_methods.cpp)
+target_link_libraries(arsurf_bench_methods PUBLIC arsurf::core arsurf::segment)
+arsurf_use_pcl(arsurf_bench_methods)
+arsurf_warnings(arsurf_bench_methods)
+
+add_executable(arsurf_bench bench_main.cpp bench_clouds.cpp isolated_run.cpp bench_report.cpp)
+target_link_libraries(arsurf_bench PRIVATE arsurf_bench_methods arsurf::core arsurf::segment arsurf::io arsurf::scene
+                                           arsurf::eval CLI11::CLI11)
 target_compile_definitions(arsurf_bench PRIVATE
   ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}"
   ARSURF_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
@@ -31,8 +36,7 @@ arsurf_warnings(arsurf_nav_bench)
 
 # arsurf_live_bench: sustained frame rates on 640×480 sequences, ours (detection + tracking) against PCL's
 # OrganizedMultiPlane and VCCS+LCCP per frame, and the live session end to end. Not a test.
-add_executable(arsurf_live_bench live_bench.cpp bench_method.cpp pcl_methods.cpp)
-target_link_libraries(arsurf_live_bench PRIVATE arsurf_viewer CLI11::CLI11)
+add_executable(arsurf_live_bench live_bench.cpp)
+target_link_libraries(arsurf_live_bench PRIVATE arsurf_bench_methods arsurf_viewer CLI11::CLI11)
 target_compile_definitions(arsurf_live_bench PRIVATE ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}")
-arsurf_use_pcl(arsurf_live_bench)
 arsurf_warnings(arsurf_live_bench)
