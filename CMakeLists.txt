@@ -15,6 +15,24 @@ option(ARSURF_BUILD_BENCH "Build the benchmarks (tests/bench)" ON)
 set(ARSURF_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder of third-party test clouds (MANIFEST.md); tests that need it skip when it is absent. ARSURF_DATA overrides it at run time.")
 
+# AddressSanitizer + UndefinedBehaviorSanitizer over everything the project compiles (a separate build tree:
+# scripts/test-sanitized). Any undefined behaviour aborts the test that hits it, rather than printing and going on.
+option(ARSURF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets for the readers and the detector (tests/fuzz; clang only). Implies the sanitizers, and
+# instruments every library for coverage.
+option(ARSURF_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(ARSURF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ARSURF_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  set(ARSURF_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(ARSURF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")
 include(ArsurfTarget)
 
@@ -33,6 +51,10 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)     # the window
 find_package(PCL 1.13 REQUIRED COMPONENTS common io octree kdtree search features segmentation sample_consensus)
 
 add_subdirectory(engine)
+if(ARSURF_FUZZ)  # the fuzz targets need the engine only
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(app)
 add_subdirectory(tools)
 

@@ -1,6 +1,8 @@
 // The staged pipeline: version bookkeeping, timing, and the one-shot detect.
 #include "arsurf/segment/pipeline.h"
 
+#include <cmath>
+
 #include <chrono>
 
 #include "arsurf/segment/description.h"
@@ -36,6 +38,15 @@ core::Status Pipeline::update(const core::Progress& progress) {
     const double ms = timed([&] { g = builder_->build(cloud, params_.supervoxels, progress); });
     if (!g) return g.error();
     if (g->size() == 0) return core::makeError("supervoxels: no supervoxel could be formed from the valid points");
+    // A cloud whose points all lie within a voxel (one point, a thousand copies of one) has no surface to find,
+    // whichever builder made a supervoxel of it: said so, as VCCS says it (from the supervoxels' moments, cheap).
+    core::Moments all;
+    for (const auto& m : g->moments) all.merge(m);
+    const double spread = std::sqrt(all.covariance().diagonal().maxCoeff());
+    if (!(spread >= 0.25 * double(params_.supervoxels.voxelResolution)))
+      return core::makeError("supervoxels: the valid points all lie within about " +
+                             std::to_string(int(std::lround(1000.0 * double(params_.supervoxels.voxelResolution)))) +
+                             " mm, the voxel resolution: there is no surface to find");
     graph_.out = std::make_shared<const SupervoxelGraph>(std::move(g).value());
     graph_.params = params_.supervoxels;
     graph_.inputVersion = cloudVersion_;

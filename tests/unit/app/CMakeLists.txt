@@ -2,6 +2,7 @@
 arsurf_test(cli_tests SOURCES cli_test.cpp LIBS arsurf::io arsurf::segment arsurf::scene nlohmann_json::nlohmann_json)
 # The tests run the executable itself (ARSURF_CLI_PATH), so building them must build it too.
 add_dependencies(cli_tests arsurf)
+target_compile_definitions(cli_tests PRIVATE ARSURF_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/corpus")
 
 # The viewer's GL-free parts: the detection worker, the undo history and live streams.
 arsurf_test(viewer_unit_tests SOURCES worker_test.cpp history_test.cpp live_test.cpp LIBS arsurf_viewer)

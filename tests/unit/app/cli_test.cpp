@@ -873,3 +873,38 @@ TEST_F(CliTest, DetectJsonNamesTheSupervoxelBuilderThatRan) {
     EXPECT_EQ(nlohmann::json::parse(readFile(json))["supervoxel_builder"], builder);
   }
 }
+
+// ---------------------------------------------------------------------------------------------------------------
+// The corpus of bad inputs (tests/corpus/, written by make_corpus.py): every file is refused with exit 1 and an
+// "arsurf: error:" naming it and saying what is wrong (the word after "--" in its name), and nothing is written.
+
+TEST_F(CliTest, EveryInputOfTheBadCorpusIsRefusedWithAMessageAndNothingWritten) {
+  const fs::path corpus = ARSURF_CORPUS_DIR;
+  std::map<std::string, int> cases;
+  for (const std::string kind : {"pcd", "ply", "depth", "gltf"}) {
+    ASSERT_TRUE(fs::is_directory(corpus / kind)) << corpus / kind;
+    for (const auto& e : fs::directory_iterator(corpus / kind)) {
+      const fs::path input = e.path();
+      const std::string stem = input.stem().string();
+      const std::string word = stem.substr(stem.rfind("--") + 2);
+      SCOPED_TRACE(input.string());
+      const fs::path outDir = out_ / ("corpus-" + kind + "-" + stem);
+      fs::create_directories(outDir);
+      const CliRun r = kind == "gltf"
+                           ? run({"place", kRoomInput, input.string(), "--out", (outDir / "scene.glb").string()})
+                           : run({"detect", input.string(), "-o", (outDir / "out.ply").string(), "--json",
+                                  (outDir / "out.json").string()});
+      EXPECT_EQ(r.exitCode, 1) << r.err;
+      EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+      EXPECT_TRUE(contains(r.err, input.string())) << "the message names the file: " << r.err;
+      EXPECT_TRUE(contains(lower(r.err), lower(word))) << "the message says \"" << word << "\": " << r.err;
+      EXPECT_TRUE(listFolder(outDir).empty()) << "nothing written, no temporary file left";
+      ++cases[kind];
+    }
+  }
+  for (const auto& [kind, n] : cases) std::printf("corpus: %d %s inputs refused\n", n, kind.c_str());
+  EXPECT_GE(cases["pcd"], 20);  // as many as make_corpus.py writes: none lost on the way
+  EXPECT_GE(cases["ply"], 14);
+  EXPECT_GE(cases["depth"], 10);
+  EXPECT_GE(cases["gltf"], 15);
+}
