@@ -29,8 +29,14 @@ if(ARSURF_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(ARSURF_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # -Wno-maybe-uninitialized: GCC 12 at -O1 with ASan reports std::function and std::regex internals falsely.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen assumes malloc is not 16-byte aligned under ASan and switches to its own aligned allocator, while PCL's
+  # libraries (not instrumented) free with plain free(): memory from one freed by the other is a bad free. glibc's
+  # and ASan's malloc both align to 16 on x86-64, so the ordinary assumption holds and both sides agree on it.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_SOURCE_DIR}/cmake")

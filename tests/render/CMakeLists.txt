@@ -47,3 +47,11 @@ else()
   add_test(NAME app.window COMMAND render_app_tests --gtest_filter=AppWindow.*)
 endif()
 set_tests_properties(app.window PROPERTIES LABELS "render;window" TIMEOUT 300)
+
+# Under the sanitizers: the windows' GL driver (Mesa's, loaded by GLX) is unloaded at exit, so LeakSanitizer can
+# neither name nor be told to skip what it keeps; the window tests run without leak checking (everything else,
+# the off-screen drawing included, keeps it).
+if(ARSURF_SANITIZE)
+  set_tests_properties(render.window_vs_offscreen app.window PROPERTIES
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
