@@ -9,6 +9,8 @@
 namespace arsurf::segment {
 namespace {
 
+constexpr float kMinCameraDepth = 0.001f;  // m
+
 class VccsBuilder final : public SupervoxelBuilder {
  public:
   std::string_view name() const override { return "vccs"; }
@@ -16,12 +18,16 @@ class VccsBuilder final : public SupervoxelBuilder {
   core::Result<SupervoxelGraph> build(const core::Cloud& cloud, const core::SupervoxelParams& params,
                                       const core::Progress& progress) const override {
     // VCCS gets the valid points only (it has no notion of NaN placeholders); `index` maps back to the cloud.
+    // With the single camera transform (x/z, y/z, ln z) it gets only points in front of the camera: a point at
+    // z <= 0 maps to infinity, and PCL's octree then aborts on an assertion (found by fuzzing: an organized cloud
+    // whose missing points were written as 0, 0, 0). Such points are not measurements; they get no supervoxel.
+    const bool camera = usesCameraTransform(cloud, params);
     auto input = pcl::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
     std::vector<std::uint32_t> index;
     input->reserve(cloud.size());
     index.reserve(cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) {
-      if (!cloud.isValid(i)) continue;
+      if (!cloud.isValid(i) || (camera && !(cloud.positions[i].z() > kMinCameraDepth))) continue;
       pcl::PointXYZRGBA p;
       p.getVector3fMap() = cloud.positions[i];
       if (cloud.hasColors()) {
@@ -33,12 +39,15 @@ class VccsBuilder final : public SupervoxelBuilder {
       input->push_back(p);
       index.push_back(static_cast<std::uint32_t>(i));
     }
-    if (input->empty()) return core::makeError("supervoxels: the cloud has no valid points");
+    if (input->empty())
+      return core::makeError(camera ? "supervoxels: no valid point lies in front of the camera (z > 1 mm), which VCCS's "
+                                      "camera transform needs (--camera-transform off treats the cloud as a model)"
+                                    : "supervoxels: the cloud has no valid points");
     if (progress.cancelled()) return core::makeError("cancelled");
     progress.report("supervoxels", 0.0f);
 
     pcl::SupervoxelClustering<pcl::PointXYZRGBA> vccs(params.voxelResolution, params.seedResolution);
-    vccs.setUseSingleCameraTransform(usesCameraTransform(cloud, params));
+    vccs.setUseSingleCameraTransform(camera);
     vccs.setInputCloud(input);
     vccs.setColorImportance(params.colorWeight);
     vccs.setSpatialImportance(params.spatialWeight);

@@ -119,5 +119,27 @@ TEST_F(PipelineTest, TakeResultMovesWhenUnsharedAndCopiesWhenShared) {
   EXPECT_TRUE(Pipeline().takeResult().labels.empty());
 }
 
+// Found by fuzzing (tests/fuzz/detect_fuzz.cpp): VCCS with its camera transform on an organized cloud holding
+// points at z = 0 (missing points written as 0, 0, 0) aborted inside PCL's octree. Those points now get no
+// supervoxel, the others are clustered as before, and a cloud with nothing in front of the camera is an error.
+TEST(VccsCameraTransform, PointsAtOrBehindTheCameraGetNoSupervoxelAndDoNotAbort) {
+  auto room = scene::makeBuiltin("room?width=64&height=48");
+  ASSERT_TRUE(room);
+  core::Cloud c = room->cloud;
+  std::size_t zeroed = 0;
+  for (std::size_t i = 0; i < c.size(); i += 7)
+    if (c.isValid(i)) c.positions[i] = Eigen::Vector3f::Zero(), ++zeroed;
+  ASSERT_GT(zeroed, 0u);
+  auto seg = detectSurfaces(c, core::DetectParams{});  // VCCS, camera transform on (organized)
+  ASSERT_TRUE(seg) << seg.error().message;
+  EXPECT_FALSE(seg->surfaces.empty());
+  for (std::size_t i = 0; i < c.size(); i += 7) EXPECT_EQ(seg->labels[i], 0u) << i;
+  core::Cloud flat = c;
+  for (auto& p : flat.positions) p = Eigen::Vector3f(p.x(), p.y(), 0.0f);
+  auto none = detectSurfaces(flat, core::DetectParams{});
+  ASSERT_FALSE(none);
+  EXPECT_NE(none.error().message.find("in front of the camera"), std::string::npos) << none.error().message;
+}
+
 }  // namespace
 }  // namespace arsurf::segment
