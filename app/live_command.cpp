@@ -135,16 +135,7 @@ int runLive(const LiveCommandOptions& o) {
                           {"detect_ms_median", percentile(detects, 0.5)},
                           {"surface_ids", keys.size()}}},
                         {"errors", st.errors}};
-    const std::string text = j.dump(1) + "\n";
-    auto s = io::writeAtomically(
-        o.json,
-        [&](std::ostream& os) -> core::Status {
-          os << text;
-          if (!os) return core::makeError(o.json + ": writing failed (disk full?)");
-          return {};
-        },
-        false);
-    if (!s) return fail(s.error().message);
+    if (auto s = io::writeTextAtomically(o.json, j.dump(1) + "\n"); !s) return fail(s.error().message);
     std::printf("wrote %s\n", o.json.c_str());
   }
   if (recordingFailed) return 1;

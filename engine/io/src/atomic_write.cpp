@@ -70,4 +70,14 @@ core::Status writeAtomically(const fs::path& path, const std::function<core::Sta
   return {};
 }
 
+core::Status writeTextAtomically(const std::filesystem::path& path, const std::string& text) {
+  return writeAtomically(
+      path,
+      [&](std::ostream& os) -> core::Status {
+        os << text;
+        return {};
+      },
+      false);
+}
+
 }  // namespace arsurf::io

@@ -281,16 +281,7 @@ core::Status SequenceRecorder::write(const core::Cloud& cloud, double time) {
     json << "{\n  \"width\" : " << cloud.width << ",\n  \"height\" : " << cloud.height
          << ",\n  \"intrinsic_matrix\" : [ " << k.fx << ", 0, 0, 0, " << k.fy << ", 0, " << k.cx << ", " << k.cy
          << ", 1 ]\n}\n";
-    const std::string text = json.str();
-    auto s = writeAtomically(
-        folder_ / "intrinsics.json",
-        [&](std::ostream& os) -> core::Status {
-          os << text;
-          if (!os) return core::makeError(detail::displayName(folder_ / "intrinsics.json") + ": writing failed");
-          return {};
-        },
-        false);
-    if (!s) return s;
+    if (auto s = writeTextAtomically(folder_ / "intrinsics.json", json.str()); !s) return s;
     wroteIntrinsics_ = true;
   }
   // Microsecond stamps: two frames less than 1 µs apart would share a name, so the later one is moved on by 1 µs.

@@ -111,14 +111,7 @@ std::string surfacesJson(const DetectionInfo& info, const core::DetectParams& pa
 
 core::Status writeSurfacesJson(const std::filesystem::path& path, const DetectionInfo& info,
                                const core::DetectParams& params, const core::Segmentation& seg) {
-  const std::string text = surfacesJson(info, params, seg);
-  return writeAtomically(
-      path,
-      [&](std::ostream& os) -> core::Status {
-        os << text;
-        return {};
-      },
-      false);
+  return writeTextAtomically(path, surfacesJson(info, params, seg));
 }
 
 }  // namespace arsurf::io

@@ -38,6 +38,8 @@ core::Result<core::Cloud> readRgbd(const std::filesystem::path& depth, const Rgb
 // written, so that a failure never leaves a half-written file (and a previous file at `path` stays as it was).
 core::Status writeAtomically(const std::filesystem::path& path,
                              const std::function<core::Status(std::ostream&)>& write, bool binary = true);
+// writeAtomically for text already in memory (JSON files): written as text, checked as writeAtomically checks.
+core::Status writeTextAtomically(const std::filesystem::path& path, const std::string& text);
 
 // PLY, binary little-endian: `x y z red green blue label curvature` per valid point, in the input's order.
 core::Status writeLabelledPly(const std::filesystem::path& path, const core::Cloud& cloud,
