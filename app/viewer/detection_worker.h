@@ -1,18 +1,24 @@
-// DetectionWorker: loading and detection off the UI thread. The newest request wins: a new request cancels the
-// running one (between stages) and replaces any pending one, so a dragged slider never queues work. The staged
-// pipeline lives on the worker, so a new μ re-runs growing and later stages only. GL-free, tested without a window.
+// DetectionWorker: loading and detection off the UI thread, answering at once whatever the job is doing.
+//
+// The newest request wins. A request for the input the running job holds (a dragged slider) cancels that job at
+// its next stage boundary and runs after it on the same warm pipeline, so a new μ re-runs growing and later
+// stages only and a slider never queues work. A request for another input, cancel() and the worker's destruction
+// instead *abandon* the running job: it is answered (or dropped) at once and left to stop on its own thread,
+// which owns everything it uses. That is what makes cancelling and closing immediate even inside a stage that
+// cannot be interrupted (PCL's VCCS on 10 M points runs 7 s in one call; reading a large file is one call too).
+// The cost is memory, so at most two jobs run at a time: a request that would start a third waits for an
+// abandoned one to stop. A request for the input an abandoned job is still loading or detecting waits for that
+// job instead and takes over its pipeline, rather than loading it and building its supervoxels a second time.
+// GL-free, tested without a window.
 #pragma once
 
-#include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "arsurf/core/params.h"
-#include "arsurf/core/progress.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/segment/pipeline.h"
 
@@ -30,21 +36,23 @@ struct DetectOutcome {
   bool ok = false;
   std::string error;  // when !ok: what went wrong ("cancelled" when cancelled); the previous scene stays
   segment::Pipeline::Snapshot snapshot;  // when ok: cloud, supervoxels, growing, refinement, result
-  segment::Pipeline::RunCounts runs;     // cumulative per-stage run counts of the worker's pipeline
+  segment::Pipeline::RunCounts runs;     // cumulative per-stage run counts of the pipeline that answered
   double loadMs = 0.0;                   // 0 when the input was already loaded
 };
 
 class DetectionWorker {
  public:
-  explicit DetectionWorker(std::unique_ptr<segment::SupervoxelBuilder> builder = segment::makeVccsBuilder());
-  ~DetectionWorker();  // cancels and joins
+  using BuilderFactory = std::function<std::unique_ptr<segment::SupervoxelBuilder>()>;
+  // `makeBuilder` makes the supervoxel builder of each pipeline (a new one after an abandoned job kept the old).
+  explicit DetectionWorker(BuilderFactory makeBuilder = segment::makeSupervoxelBuilder);
+  ~DetectionWorker();  // abandons the running job and returns at once
   DetectionWorker(const DetectionWorker&) = delete;
   DetectionWorker& operator=(const DetectionWorker&) = delete;
 
-  // Queues `r` as the one pending request (replacing any other) and cancels the running one; returns its
-  // generation number.
+  // Queues `r` as the one pending request (replacing any other) and cancels or abandons the running job (see
+  // above); returns its generation number.
   std::uint64_t request(DetectRequest r);
-  // Cancels the running and the pending request. The worker answers the running one with "cancelled".
+  // Drops the pending request and abandons the running job, which is answered "cancelled" at once.
   void cancel();
 
   // The newest finished outcome not taken yet, if any (older finished ones are dropped).
@@ -55,30 +63,19 @@ class DetectionWorker {
     std::string stage;      // "loading", "supervoxels", … while busy
     float fraction = 0.0f;  // of that stage, when it reports one
     std::uint64_t generation = 0;
+    int jobs = 0;  // job threads running, abandoned ones included (at most two)
   };
   Status status() const;
 
   // Blocks until the worker is idle with nothing pending (tests, the --screenshot path). Returns false on timeout.
   bool waitIdle(double timeoutSeconds);
+  // Blocks until no job thread runs any more, abandoned ones included (tests). Returns false on timeout.
+  bool waitStopped(double timeoutSeconds);
+
+  struct State;  // shared with the job threads, which may outlive the worker
 
  private:
-  void run();
-
-  mutable std::mutex mutex_;
-  std::condition_variable wake_, idle_;
-  std::optional<DetectRequest> pending_;
-  std::uint64_t pendingGeneration_ = 0, nextGeneration_ = 1;
-  std::optional<DetectOutcome> finished_;
-  Status status_;
-  core::Progress* running_ = nullptr;  // the running job's progress, to cancel it
-  bool stop_ = false;
-
-  // Worker-thread state.
-  segment::Pipeline pipeline_;
-  std::shared_ptr<const core::Cloud> cloud_;
-  std::string loadedInput_;
-  io::RgbdOptions loadedRgbd_;
-  std::thread thread_;  // last: started once everything above exists
+  std::shared_ptr<State> s_;
 };
 
 }  // namespace arsurf::app

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <thread>
 
 #include "arsurf/nav/display.h"
 #include "arsurf/scene/models.h"
@@ -22,15 +23,14 @@ Navigation::Navigation() {
 
 Navigation::~Navigation() {
   if (progress_) progress_->cancel();
-  if (thread_.joinable()) thread_.join();
 }
 
 void Navigation::enable(bool on) {
   enabled_ = on;
   if (!on || map_ || !cloud_) return;
   {
-    std::lock_guard lock(mutex_);
-    if (building_ || delivered_) return;  // a map is on its way
+    std::lock_guard lock(mail_->mutex);
+    if (mail_->building || mail_->delivered) return;  // a map is on its way
   }
   startBuild();
 }
@@ -66,9 +66,9 @@ void Navigation::followScene(std::shared_ptr<const core::Cloud> cloud, std::shar
   tiles_.reset();
   bool building;
   {
-    std::lock_guard lock(mutex_);
-    building = building_ || delivered_;
-    if (building) sinceBuild_ = motion * sinceBuild_;
+    std::lock_guard lock(mail_->mutex);
+    building = mail_->building || mail_->delivered;
+    if (building) mail_->sinceBuild = motion * mail_->sinceBuild;
   }
   if (!enabled_ || !cloud_) return;
   if (building) scenePending_ = true;
@@ -83,40 +83,42 @@ void Navigation::setParams(const nav::NavParams& params) {
 }
 
 void Navigation::startBuild() {
-  if (progress_) progress_->cancel();
-  if (thread_.joinable()) thread_.join();  // a cancelled build stops at its next stage
+  if (progress_) progress_->cancel();  // it stops at its next stage and delivers nothing
   auto progress = std::make_shared<core::Progress>();
   scenePending_ = false;
+  std::uint64_t id;
   {
-    std::lock_guard lock(mutex_);
-    sinceBuild_ = Eigen::Isometry3f::Identity();
-    building_ = true;
-    delivered_ = false;
-    built_.reset();
-    builtError_.clear();
+    std::lock_guard lock(mail_->mutex);
+    id = ++mail_->newest;
+    mail_->sinceBuild = Eigen::Isometry3f::Identity();
+    mail_->building = true;
+    mail_->delivered = false;
+    mail_->built.reset();
+    mail_->error.clear();
   }
   progress_ = progress;
-  thread_ = std::thread([this, cloud = cloud_, seg = seg_, params = params_, progress] {
+  std::thread([mail = mail_, id, cloud = cloud_, seg = seg_, params = params_, progress] {
     auto r = nav::buildNavMap(*cloud, seg.get(), params, progress.get());
-    std::lock_guard lock(mutex_);
-    building_ = false;
+    std::lock_guard lock(mail->mutex);
+    if (id != mail->newest) return;  // superseded
+    mail->building = false;
     if (!progress->cancelled()) {
-      if (r) built_ = std::make_shared<const nav::NavMap>(std::move(r.value()));
-      else builtError_ = r.error().message;
-      delivered_ = true;
+      if (r) mail->built = std::make_shared<const nav::NavMap>(std::move(r.value()));
+      else mail->error = r.error().message;
+      mail->delivered = true;
     }
-    done_.notify_all();
-  });
+    mail->done.notify_all();
+  }).detach();
 }
 
 void Navigation::takeBuilt() {
   {
-    std::lock_guard lock(mutex_);
-    if (!delivered_) return;
-    delivered_ = false;
-    map_ = std::move(built_);
-    error_ = builtError_;
-    mapToCurrent_ = sinceBuild_;  // the map is of the frame the build started on
+    std::lock_guard lock(mail_->mutex);
+    if (!mail_->delivered) return;
+    mail_->delivered = false;
+    map_ = std::move(mail_->built);
+    error_ = mail_->error;
+    mapToCurrent_ = mail_->sinceBuild;  // the map is of the frame the build started on
   }
   tiles_.reset();
   spawn_ = spawnAt_ ? snap(*spawnAt_) : std::nullopt;
@@ -137,8 +139,8 @@ std::vector<std::uint8_t> Navigation::blockedBy(const std::vector<nav::Obstacle>
 bool Navigation::waitIdle(double timeoutSeconds) {
   bool idle = false;
   {
-    std::unique_lock lock(mutex_);
-    idle = done_.wait_for(lock, std::chrono::duration<double>(timeoutSeconds), [&] { return !building_; });
+    std::unique_lock lock(mail_->mutex);
+    idle = mail_->done.wait_for(lock, std::chrono::duration<double>(timeoutSeconds), [&] { return !mail_->building; });
   }
   takeBuilt();
   return idle;
@@ -238,8 +240,8 @@ std::pair<Eigen::Vector3f, Eigen::Vector3f> Navigation::walkerPosition() const {
 Navigation::Status Navigation::status() const {
   Status s;
   {
-    std::lock_guard lock(mutex_);
-    s.building = building_;
+    std::lock_guard lock(mail_->mutex);
+    s.building = mail_->building;
   }
   s.map = map_.get();
   s.path = path_;

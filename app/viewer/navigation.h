@@ -10,7 +10,6 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -26,7 +25,7 @@ namespace arsurf::app {
 class Navigation {
  public:
   Navigation();
-  ~Navigation();  // cancels a build in progress and waits for its thread
+  ~Navigation();  // cancels a build in progress (its thread stops on its own)
   Navigation(const Navigation&) = delete;
   Navigation& operator=(const Navigation&) = delete;
 
@@ -92,17 +91,22 @@ class Navigation {
   std::shared_ptr<const nav::NavMap> map_;
   std::string error_;
 
-  // The background build: one at a time; a newer request cancels the older one.
-  mutable std::mutex mutex_;
-  std::condition_variable done_;
-  std::thread thread_;
-  std::shared_ptr<core::Progress> progress_;
-  std::shared_ptr<const nav::NavMap> built_;  // handed over by the thread
-  std::string builtError_;
-  bool building_ = false, delivered_ = false;
-  // Live streams: the map's frame → the current frame; the motion since the build in progress started; whether a
-  // newer frame waits for that build.
-  Eigen::Isometry3f mapToCurrent_ = Eigen::Isometry3f::Identity(), sinceBuild_ = Eigen::Isometry3f::Identity();
+  // The background build. A newer build cancels the older one without waiting for it (the UI thread never joins
+  // a thread): each build runs on a detached thread that owns what it uses and hands its map over through this
+  // mailbox, shared with it; only the newest build may deliver.
+  struct Mailbox {
+    std::mutex mutex;
+    std::condition_variable done;
+    std::uint64_t newest = 0;  // the newest build's number
+    std::shared_ptr<const nav::NavMap> built;
+    std::string error;
+    bool building = false, delivered = false;
+    Eigen::Isometry3f sinceBuild = Eigen::Isometry3f::Identity();  // the motion since the newest build started
+  };
+  std::shared_ptr<Mailbox> mail_ = std::make_shared<Mailbox>();
+  std::shared_ptr<core::Progress> progress_;  // the newest build's
+  // Live streams: the map's frame → the current frame; whether a newer frame waits for the build in progress.
+  Eigen::Isometry3f mapToCurrent_ = Eigen::Isometry3f::Identity();
   bool scenePending_ = false;
 
   std::optional<Eigen::Vector3f> spawnAt_, goalAt_;  // as the user gave them (kept across rebuilds)

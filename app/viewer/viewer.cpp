@@ -1145,16 +1145,28 @@ core::Status Viewer::init(render::GlProcLoader load) {
 
 void Viewer::open(const std::string& input) { s_->openInput(input); }
 
+DetectionWorker::Status Viewer::work() const { return s_->worker.status(); }
+void Viewer::cancel() { s_->worker.cancel(); }
+std::string Viewer::message() const { return s_->message; }
+std::string Viewer::shownInput() const { return s_->hasScene ? s_->shown.request.input : std::string(); }
+
 std::shared_ptr<const core::Segmentation> Viewer::shown() const { return s_->scene.segmentation; }
 core::Status Viewer::edit(const segment::Edit& e) { return s_->edit(e); }
 bool Viewer::undo() { return s_->stepHistory(false); }
 bool Viewer::redo() { return s_->stepHistory(true); }
 segment::Pipeline::RunCounts Viewer::runCounts() const { return s_->shown.runs; }
 
-void Viewer::setParams(const core::DetectParams& params) {
+core::Status Viewer::setParams(const core::DetectParams& params) {
+  // As the panel does with a value typed into a slider (Ctrl+click takes any number): refused, nothing asked.
+  if (auto bad = core::validate(params)) {
+    s_->message = *bad;
+    s_->messageIsError = true;
+    return core::makeError(*bad);
+  }
   s_->wanted.params = params;
   s_->history.setParams(params, "detection parameters");
   s_->ask();
+  return {};
 }
 
 bool Viewer::settle(double timeoutSeconds) {

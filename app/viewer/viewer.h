@@ -59,6 +59,14 @@ class Viewer {
   // Waits until the worker has answered everything asked so far and takes the answer (for --screenshot).
   bool settle(double timeoutSeconds);
 
+  // The status line, for scripts and tests: whether loading or detection runs (and its stage), what Cancel and
+  // Esc do (answered at once: the job is abandoned when it cannot stop), and the message shown under it (an
+  // error naming the input, "cancelled; the previous scene stays", …). The input of the scene shown.
+  DetectionWorker::Status work() const;
+  void cancel();
+  std::string message() const;
+  std::string shownInput() const;
+
   // What the panels do, for scripts and tests: the segmentation shown (the detection with the edits applied), an
   // edit (refused with a message when it does not apply), undo/redo, new parameters (a history step and a
   // detection), and the stage run counts of the last answer.
@@ -66,7 +74,7 @@ class Viewer {
   core::Status edit(const segment::Edit& e);
   bool undo();
   bool redo();
-  void setParams(const core::DetectParams& params);
+  core::Status setParams(const core::DetectParams& params);  // out of range: refused, the message names it
   segment::Pipeline::RunCounts runCounts() const;
 
   // Navigation, as its panel drives it: turn it on with a spawn and a goal (snapped to the walkable ground); stand

@@ -9,7 +9,9 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <atomic>
 #include <cfloat>
+#include <csignal>
 #include <cstdio>
 #include <algorithm>
 #include <cstdlib>
@@ -60,6 +62,11 @@ core::Status savePicture(const std::string& path, int w, int h) {
   return io::writePng(path, img);
 }
 
+// Ctrl-C in the terminal that started the viewer, or SIGTERM (a session ending): closed as the window's close
+// button closes it, so the layout is saved and the process exits 0 at once, whatever the worker is doing.
+std::atomic<bool> closeAsked{false};
+extern "C" void onCloseSignal(int) { closeAsked.store(true); }
+
 }  // namespace
 
 std::string defaultConfigDir() {
@@ -69,6 +76,12 @@ std::string defaultConfigDir() {
 }
 
 int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
+  closeAsked.store(false);
+  struct Handlers {  // from the start, so that a signal while the window opens closes it too
+    void (*previousInt)(int) = std::signal(SIGINT, onCloseSignal);
+    void (*previousTerm)(int) = std::signal(SIGTERM, onCloseSignal);
+    ~Handlers() { std::signal(SIGINT, previousInt), std::signal(SIGTERM, previousTerm); }
+  } handlers;
   const bool hasDisplay = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
   if (!hasDisplay || !glfwInit())
     return fail("no display to open a window on. Run it under a virtual display: xvfb-run -a build/app/arsurf; "
@@ -107,6 +120,7 @@ int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
       if (!shot.path.empty() && !viewer.settle(600.0)) code = fail("detection did not finish in 10 minutes");
       for (int frame = 0; code == 0 && !glfwWindowShouldClose(window); ++frame) {
         glfwPollEvents();
+        if (closeAsked.load()) break;
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();

@@ -78,6 +78,9 @@ put("ply", "coordinate_1e30--1e8.ply", ply(3) + "0 0 1\n0 1e30 1\n0 0.1 1\n")
 put("ply", "no_vertices--no points.ply", ply(0))
 put("ply", "one_point--supervoxel.ply", ply(1) + "0 0 1\n")
 put("ply", "identical_points--supervoxel.ply", ply(500) + "1 1 1\n" * 500)
+# Found by fuzzing: an element of 2 * 10^13 items with no properties takes no bytes, and PCL's parser looped over it.
+put("ply", "element_without_properties--no properties.ply",
+    ply(3, "binary_little_endian", extra="element v 20000000000000\n").encode() + xyz(plane[:3]))
 
 
 # ---- depth images ---------------------------------------------------------------------------------------------

@@ -8,6 +8,7 @@ arsurf_test(render_gl_tests SOURCES renderer_test.cpp LIBS ${_render_libs} LABEL
 add_executable(render_app_tests app_test.cpp)
 target_link_libraries(render_app_tests PRIVATE arsurf_test_support arsurf_golden_support arsurf_viewer arsurf::scene)
 arsurf_warnings(render_app_tests)
+target_compile_definitions(render_app_tests PRIVATE ARSURF_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/corpus")
 add_dependencies(render_app_tests arsurf)
 add_test(NAME app.golden COMMAND render_app_tests --gtest_filter=AppGolden.*)
 set_tests_properties(app.golden PROPERTIES LABELS "golden;render" TIMEOUT 300 ENVIRONMENT "DISPLAY=")
@@ -17,6 +18,8 @@ add_test(NAME app.navigation COMMAND render_app_tests --gtest_filter=AppNavigati
 set_tests_properties(app.navigation PROPERTIES LABELS "render" TIMEOUT 300)
 add_test(NAME app.live COMMAND render_app_tests --gtest_filter=AppLive.*)
 set_tests_properties(app.live PROPERTIES LABELS "render" TIMEOUT 300)
+add_test(NAME app.reliability COMMAND render_app_tests --gtest_filter=AppReliability.*)
+set_tests_properties(app.reliability PROPERTIES LABELS "render" TIMEOUT 300)
 
 # Goldens change only through this target; review the new pictures in the diff before committing them.
 add_custom_target(update-goldens

@@ -3,10 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <thread>
 
 #include "arsurf/io/png.h"
 #include "arsurf/render/headless_context.h"
@@ -219,7 +226,7 @@ TEST(AppEditing, EditsUndoAndNewParametersWorkTogether) {
   // New parameters: a detection that re-runs growing and later stages only, without the edits.
   core::DetectParams p;
   p.growing.mu = 0.5f;
-  v.setParams(p);
+  ASSERT_TRUE(v.setParams(p).ok());
   ASSERT_TRUE(v.settle(120.0));
   EXPECT_EQ(v.runCounts(), (segment::Pipeline::RunCounts{1, 2, 2, 2}));
   // Undo: back to μ = 0.2 with the merge, re-detected (growing again, supervoxels still once).
@@ -265,6 +272,171 @@ TEST(AppNavigation, TowersMakeTheEnemiesPathReplanAndBlockingTheGoalLeavesNone) 
   ASSERT_TRUE(v.placeModel("builtin:tower", goal).ok());
   EXPECT_FALSE(v.navigation().path.has_value()) << "a tower on the goal: no path";
   EXPECT_FALSE(v.setNavigation(Eigen::Vector3f(0.0f, -2.0f, 2.0f), goal).ok()) << "a spawn in the air is refused";
+}
+
+// --- Reliability: the viewer never hangs, and bad input leaves the scene as it was ---------------------------------
+
+// A 2560×1920 room: 4.9 M points. Here its ray casting ("loading") takes about 2.5 s and PCL's VCCS 2.6 s more,
+// and neither can be interrupted: one call each.
+constexpr const char* kHugeRoom = "builtin:room?width=2560&height=1920";
+constexpr const char* kSmallRoom = "builtin:room?width=160&height=120";
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Polls the status line until the worker reports `stage` (false after `timeout` seconds).
+bool waitStage(const app::Viewer& v, const std::string& stage, double timeout) {
+  const auto t0 = Clock::now();
+  while (v.work().stage != stage)
+    if (secondsSince(t0) > timeout) return false;
+    else std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  return true;
+}
+
+// The viewer on a small room, its first detection shown: where each reliability test starts.
+class AppReliability : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(ctx_.ok());
+    app::ViewerOptions o = roomViewer();
+    o.start.input = kSmallRoom;
+    v = std::make_unique<app::Viewer>(o);
+    ASSERT_TRUE(v->init(render::HeadlessContext::procLoader()).ok());
+    ASSERT_TRUE(v->settle(120.0));
+    before = v->shown();
+    ASSERT_NE(before, nullptr);
+  }
+  decltype(render::HeadlessContext::create(64, 64)) ctx_ = render::HeadlessContext::create(64, 64);
+  std::unique_ptr<app::Viewer> v;  // after the context: it goes first
+  std::shared_ptr<const core::Segmentation> before;
+};
+
+// Cancel while a huge cloud loads, and again inside VCCS: each time the status line is idle and says so at once,
+// while the abandoned job is still running (so the answer did not wait for it), and the scene shown is the one
+// from before. Then the viewer is destroyed (the window closed) while VCCS still runs, and that does not wait either.
+TEST_F(AppReliability, CancellingAHugeCloudAnswersAtOnceAndClosingDoesNotWait) {
+
+  for (const std::string stage : {"loading", "supervoxels"}) {
+    v->open(kHugeRoom);  // the second time it waits for the abandoned load, then takes over its cloud
+    ASSERT_TRUE(waitStage(*v, stage, 300.0)) << stage;
+    v->cancel();
+    const app::DetectionWorker::Status now = v->work();
+    EXPECT_FALSE(now.busy) << stage;
+    EXPECT_EQ(now.jobs, 1) << stage << ": the abandoned job is still running, and the answer did not wait for it";
+    ASSERT_TRUE(v->settle(0.0)) << stage;
+    EXPECT_EQ(v->message(), "cancelled; the previous scene stays") << stage;
+    EXPECT_EQ(v->shown(), before) << stage;
+    EXPECT_EQ(v->shownInput(), kSmallRoom) << stage;
+  }
+  ASSERT_EQ(v->work().jobs, 1) << "VCCS on the huge room still runs";
+  const auto t0 = Clock::now();
+  v.reset();
+  const double closing = secondsSince(t0);
+  std::printf("closing the viewer while VCCS ran on 4.9 M points took %.3f s\n", closing);
+  EXPECT_LT(closing, 1.0) << "VCCS alone takes seconds on this cloud: the viewer must not wait for it";
+}
+
+// Every file of the bad-input corpus opened in the viewer: a message naming the file and what is wrong with it
+// (the word after "--" in its name), and the scene shown stays. The glTF files are AR models: placing one is
+// refused the same way and places nothing.
+TEST_F(AppReliability, EveryBadInputOfTheCorpusIsAMessageAndTheSceneStays) {
+  const Eigen::Vector3f onTheFloor = before->surfaces.at(0).centroid;
+  std::map<std::string, int> cases;
+  for (const std::string kind : {"pcd", "ply", "depth", "gltf"}) {
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(ARSURF_CORPUS_DIR) / kind)) {
+      const std::string stem = e.path().stem().string();
+      if (stem.find("--") == std::string::npos) continue;
+      const std::string word = stem.substr(stem.rfind("--") + 2);
+      ++cases[kind];
+      if (kind == "gltf") {
+        const core::Status st = v->placeModel(e.path().string(), onTheFloor);
+        ASSERT_FALSE(st.ok()) << e.path();
+        EXPECT_NE(st.error().message.find(word), std::string::npos) << e.path() << ": " << st.error().message;
+        EXPECT_TRUE(v->placedModels().empty()) << e.path();
+        continue;
+      }
+      v->open(e.path().string());
+      ASSERT_TRUE(v->settle(120.0)) << e.path();
+      const std::string m = v->message();
+      EXPECT_NE(m.find(e.path().filename().string()), std::string::npos) << e.path() << ": " << m;
+      EXPECT_NE(m.find(word), std::string::npos) << e.path() << ": " << m;
+      EXPECT_EQ(v->shown(), before) << e.path();
+      EXPECT_EQ(v->shownInput(), kSmallRoom) << e.path();
+    }
+  }
+  EXPECT_GE(cases["pcd"], 20);
+  EXPECT_GE(cases["ply"], 14);
+  EXPECT_GE(cases["depth"], 10);
+  EXPECT_GE(cases["gltf"], 15);
+}
+
+// Parameters out of range, typed into the panel (a slider takes any number after Ctrl+click) or set by a script:
+// refused with a message naming the parameter and its range (core::validate's, the same as the command line's),
+// nothing re-detected and the scene kept.
+TEST_F(AppReliability, ParametersOutOfRangeAreRefusedNamingTheirRange) {
+  const auto runs = v->runCounts();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  struct Case {
+    const char* what;
+    void (*set)(core::DetectParams&, float);
+    float value;
+    const char* says;
+  };
+  for (const Case& c : std::initializer_list<Case>{
+           {"mu below 0", [](core::DetectParams& p, float x) { p.growing.mu = x; }, -0.1f, "mu must be in [0, 1]"},
+           {"mu above 1", [](core::DetectParams& p, float x) { p.growing.mu = x; }, 1.5f, "mu must be in [0, 1]"},
+           {"mu NaN", [](core::DetectParams& p, float x) { p.growing.mu = x; }, nan, "mu must be in [0, 1]"},
+           {"voxel 0", [](core::DetectParams& p, float x) { p.supervoxels.voxelResolution = x; }, 0.0f,
+            "voxel resolution must be in (0, 10] m"},
+           {"voxel negative", [](core::DetectParams& p, float x) { p.supervoxels.voxelResolution = x; }, -0.01f,
+            "voxel resolution must be in (0, 10] m"},
+           {"seed resolution NaN", [](core::DetectParams& p, float x) { p.supervoxels.seedResolution = x; }, nan,
+            "seed resolution must be in (0, 100] m"},
+           {"angle infinite", [](core::DetectParams& p, float x) { p.growing.angleDeg = x; },
+            std::numeric_limits<float>::infinity(), "angle must be in [0, 90] degrees"},
+       }) {
+    core::DetectParams p;
+    c.set(p, c.value);
+    const core::Status st = v->setParams(p);
+    ASSERT_FALSE(st.ok()) << c.what;
+    EXPECT_NE(st.error().message.find(c.says), std::string::npos) << c.what << ": " << st.error().message;
+    EXPECT_EQ(v->message(), st.error().message) << c.what;
+    EXPECT_FALSE(v->work().busy) << c.what << ": nothing is asked of the worker";
+    ASSERT_TRUE(v->settle(60.0));
+    EXPECT_EQ(v->shown(), before) << c.what;
+    EXPECT_EQ(v->runCounts(), runs) << c.what;
+  }
+}
+
+// Run under xvfb-run: the real executable opening the huge room gets SIGTERM (as a closing session sends; Ctrl-C
+// does the same) while it loads, and exits 0 at once, its layout saved, without waiting for the load and VCCS.
+TEST(AppWindow, ClosingDuringAHugeDetectionExitsAtOnce) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this under xvfb-run)";
+  const auto dir = scratchDir("app-window-close");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
+    const std::string log = (dir / "log.txt").string();
+    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(127);
+    execl(ARSURF_CLI_PATH, ARSURF_CLI_PATH, kHugeRoom, static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // the window is up; the room is being ray cast
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  const auto t0 = Clock::now();
+  int status = 0;
+  pid_t done = 0;
+  while ((done = waitpid(pid, &status, WNOHANG)) == 0 && secondsSince(t0) < 60.0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (done == 0) kill(pid, SIGKILL), waitpid(pid, &status, 0);
+  const double exiting = secondsSince(t0);
+  std::printf("the viewer exited %.3f s after SIGTERM\n", exiting);
+  ASSERT_EQ(done, pid) << "still running a minute after SIGTERM";
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "see " << (dir / "log.txt");
+  EXPECT_LT(exiting, 2.0) << "loading and VCCS take 5 s on this cloud: the viewer must not wait for them";
+  EXPECT_TRUE(std::filesystem::exists(dir / "arsurf" / "imgui.ini")) << "the layout is saved as on a normal close";
 }
 
 }  // namespace

@@ -135,6 +135,13 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
   if (!seenFormat) return core::makeError(name + ": the PLY header has no 'format' line");
   if (!seenEnd) return core::makeError(name + ": the PLY header has no 'end_header' line");
 
+  // An element without properties takes no bytes, so no file size can bound its count, and PCL's parser loops
+  // over every item of it (found by fuzzing: 'element v 0000020000000000000' with no property line hung it).
+  for (const auto& e : h.elements)
+    if (e.count > 0 && e.properties.empty())
+      return core::makeError(name + ": element '" + e.name + "' has " + std::to_string(e.count) +
+                             " items but no properties");
+
   bool found = false;
   for (std::size_t i = 0; i < h.elements.size(); ++i)
     if (h.elements[i].name == "vertex") {

@@ -53,8 +53,7 @@ class VccsBuilder final : public SupervoxelBuilder {
     vccs.setSpatialImportance(params.spatialWeight);
     vccs.setNormalImportance(params.normalWeight);
     std::map<std::uint32_t, pcl::Supervoxel<pcl::PointXYZRGBA>::Ptr> clusters;
-    vccs.extract(clusters);
-    if (progress.cancelled()) return core::makeError("cancelled");
+    vccs.extract(clusters);  // one call PCL cannot interrupt; its result is kept even when cancelled meanwhile
 
     // Per-point supervoxel label (0 = unlabelled in PCL), mapped back to the cloud's indices.
     const auto labelled = vccs.getLabeledCloud();

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
@@ -253,6 +254,26 @@ TEST_F(CliTest, MuOutOfRangeIsAUsageErrorNamingMuAndItsRange) {
   EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
   EXPECT_TRUE(contains(r.err, "mu")) << r.err;
   EXPECT_TRUE(contains(r.err, "[0, 1]")) << r.err;
+  EXPECT_TRUE(listFolder(out_).empty()) << "a usage error must not write anything";
+}
+
+// The list of parameters out of range (μ outside [0, 1], zero or negative resolutions, NaN, infinity): each
+// a usage error whose message names the parameter and its range (core::validate's), nothing written.
+TEST_F(CliTest, ParametersOutOfRangeAreUsageErrorsNamingTheParameterAndItsRange) {
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"--mu", "-0.1", "mu must be in [0, 1], got -0.1"},
+      {"--mu", "nan", "mu must be in [0, 1], got nan"},
+      {"--voxel", "0", "voxel resolution must be in (0, 10] m, got 0"},
+      {"--voxel", "-0.01", "voxel resolution must be in (0, 10] m, got -0.01"},
+      {"--seed-resolution", "nan", "seed resolution must be in (0, 100] m, got nan"},
+      {"--angle", "inf", "angle must be in [0, 90] degrees, got inf"},
+      {"--merge-distance", "-1", "merge distance must be in [0, 100] m, got -1"},
+  };
+  for (const auto& [option, value, says] : cases) {
+    const CliRun r = run({"detect", option, value, "-o", (out_ / "out.ply").string()});
+    EXPECT_EQ(r.exitCode, 2) << option << " " << value;
+    EXPECT_TRUE(contains(r.err, says)) << option << " " << value << ": " << r.err;
+  }
   EXPECT_TRUE(listFolder(out_).empty()) << "a usage error must not write anything";
 }
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "../segment/tile_builder.h"
+#include "input.h"
 #include "viewer/detection_worker.h"
 
 namespace arsurf::app {
@@ -34,6 +35,34 @@ class GatedTiles final : public segment::SupervoxelBuilder {
   segment::testing::TileBuilder tiles_{8};
 };
 
+// Tiles behind a gate that ignores cancellation, as PCL's VCCS does inside its one extract() call: the job can
+// only be abandoned, never stopped early. `inside` counts the builds waiting at the gate.
+class Uninterruptible final : public segment::SupervoxelBuilder {
+ public:
+  Uninterruptible(std::shared_ptr<std::atomic<bool>> open, std::shared_ptr<std::atomic<int>> inside)
+      : open_(std::move(open)), inside_(std::move(inside)) {}
+  std::string_view name() const override { return "uninterruptible tiles"; }
+  core::Result<segment::SupervoxelGraph> build(const core::Cloud& c, const core::SupervoxelParams& p,
+                                               const core::Progress& progress) const override {
+    progress.report("supervoxels", 0.0f);
+    ++*inside_;
+    while (!open_->load()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    --*inside_;
+    return tiles_.build(c, p, progress);
+  }
+
+ private:
+  std::shared_ptr<std::atomic<bool>> open_;
+  std::shared_ptr<std::atomic<int>> inside_;
+  segment::testing::TileBuilder tiles_{8};
+};
+
+// Waits (up to 60 s) until `n` builds wait at the gate.
+bool waitInside(const std::atomic<int>& inside, int n) {
+  for (int k = 0; k < 30000 && inside.load() != n; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  return inside.load() == n;
+}
+
 DetectRequest room() {
   DetectRequest r;
   r.input = "builtin:room?width=160&height=120";
@@ -49,7 +78,7 @@ DetectOutcome finish(DetectionWorker& w) {
 
 struct WorkerTest : ::testing::Test {
   std::shared_ptr<std::atomic<bool>> gate = std::make_shared<std::atomic<bool>>(true);
-  DetectionWorker worker{std::make_unique<GatedTiles>(gate)};
+  DetectionWorker worker{[g = gate] { return std::make_unique<GatedTiles>(g); }};
 };
 
 // STYLE.md's pipeline rule, seen from the viewer: μ re-runs growing and later stages only, the voxel size re-runs
@@ -119,6 +148,7 @@ TEST_F(WorkerTest, CancelAnswersCancelledAndKeepsTheScene) {
   EXPECT_FALSE(out.ok);
   EXPECT_EQ(out.error, "cancelled");
   EXPECT_FALSE(worker.status().busy);
+  ASSERT_TRUE(worker.waitStopped(60.0)) << "the job checks for cancellation at the gate and stops there";
 
   gate->store(true);
   worker.request(room());  // the previous parameters: nothing new to run
@@ -152,12 +182,109 @@ TEST(Worker, DestroyingItWhileItWorksReturnsPromptly) {
   auto gate = std::make_shared<std::atomic<bool>>(false);  // never opens: only cancellation ends the job
   const auto t0 = std::chrono::steady_clock::now();
   {
-    DetectionWorker w(std::make_unique<GatedTiles>(gate));
+    DetectionWorker w([gate] { return std::make_unique<GatedTiles>(gate); });
     w.request(room());
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(s, 5.0) << "closing the viewer during detection must not hang";
+}
+
+struct StuckWorkerTest : ::testing::Test {
+  std::shared_ptr<std::atomic<bool>> gate = std::make_shared<std::atomic<bool>>(false);
+  std::shared_ptr<std::atomic<int>> inside = std::make_shared<std::atomic<int>>(0);
+  DetectionWorker::BuilderFactory factory = [g = gate, i = inside] { return std::make_unique<Uninterruptible>(g, i); };
+  void TearDown() override { gate->store(true); }  // let abandoned jobs end
+};
+
+// Cancel inside a stage that ignores cancellation: the answer "cancelled" is there at once, while the job is still
+// stuck, and the worker is idle. A request for the same input then waits for that job and takes over its
+// pipeline: the supervoxels it was building are used, not built again.
+TEST_F(StuckWorkerTest, CancelAnswersAtOnceAndTheSameInputTakesOverTheAbandonedPipeline) {
+  DetectionWorker w(factory);
+  w.request(room());
+  ASSERT_TRUE(waitInside(*inside, 1));
+  EXPECT_EQ(w.status().stage, "supervoxels");
+  w.cancel();
+  auto out = w.poll();  // no waiting: the answer is already there
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(out->error, "cancelled");
+  EXPECT_FALSE(w.status().busy);
+  EXPECT_TRUE(w.waitIdle(0.0));
+  EXPECT_EQ(inside->load(), 1) << "the build is still at its gate: the answer did not wait for it";
+  EXPECT_EQ(w.status().jobs, 1);
+
+  DetectRequest again = room();
+  again.params.growing.mu = 0.4f;
+  w.request(again);
+  EXPECT_TRUE(w.status().busy);
+  EXPECT_EQ(w.status().stage, "waiting for the cancelled run of this input");
+  gate->store(true);
+  DetectOutcome after = finish(w);
+  ASSERT_TRUE(after.ok) << after.error;
+  EXPECT_EQ(after.runs, (Pipeline::RunCounts{1, 1, 1, 1})) << "the abandoned job's supervoxels were kept";
+  EXPECT_EQ(after.loadMs, 0.0) << "and its cloud";
+  EXPECT_TRUE(w.waitStopped(60.0));
+}
+
+// Another input while a job is stuck starts at once beside it; a third waits until one of the two stops, so no
+// more than two large clouds are ever in memory. Only the newest is answered.
+TEST_F(StuckWorkerTest, AnotherInputStartsAtOnceAndNoMoreThanTwoJobsRun) {
+  DetectionWorker w(factory);
+  w.request(room());
+  ASSERT_TRUE(waitInside(*inside, 1));
+  DetectRequest b = room();
+  b.input += "&seed=2";
+  w.request(b);
+  ASSERT_TRUE(waitInside(*inside, 2)) << "the second input did not start beside the stuck one";
+  DetectRequest c = room();
+  c.input += "&seed=3";
+  const std::uint64_t last = w.request(c);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(w.status().jobs, 2);
+  EXPECT_EQ(inside->load(), 2);
+  EXPECT_EQ(w.status().stage, "waiting for a cancelled run");
+  gate->store(true);
+  DetectOutcome out = finish(w);
+  ASSERT_TRUE(out.ok) << out.error;
+  EXPECT_EQ(out.generation, last);
+  EXPECT_EQ(out.request.input, c.input);
+  EXPECT_TRUE(w.waitStopped(60.0));
+  EXPECT_FALSE(w.poll().has_value()) << "the abandoned jobs are not answered";
+}
+
+// Closing the viewer while a job is stuck: the worker's destructor returns at once, and the job ends on its own
+// thread when it can (it owns everything it uses).
+TEST_F(StuckWorkerTest, DestroyingTheWorkerDoesNotWaitForAStuckJob) {
+  {
+    DetectionWorker w(factory);
+    w.request(room());
+    ASSERT_TRUE(waitInside(*inside, 1));
+  }
+  EXPECT_EQ(inside->load(), 1) << "the destructor returned while the job was still stuck";
+  gate->store(true);
+  EXPECT_TRUE(waitInside(*inside, 0));
+}
+
+// The viewer's VCCS / fast choice reaches the worker: the default worker builds with the builder the parameters
+// name (it used to build with VCCS whatever they said).
+TEST(Worker, TheSupervoxelMethodParameterChoosesTheBuilder) {
+  DetectionWorker w;
+  auto cloud = loadInput(room().input);
+  ASSERT_TRUE(cloud) << cloud.error().message;
+  using M = core::SupervoxelParams::Method;
+  for (M m : {M::Fast, M::Vccs}) {
+    DetectRequest r = room();
+    r.params.supervoxels.method = m;
+    w.request(r);
+    DetectOutcome out = finish(w);
+    ASSERT_TRUE(out.ok) << out.error;
+    auto builder = m == M::Fast ? segment::makeFastBuilder() : segment::makeVccsBuilder();
+    auto want = builder->build(*cloud, r.params.supervoxels, core::Progress());
+    ASSERT_TRUE(want) << want.error().message;
+    EXPECT_EQ(out.snapshot.supervoxels->size(), want->size()) << core::toString(m);
+    EXPECT_EQ(out.snapshot.supervoxels->pointToSupervoxel, want->pointToSupervoxel) << core::toString(m);
+  }
 }
 
 }  // namespace
