@@ -78,6 +78,10 @@ put("ply", "coordinate_1e30--1e8.ply", ply(3) + "0 0 1\n0 1e30 1\n0 0.1 1\n")
 put("ply", "no_vertices--no points.ply", ply(0))
 put("ply", "one_point--supervoxel.ply", ply(1) + "0 0 1\n")
 put("ply", "identical_points--supervoxel.ply", ply(500) + "1 1 1\n" * 500)
+# Found by fuzzing: a list in the vertex element, longer in the second vertex than in the first, made PCL abort.
+put("ply", "vertex_list_property--list property.ply",
+    ply(2, "binary_little_endian", extra="property list uchar int weights\n").encode()
+    + struct.pack("<3fB", 0, 0, 1, 1) + struct.pack("<i", 7) + struct.pack("<3fB", 0, 0.1, 1, 3) + struct.pack("<3i", 1, 2, 3))
 # Found by fuzzing: an element of 2 * 10^13 items with no properties takes no bytes, and PCL's parser looped over it.
 put("ply", "element_without_properties--no properties.ply",
     ply(3, "binary_little_endian", extra="element v 20000000000000\n").encode() + xyz(plane[:3]))

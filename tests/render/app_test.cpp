@@ -365,7 +365,7 @@ TEST_F(AppReliability, EveryBadInputOfTheCorpusIsAMessageAndTheSceneStays) {
     }
   }
   EXPECT_GE(cases["pcd"], 20);
-  EXPECT_GE(cases["ply"], 14);
+  EXPECT_GE(cases["ply"], 16);
   EXPECT_GE(cases["depth"], 10);
   EXPECT_GE(cases["gltf"], 15);
 }

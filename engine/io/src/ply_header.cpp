@@ -160,6 +160,12 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
       return core::makeError(name + ": vertex property '" + p->name + "' is '" + p->type +
                              "', expected float or double");
   }
+  // PCL sizes a vertex list property by the first vertex's list and asserts (aborts) when a later one is longer
+  // (found by fuzzing); a list per point is nothing arsurf reads, so such a file is refused rather than trusted.
+  for (const auto& q : v.properties)
+    if (q.isList)
+      return core::makeError(name + ": element vertex has a list property '" + q.name +
+                             "' (a list per point is not read: PCL's reader needs every list as long as the first)");
   if (v.count == 0) return core::makeError(name + ": no points (element vertex 0)");
   // PCL makes a num_cols x num_rows cloud of the vertices (or of the range_grid cells, when there is one), filling
   // any shortfall with zero points: the two must agree.

@@ -1,6 +1,7 @@
 // End-to-end tests of the `arsurf` command line: the built executable, run as a user runs it, in scratch folders.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -61,7 +62,9 @@ std::string shellQuote(const std::string& s) {
 
 // Runs the arsurf executable with `args`; stdout and stderr go to files in `logDir`, which must not be a folder
 // whose contents a test inspects.
-CliRun runArsurf(const std::vector<std::string>& args, const fs::path& logDir) {
+// `asUser` (a command and its arguments, e.g. setpriv's) runs it as another user.
+CliRun runArsurf(const std::vector<std::string>& args, const fs::path& logDir,
+                 const std::vector<std::string>& asUser = {}) {
   static int counter = 0;
   fs::create_directories(logDir);
   const fs::path outFile = logDir / ("run" + std::to_string(counter) + ".out");
@@ -69,6 +72,7 @@ CliRun runArsurf(const std::vector<std::string>& args, const fs::path& logDir) {
   ++counter;
   // No display, whatever the caller's environment: these tests are of the command line, not of the window.
   std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY ";
+  for (const auto& a : asUser) cmd.append(shellQuote(a)).append(" ");
   cmd.append(shellQuote(ARSURF_CLI_PATH));
   // Appended piece by piece: `const char* + std::string&&` trips GCC 12's false -Wrestrict (GCC bug 105329).
   for (const auto& a : args) cmd.append(" ").append(shellQuote(a));
@@ -491,6 +495,64 @@ TEST_F(CliTest, RejectsADirectory) {
   const fs::path dir = in_ / "folder.pcd";  // named like a cloud, so only the "is a regular file" check stops it
   fs::create_directories(dir);
   expectRejected(dir, "directory");
+}
+
+// A file it may not read (mode 000). Root reads every file whatever its mode, and CI runs as root: there arsurf
+// runs as the user nobody (setpriv), so that the permission is really checked either way.
+TEST_F(CliTest, RejectsAFileItMayNotRead) {
+  const fs::path f = in_ / "locked.pcd";
+  writeFile(f, validBinaryPcd());
+  fs::permissions(f, fs::perms::none);
+  std::vector<std::string> asUser;
+  if (geteuid() == 0) {
+    asUser = {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"};
+    for (fs::path d = root_; !d.empty() && d != d.root_path(); d = d.parent_path())  // nobody must reach the file
+      if ((fs::status(d).permissions() & fs::perms::others_exec) == fs::perms::none)
+        GTEST_SKIP() << d << " is closed to other users, so nobody could not even reach the file";
+  }
+  const CliRun r = runArsurf({"detect", f.string(), "-o", (out_ / "out.ply").string()}, log_, asUser);
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, f.string())) << r.err;
+  EXPECT_TRUE(contains(lower(r.err), "permission denied")) << r.err;
+  EXPECT_TRUE(listFolder(out_).empty());
+  fs::permissions(f, fs::perms::owner_all);
+}
+
+// Ten million points (the largest case), written here as a binary PCD of a floor and a wall: detected
+// with the default VCCS without running out of anything, both planes found, every point written back.
+TEST_F(CliTest, TenMillionPointsAreDetected) {
+  constexpr std::uint32_t kSide = 2236;  // two grids of 2236 x 2236: 9,999,392 points
+  const std::uint32_t n = 2 * kSide * kSide;
+  const fs::path f = in_ / "ten-million.pcd";
+  {
+    std::ofstream os(f, std::ios::binary);
+    os << pcdHeader("x y z", "4 4 4", "F F F", "1 1 1", n, 1, n, "binary");
+    std::vector<float> xyz;
+    xyz.reserve(std::size_t{3} * kSide * kSide);
+    for (int plane = 0; plane < 2; ++plane) {
+      xyz.clear();
+      for (std::uint32_t i = 0; i < kSide; ++i)
+        for (std::uint32_t j = 0; j < kSide; ++j) {
+          const float a = float(i) / float(kSide), b = float(j) / float(kSide);
+          if (plane == 0) xyz.insert(xyz.end(), {-2.0f + 4.0f * a, 1.0f, 0.5f + 3.0f * b});  // the floor, 1 m down
+          else xyz.insert(xyz.end(), {-2.0f + 4.0f * a, -1.5f + 2.5f * b, 3.5f});          // a wall 3.5 m ahead
+        }
+      os.write(reinterpret_cast<const char*>(xyz.data()), std::streamsize(xyz.size() * sizeof(float)));
+    }
+    ASSERT_TRUE(os.good());
+  }
+  const fs::path ply = out_ / "out.ply", json = out_ / "out.json";
+  const CliRun r = run({"detect", f.string(), "-o", ply.string(), "--json", json.string()});
+  fs::remove(f);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "9999392 points (9999392 valid)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "2 surfaces: 2 planes")) << r.out;
+  std::ifstream head(ply, std::ios::binary);
+  std::string header(400, '\0');
+  head.read(header.data(), std::streamsize(header.size()));
+  EXPECT_TRUE(contains(header, "element vertex 9999392")) << "every point written back";
+  fs::remove(ply);  // 200 MB
 }
 
 TEST_F(CliTest, RejectsAnEmptyPcd) {
@@ -925,7 +987,7 @@ TEST_F(CliTest, EveryInputOfTheBadCorpusIsRefusedWithAMessageAndNothingWritten) 
   }
   for (const auto& [kind, n] : cases) std::printf("corpus: %d %s inputs refused\n", n, kind.c_str());
   EXPECT_GE(cases["pcd"], 20);  // as many as make_corpus.py writes: none lost on the way
-  EXPECT_GE(cases["ply"], 14);
+  EXPECT_GE(cases["ply"], 16);
   EXPECT_GE(cases["depth"], 10);
   EXPECT_GE(cases["gltf"], 15);
 }
