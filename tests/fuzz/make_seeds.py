@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Writes the fuzz targets' seed corpus (tests/fuzz/corpus/<target>/): small valid inputs of each format, made
-here byte by byte, from which libFuzzer mutates. Run it again after changing it; the files are committed."""
+here byte by byte, from which libFuzzer mutates. Run it again after changing it; the files are committed. The
+corpus folders also hold regression_* files: inputs the fuzzers found (a crash or a hang, since fixed), kept as
+they were found, and not written by this script."""
 import os
 import struct
 import zlib

@@ -628,6 +628,21 @@ TEST_F(CliTest, AFailedRunLeavesAnExistingOutputUntouched) {
   }
 }
 
+// A disk that fills up during the export: the file size limit (ulimit -f 16, i.e. 16 KB; SIGXFSZ ignored so that a
+// write past it fails with EFBIG as on a full disk) cuts the PLY short. The error names the file, the previous
+// out.ply is intact, no temporary is left, and the JSON after it is not written.
+TEST_F(CliTest, AnExportCutShortByAFullDiskLeavesThePreviousFileIntact) {
+  const fs::path ply = out_ / "out.ply";
+  const std::string previous = "previous contents, not a PLY\n";
+  writeFile(ply, previous);
+  const CliRun r = runArsurf({"detect", kRoomInput, "-o", ply.string(), "--json", (out_ / "out.json").string()}, log_,
+                             {"sh", "-c", "trap '' XFSZ; ulimit -f 16; exec \"$0\" \"$@\""});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_TRUE(contains(r.err, ply.string() + ": writing failed")) << r.err;
+  EXPECT_TRUE(readFile(ply) == previous) << "out.ply changed after a failed export";
+  EXPECT_EQ(listFolder(out_), (std::set<std::string>{"out.ply"}));
+}
+
 // Expected: detect writes either every output it was asked for or none — a JSON path in a missing folder is refused
 // before the PLY is written.
 TEST_F(CliTest, AnUnwritableSecondOutputWritesNeither) {
