@@ -184,9 +184,11 @@ struct Viewer::State {
     return {};
   }
 
+  // Ends the stream without waiting for it: the session's threads may be inside one frame (a large frame read or
+  // ray cast, or VCCS on it), so the session is stopped and destroyed on a thread of its own. It owns its source
+  // and calls back into nothing of the viewer's.
   void closeLive() {
-    if (live) live->stop();
-    live.reset();
+    if (live) std::thread([session = std::move(live)]() mutable { session.reset(); }).detach();
     player = nullptr;
     liveFrame.reset();
   }
@@ -1132,7 +1134,7 @@ struct Viewer::State {
 };
 
 Viewer::Viewer(ViewerOptions options) : s_(std::make_unique<State>(std::move(options))) {}
-Viewer::~Viewer() = default;
+Viewer::~Viewer() { s_->closeLive(); }
 
 core::Status Viewer::init(render::GlProcLoader load) {
   auto r = render::Renderer::create(load);

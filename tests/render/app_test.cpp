@@ -336,6 +336,24 @@ TEST_F(AppReliability, CancellingAHugeCloudAnswersAtOnceAndClosingDoesNotWait) {
   EXPECT_LT(closing, 1.0) << "VCCS alone takes seconds on this cloud: the viewer must not wait for it";
 }
 
+// Closing the viewer while a live stream is inside a frame it cannot leave (the huge room's walk: each frame is
+// ray cast for about 1 s in one call, then detected) does not wait for that frame either. Joining the session's
+// threads, as the viewer did, took 0.9 s here; closing now takes about a millisecond.
+TEST_F(AppReliability, ClosingDuringAHugeLiveFrameDoesNotWait) {
+  app::SourceOptions so;
+  so.pace = app::SequencePlayer::Pace::AsFastAsPossible;
+  ASSERT_TRUE(v->openLive(app::ViewerOptions::Live{kHugeRoom, so, "", false}).ok());
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto stats = v->liveStats();
+  ASSERT_TRUE(stats.has_value());
+  ASSERT_EQ(stats->processed, 0u) << "the first frame is still being made";
+  const auto t0 = Clock::now();
+  v.reset();
+  const double closing = secondsSince(t0);
+  std::printf("closing the viewer inside a 4.9 M point live frame took %.3f s\n", closing);
+  EXPECT_LT(closing, 0.25) << "the frame takes about a second: the viewer must not wait for it";
+}
+
 // Every file of the bad-input corpus opened in the viewer: a message naming the file and what is wrong with it
 // (the word after "--" in its name), and the scene shown stays. The glTF files are AR models: placing one is
 // refused the same way and places nothing.
