@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "arsurf/core/memory.h"
@@ -79,6 +82,25 @@ void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args,
   cmd.add_option("--depth-scale", o.rgbd.depthScale, "RGB-D: metres per depth unit (default 0.001)");
 }
 
+// The option that sets each parameter core::validate names (the viewer's panel uses the same names), so that the
+// command line's message says which option to change.
+constexpr std::pair<std::string_view, std::string_view> kParamOptions[] = {
+    {"voxel resolution", "--voxel"},     {"seed resolution", "--seed-resolution"},
+    {"colour weight", "--color-weight"}, {"spatial weight", "--spatial-weight"},
+    {"normal weight", "--normal-weight"}, {"mu", "--mu"},
+    {"angle", "--angle"},                {"min supervoxels", "--min-supervoxels"},
+    {"merge angle", "--merge-angle"},    {"merge distance", "--merge-distance"},
+    {"plane RMS sigmas", "--plane-rms"}, {"plane normal spread", "--plane-spread"},
+    {"noise sigma", "--noise-sigma"},    {"threads", "--threads"},
+};
+
+std::string withOption(const std::string& message) {
+  for (const auto& [name, option] : kParamOptions)
+    if (message.size() > name.size() && message.compare(0, name.size(), name) == 0 && message[name.size()] == ' ')
+      return std::string(option) + ": " + message;
+  return message;
+}
+
 // Applies the text forms of the detection options and validates the parameters; an error message for the user, or
 // nothing when all is well.
 std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions& o) {
@@ -100,7 +122,7 @@ std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions
       args.cameraTransform == "on" ? CT::On : args.cameraTransform == "off" ? CT::Off : CT::Auto;
   using M = arsurf::core::SupervoxelParams::Method;
   o.params.supervoxels.method = args.supervoxels == "fast" ? M::Fast : M::Vccs;
-  if (auto bad = arsurf::core::validate(o.params)) return *bad;
+  if (auto bad = arsurf::core::validate(o.params)) return withOption(*bad);
   return std::nullopt;
 }
 

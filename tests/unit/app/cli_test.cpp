@@ -262,7 +262,7 @@ TEST_F(CliTest, MuOutOfRangeIsAUsageErrorNamingMuAndItsRange) {
 }
 
 // The list of parameters out of range (μ outside [0, 1], zero or negative resolutions, NaN, infinity): each
-// a usage error whose message names the parameter and its range (core::validate's), nothing written.
+// a usage error whose message names the option, the parameter and its range (core::validate's), nothing written.
 TEST_F(CliTest, ParametersOutOfRangeAreUsageErrorsNamingTheParameterAndItsRange) {
   const std::vector<std::array<std::string, 3>> cases = {
       {"--mu", "-0.1", "mu must be in [0, 1], got -0.1"},
@@ -276,7 +276,7 @@ TEST_F(CliTest, ParametersOutOfRangeAreUsageErrorsNamingTheParameterAndItsRange)
   for (const auto& [option, value, says] : cases) {
     const CliRun r = run({"detect", option, value, "-o", (out_ / "out.ply").string()});
     EXPECT_EQ(r.exitCode, 2) << option << " " << value;
-    EXPECT_TRUE(contains(r.err, says)) << option << " " << value << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, option + ": " + says)) << "names the option too: " << r.err;
   }
   EXPECT_TRUE(listFolder(out_).empty()) << "a usage error must not write anything";
 }
