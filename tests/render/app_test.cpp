@@ -306,6 +306,14 @@ class AppReliability : public ::testing::Test {
     before = v->shown();
     ASSERT_NE(before, nullptr);
   }
+  // Destroys the viewer, as closing the window does, and says how long that took.
+  double closeViewer(const char* during) {
+    const auto t0 = Clock::now();
+    v.reset();
+    const double seconds = secondsSince(t0);
+    std::printf("closing the viewer during %s took %.3f s\n", during, seconds);
+    return seconds;
+  }
   decltype(render::HeadlessContext::create(64, 64)) ctx_ = render::HeadlessContext::create(64, 64);
   std::unique_ptr<app::Viewer> v;  // after the context: it goes first
   std::shared_ptr<const core::Segmentation> before;
@@ -329,11 +337,7 @@ TEST_F(AppReliability, CancellingAHugeCloudAnswersAtOnceAndClosingDoesNotWait) {
     EXPECT_EQ(v->shownInput(), kSmallRoom) << stage;
   }
   ASSERT_EQ(v->work().jobs, 1) << "VCCS on the huge room still runs";
-  const auto t0 = Clock::now();
-  v.reset();
-  const double closing = secondsSince(t0);
-  std::printf("closing the viewer while VCCS ran on 4.9 M points took %.3f s\n", closing);
-  EXPECT_LT(closing, 1.0) << "VCCS alone takes seconds on this cloud: the viewer must not wait for it";
+  EXPECT_LT(closeViewer("VCCS on 4.9 M points"), 1.0) << "VCCS alone takes seconds on this cloud: the viewer must not wait for it";
 }
 
 // Closing the viewer while a live stream is inside a frame it cannot leave (the huge room's walk: each frame is
@@ -347,11 +351,7 @@ TEST_F(AppReliability, ClosingDuringAHugeLiveFrameDoesNotWait) {
   const auto stats = v->liveStats();
   ASSERT_TRUE(stats.has_value());
   ASSERT_EQ(stats->processed, 0u) << "the first frame is still being made";
-  const auto t0 = Clock::now();
-  v.reset();
-  const double closing = secondsSince(t0);
-  std::printf("closing the viewer inside a 4.9 M point live frame took %.3f s\n", closing);
-  EXPECT_LT(closing, 0.25) << "the frame takes about a second: the viewer must not wait for it";
+  EXPECT_LT(closeViewer("a 4.9 M point live frame"), 0.25) << "the frame takes about a second: the viewer must not wait for it";
 }
 
 // Every file of the bad-input corpus opened in the viewer: a message naming the file and what is wrong with it
