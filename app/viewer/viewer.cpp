@@ -303,7 +303,9 @@ struct Viewer::State {
     if (!out) return;
     if (!out->ok) {
       if (out->error != "cancelled") {
-        message = out->request.input + ": " + out->error;
+        // The readers' errors already start with the file's name; the detector's ("supervoxels: …") do not.
+        const std::string& input = out->request.input;
+        message = out->error.rfind(input + ": ", 0) == 0 ? out->error : input + ": " + out->error;
         messageIsError = true;
       } else if (out->generation == lastGeneration) {
         message = "cancelled; the previous scene stays";

@@ -377,6 +377,8 @@ TEST_F(AppReliability, EveryBadInputOfTheCorpusIsAMessageAndTheSceneStays) {
       ASSERT_TRUE(v->settle(120.0)) << e.path();
       const std::string m = v->message();
       EXPECT_NE(m.find(e.path().filename().string()), std::string::npos) << e.path() << ": " << m;
+      const std::string twice = e.path().string() + ": " + e.path().string();
+      EXPECT_NE(m.rfind(twice, 0), 0u) << "the file is named once: " << m;
       EXPECT_NE(m.find(word), std::string::npos) << e.path() << ": " << m;
       EXPECT_EQ(v->shown(), before) << e.path();
       EXPECT_EQ(v->shownInput(), kSmallRoom) << e.path();
