@@ -1,6 +1,7 @@
 // parseNumbers: strict, locale-free (std::from_chars) parsing of comma-separated numbers.
 #include "arsurf/core/parse.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -41,6 +42,17 @@ std::string formatNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
+}
+
+std::string quoted(std::string_view text, std::size_t max) {
+  std::string out = "'";
+  const std::size_t shown = std::min(text.size(), max);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    out += (c >= 0x20 && c < 0x7f) ? static_cast<char>(c) : '?';
+  }
+  if (shown < text.size()) return out + "…' (" + std::to_string(text.size()) + " characters)";
+  return out + "'";
 }
 
 }  // namespace arsurf::core

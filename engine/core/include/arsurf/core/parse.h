@@ -21,4 +21,9 @@ std::string formatVector(const Eigen::Vector3f& v);
 // The shortest form of a number (%g): "0.5", "0.05", "1e+03".
 std::string formatNumber(double v);
 
+// Text from an input, quoted for a message: in single quotes, bytes that are not printable ASCII shown as '?'
+// (a file's escape sequences must not reach the terminal), and cut to its first `max` characters with the total
+// given when longer: 'abc…' (10485760 characters). A line of a hostile file is never quoted whole.
+std::string quoted(std::string_view text, std::size_t max = 64);
+
 }  // namespace arsurf::core
