@@ -12,7 +12,7 @@ target_compile_options(arsurf_imgui_gl PRIVATE -include glad/gl.h)
 target_link_libraries(arsurf_imgui_gl PUBLIC PkgConfig::IMGUI arsurf_glad)
 
 # The viewer without main(): the worker and panels, linked by the executable and by the viewer tests.
-add_library(arsurf_viewer STATIC input.cpp live/frame_source.cpp live/live_session.cpp viewer/detection_worker.cpp viewer/history.cpp
+add_library(arsurf_viewer STATIC input.cpp live/frame_source.cpp live/live_session.cpp viewer/detection_worker.cpp viewer/history.cpp viewer/model_loader.cpp
                                  viewer/navigation.cpp viewer/viewer.cpp viewer/window.cpp)
 target_include_directories(arsurf_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arsurf_viewer PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::ar arsurf::nav arsurf::render

@@ -92,6 +92,9 @@ int runLive(const LiveCommandOptions& o);
 // Prints "arsurf: error: <message>" to stderr and returns 1.
 int fail(const std::string& message);
 
+// The extension of `path` in lower case with its dot (".ply"), "" when there is none.
+std::string lowerExtension(const std::string& path);
+
 // The camera a --camera option names for `cloud`: auto (the sensor's view for organized clouds, else fit), sensor,
 // fit, or an explicit "eye=…;target=…" camera.
 core::Result<render::Camera> chooseCamera(const std::string& spec, const core::Cloud& cloud);
@@ -108,12 +111,12 @@ struct LoadedScene {
 };
 core::Result<LoadedScene> loadAndDetect(const DetectOptions& o, const std::string& cameraSpec);
 
-// Draws `scene` off screen (OSMesa) and writes the picture to `png`.
-core::Status drawOffscreen(const render::Scene& scene, const render::Camera& camera, const render::ViewOptions& view,
-                           int width, int height, const std::string& png);
+// Draws `scene` off screen (OSMesa): the picture, to be written with the command's other outputs.
+core::Result<core::Image> drawOffscreen(const render::Scene& scene, const render::Camera& camera,
+                                        const render::ViewOptions& view, int width, int height);
 
 // An AR screenshot: `scene` with `overlays` on top, in the cloud's colours (labels when it has none), no legend.
-core::Status drawAugmented(render::Scene scene, std::shared_ptr<const render::Overlays> overlays,
-                           const render::Camera& camera, int width, int height, const std::string& png);
+core::Result<core::Image> drawAugmented(render::Scene scene, std::shared_ptr<const render::Overlays> overlays,
+                                        const render::Camera& camera, int width, int height);
 
 }  // namespace arsurf::app

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "arsurf/io/cloud_io.h"
+#include "arsurf/io/outputs.h"
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/segment/pipeline.h"
 #include "commands.h"
@@ -17,13 +18,13 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+}  // namespace
+
 std::string lowerExtension(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return e;
 }
-
-}  // namespace
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "arsurf: error: %s\n", message.c_str());
@@ -31,18 +32,13 @@ int fail(const std::string& message) {
 }
 
 int runDetect(const DetectOptions& o) {
-  // Refuse an output we cannot write before spending time on detection.
+  // Both outputs are claimed before any work: a run never spends its time and then fails to write, and never
+  // leaves one output of the pair behind because the other could not be written.
+  io::OutputSet outputs;
   if (!o.out.empty() && lowerExtension(o.out) != ".ply" && lowerExtension(o.out) != ".pcd")
     return fail(o.out + ": unknown output format '" + lowerExtension(o.out) + "' (use .ply or .pcd)");
-
-  // Both outputs' folders must exist before anything is written, so that a run never leaves one output of the
-  // pair behind because the other could not be written (each file itself is written atomically).
-  for (const std::string& out : {o.out, o.json}) {
-    if (out.empty()) continue;
-    const std::filesystem::path dir = std::filesystem::absolute(out).parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) return fail(out + ": the folder " + dir.string() + " does not exist");
-  }
+  for (const std::string& out : {o.out, o.json})
+    if (auto s = outputs.claim(out); !s) return fail(s.error().message);
 
   auto t0 = std::chrono::steady_clock::now();
   auto cloud = loadInput(o.input, o.rgbd);
@@ -75,26 +71,27 @@ int runDetect(const DetectOptions& o) {
   for (const auto& t : seg.timings) std::printf(" %s %.1f,", t.stage.c_str(), t.ms);
   std::printf(" total %.1f\n", seg.totalMs());
 
-  double writeMs = 0.0;
+  t0 = std::chrono::steady_clock::now();
   if (!o.out.empty()) {
-    t0 = std::chrono::steady_clock::now();
-    if (auto s = io::writeLabelled(o.out, c, seg); !s) return fail(s.error().message);
-    writeMs += msSince(t0);
-    std::printf("wrote %s\n", o.out.c_str());
+    auto writer = io::labelledCloud(o.out, c, seg);
+    if (!writer) return fail(writer.error().message);
+    if (auto s = outputs.write(o.out, writer.value()); !s) return fail(s.error().message);
   }
   if (!o.json.empty()) {
-    t0 = std::chrono::steady_clock::now();
     io::DetectionInfo info{o.input, std::string(core::toString(o.params.supervoxels.method)), c.size(), valid};
-    if (auto s = io::writeSurfacesJson(o.json, info, o.params, seg); !s) return fail(s.error().message);
-    writeMs += msSince(t0);
-    std::printf("wrote %s\n", o.json.c_str());
+    if (auto s = outputs.write(o.json, io::textWriter(io::surfacesJson(info, o.params, seg))); !s)
+      return fail(s.error().message);
   }
+  if (auto s = outputs.commit(); !s) return fail(s.error().message);
+  const double writeMs = msSince(t0);
+  for (const std::string& out : {o.out, o.json})
+    if (!out.empty()) std::printf("wrote %s\n", out.c_str());
   if (o.timings) {
     std::printf("%-12s %10s\n", "stage", "ms");
     std::printf("%-12s %10.2f\n", "load", loadMs);
     for (const auto& t : seg.timings) std::printf("%-12s %10.2f\n", t.stage.c_str(), t.ms);
     std::printf("%-12s %10.2f\n", "detect", seg.totalMs());
-    if (writeMs > 0.0) std::printf("%-12s %10.2f\n", "write", writeMs);
+    if (!o.out.empty() || !o.json.empty()) std::printf("%-12s %10.2f\n", "write", writeMs);
   }
   return 0;
 }

@@ -12,7 +12,7 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "arsurf/io/cloud_io.h"
+#include "arsurf/io/outputs.h"
 #include "commands.h"
 #include "live/live_session.h"
 
@@ -21,6 +21,7 @@ namespace arsurf::app {
 namespace {
 
 std::atomic<bool> interrupted{false};
+constexpr std::size_t kShownSkips = 20;
 extern "C" void onInterrupt(int) { interrupted.store(true); }
 
 double percentile(std::vector<double> v, double q) {
@@ -41,19 +42,27 @@ nlohmann::json frameJson(const LiveFrame& f) {
           {"latency_ms", f.latencyMs}, {"detect_ms", f.detectMs},      {"surfaces", std::move(surfaces)}};
 }
 
+// The folder --record made, when this run made it and recorded nothing into it.
+void removeIfEmptyAndNew(const std::string& folder, bool existed) {
+  std::error_code ec;
+  if (folder.empty() || existed || !std::filesystem::is_directory(folder, ec)) return;
+  if (std::filesystem::is_empty(folder, ec)) std::filesystem::remove(folder, ec);
+}
+
 }  // namespace
 
 int runLive(const LiveCommandOptions& o) {
-  if (!o.json.empty()) {
-    const std::filesystem::path dir = std::filesystem::absolute(o.json).parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) return fail(o.json + ": the folder " + dir.string() + " does not exist");
-  }
+  // The report is claimed before the stream starts (and before --record makes its folder), so that a report that
+  // cannot be written stops the run before anything is recorded.
+  io::OutputSet outputs;
+  if (auto s = outputs.claim(o.json); !s) return fail(s.error().message);
   SourceOptions so;
   so.rgbd = o.detect.rgbd;
   so.fps = o.fps;
   so.pace = o.rate == "max" ? SequencePlayer::Pace::AsFastAsPossible : SequencePlayer::Pace::RealTime;
   so.loop = o.loop;
+  std::error_code ec;
+  const bool recordFolderExisted = !o.record.empty() && std::filesystem::exists(o.record, ec);
   auto source = openSource(o.detect.input, so);
   if (!source) return fail(source.error().message);
   const std::string described = source.value()->describe();
@@ -84,7 +93,13 @@ int runLive(const LiveCommandOptions& o) {
     lastAnswer = now;
     if (o.frames > 0 && count >= std::uint64_t(o.frames)) done.notify_all();
   };
-  lo.onSkipped = [](const std::string& m) { std::fprintf(stderr, "arsurf: warning: %s (frame skipped)\n", m.c_str()); };
+  // The first skipped frames are each said; past kShownSkips (a folder of 5,000 broken files) the count at the end
+  // says the rest.
+  std::size_t skips = 0;
+  lo.onSkipped = [&skips](const std::string& m) {
+    if (++skips <= kShownSkips) std::fprintf(stderr, "arsurf: warning: %s (frame skipped)\n", m.c_str());
+    if (skips == kShownSkips) std::fprintf(stderr, "arsurf: warning: further skipped frames are counted, not shown\n");
+  };
   auto session = LiveSession::start(std::move(source.value()), std::move(lo));
   if (!session) return fail(session.error().message);
   std::printf("live: %s\n", described.c_str());
@@ -117,7 +132,14 @@ int runLive(const LiveCommandOptions& o) {
               static_cast<unsigned long long>(st.skipped), keys.size());
   if (!o.record.empty()) std::printf("recorded %llu frames into %s\n", static_cast<unsigned long long>(st.received), o.record.c_str());
   const bool recordingFailed = st.endMessage.rfind("recording stopped", 0) == 0;
-  if (recordingFailed) std::fprintf(stderr, "arsurf: error: %s\n", st.endMessage.c_str());
+  if (recordingFailed) return fail(st.endMessage);
+  if (count == 0) {
+    removeIfEmptyAndNew(o.record, recordFolderExisted);  // a failed run leaves no empty recording behind
+    return fail(o.detect.input + ": no frame could be processed" +
+                (!st.endMessage.empty() && st.endMessage != "stopped" ? ": " + st.endMessage
+                 : st.errors.empty()                                 ? std::string()
+                                                                     : " (last: " + st.errors.back() + ")"));
+  }
 
   if (!o.json.empty()) {
     nlohmann::json j = {{"source", o.detect.input},
@@ -135,12 +157,10 @@ int runLive(const LiveCommandOptions& o) {
                           {"detect_ms_median", percentile(detects, 0.5)},
                           {"surface_ids", keys.size()}}},
                         {"errors", st.errors}};
-    if (auto s = io::writeTextAtomically(o.json, j.dump(1) + "\n"); !s) return fail(s.error().message);
+    if (auto s = outputs.write(o.json, io::textWriter(j.dump(1) + "\n")); !s) return fail(s.error().message);
+    if (auto s = outputs.commit(); !s) return fail(s.error().message);
     std::printf("wrote %s\n", o.json.c_str());
   }
-  if (recordingFailed) return 1;
-  if (count == 0) return fail(o.detect.input + ": no frame could be processed" +
-                              (st.errors.empty() ? std::string() : " (last: " + st.errors.back() + ")"));
   return 0;
 }
 

@@ -1,6 +1,8 @@
 // arsurf: the command line — `arsurf detect`, `arsurf eval`, `arsurf render` — parsed with CLI11.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -10,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "arsurf/core/limits.h"
 #include "arsurf/core/memory.h"
 #include "arsurf/core/parse.h"
 #include "arsurf/render/camera.h"
@@ -117,6 +120,10 @@ std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions
     else
       return "--intrinsics takes fx,fy,cx,cy or a file, got '" + args.intrinsics + "'";
   }
+  // The camera's values in the ranges every real camera lies in (io::validate: a focal length of 10^-30 px or a depth
+  // unit of 10^30 m puts points where no octree can hold them), named by the option that set them.
+  if (auto bad = arsurf::io::validate(o.rgbd))
+    return (bad->rfind("depth scale", 0) == 0 ? "--depth-scale: " : "--intrinsics: ") + *bad;
   using CT = arsurf::core::SupervoxelParams::CameraTransform;
   o.params.supervoxels.cameraTransform =
       args.cameraTransform == "on" ? CT::On : args.cameraTransform == "off" ? CT::Off : CT::Auto;
@@ -126,16 +133,47 @@ std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions
   return std::nullopt;
 }
 
-// --width/--height of a picture: each in min..16384 pixels.
+// --width/--height of a picture: each in min..16384 pixels, and 2^25 pixels in all (core::limits).
 std::optional<std::string> sizeError(int width, int height, int min) {
-  if (width >= min && height >= min && width <= 16384 && height <= 16384) return std::nullopt;
-  return "--width and --height must be in " + std::to_string(min) + "..16384 pixels";
+  using namespace arsurf::core::limits;
+  if (!(width >= min && height >= min && width <= kMaxPictureSide && height <= kMaxPictureSide))
+    return "--width and --height must be in " + std::to_string(min) + ".." + std::to_string(kMaxPictureSide) +
+           " pixels";
+  if (std::uint64_t(width) * std::uint64_t(height) > kMaxPicturePixels)
+    return "--width x --height is " + std::to_string(std::uint64_t(width) * std::uint64_t(height)) +
+           " pixels, more than the " + std::to_string(kMaxPicturePixels) + " (8192 x 4096) a picture may have";
+  return std::nullopt;
 }
 
-}  // namespace
+// Every number option of `cmd` and its subcommands refuses what its type would silently take: NaN and infinities
+// for the real ones (`--yaw nan` made a placement of NaNs), and a minus sign for the unsigned ones (strtoull reads
+// "-1" as 2^64 - 1, so `--seed -1` became 18446744073709551615). Each parameter's own range is checked later.
+void refuseSilentNumbers(CLI::App& cmd) {
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() && !std::isfinite(v)) return "'" + text + "' is not a finite number";
+        return {};
+      },
+      "");
+  const CLI::Validator unsignedNumber(
+      [](std::string& text) -> std::string {
+        const auto first = text.find_first_not_of(" \t");
+        if (first != std::string::npos && text[first] == '-') return "'" + text + "' is negative; a count or seed is >= 0";
+        return {};
+      },
+      "");
+  for (CLI::Option* opt : cmd.get_options()) {
+    const std::string type = opt->get_type_name();
+    if (type.rfind("FLOAT", 0) == 0) opt->check(finite);
+    if (type.rfind("UINT", 0) == 0) opt->check(unsignedNumber);
+  }
+  for (CLI::App* sub : cmd.get_subcommands([](CLI::App*) { return true; })) refuseSilentNumbers(*sub);
+}
 
-int main(int argc, char** argv) {
-  arsurf::core::keepFreedMemory();
+// The command line itself; main() below only turns what escapes it into a message.
+int runCommandLine(int argc, char** argv) {
   CLI::App app{"arsurf — finds the planar and curved surfaces of the real world in 3-D point clouds.", "arsurf"};
   app.set_version_flag("--version", std::string(ARSURF_VERSION));
   app.require_subcommand(0, 1);
@@ -279,6 +317,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   liveCmd->footer(builtinList());
 
+  refuseSilentNumbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -311,7 +350,7 @@ int main(int argc, char** argv) {
   }
   if (app.get_subcommands().empty()) {
     if (auto bad = sizeError(shot.width, shot.height, 64)) return usage(*bad);
-    if (shot.frames < 1) return usage("--frames must be at least 1");
+    if (shot.frames < 1 || shot.frames > 600) return usage("--frames must be in 1..600");
     if (offscreen && shot.path.empty()) return usage("--offscreen needs --screenshot PNG");
     for (const auto& c : clicks) {
       const auto xy = arsurf::core::parseNumbers(c, 2);
@@ -387,4 +426,23 @@ int main(int argc, char** argv) {
     return arsurf::app::runEval(eval);
   }
   return 2;
+}
+
+}  // namespace
+
+// Every exception that escapes a command — out of memory above all, or one from a library that its caller did not
+// expect — is an "arsurf: error:" and exit 1, never an abort. The commands catch what they can name (the file,
+// the stage) themselves; this is the last net.
+int main(int argc, char** argv) {
+  arsurf::core::keepFreedMemory();
+  try {
+    return runCommandLine(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "arsurf: error: out of memory (the input asks for more than this machine can give)\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "arsurf: error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "arsurf: error: an unknown exception stopped the run\n");
+  }
+  return 1;
 }

@@ -4,7 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "arsurf/core/parse.h"
-#include "arsurf/io/cloud_io.h"
+#include "arsurf/io/outputs.h"
+#include "arsurf/io/png.h"
 #include "arsurf/nav/display.h"
 #include "arsurf/scene/models.h"
 #include "commands.h"
@@ -18,6 +19,9 @@ nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 int runPath(const PathOptions& o) {
+  io::OutputSet outputs;  // both outputs claimed first: written together or not at all
+  for (const std::string& out : {o.json, o.screenshot})
+    if (auto st = outputs.claim(out); !st) return fail(st.error().message);
   auto point = [](const std::string& text, const char* what) -> core::Result<Eigen::Vector3f> {
     const auto v = core::parseVector3(text);
     if (!v) return core::Error{std::string(what) + " takes x,y,z in metres, got '" + text + "'"};
@@ -97,12 +101,7 @@ int runPath(const PathOptions& o) {
     j["params"] = {{"voxel_m", params.voxelM}, {"max_slope_deg", params.maxSlopeDeg},
                    {"agent_height_m", params.agentHeightM}, {"agent_radius_m", params.agentRadiusM},
                    {"step_height_m", params.stepHeightM}, {"slope_penalty", params.slopePenalty}};
-    auto st = io::writeAtomically(o.json, [&](std::ostream& os) -> core::Status {
-      os << j.dump(1) << "\n";
-      return {};
-    }, false);
-    if (!st) return fail(st.error().message);
-    std::printf("wrote %s\n", o.json.c_str());
+    if (auto st = outputs.write(o.json, io::textWriter(j.dump(1) + "\n")); !st) return fail(st.error().message);
   }
   if (!o.screenshot.empty()) {
     auto overlays = std::make_shared<render::Overlays>();
@@ -116,9 +115,13 @@ int runPath(const PathOptions& o) {
     if (smooth) overlays->paths.push_back({nav::pathPoints(map, *smooth), {255, 196, 36}, 5.0f});
     overlays->markers.push_back({map.graph.position[*start], {80, 220, 255}, 16.0f});
     overlays->markers.push_back({map.graph.position[*goal], path ? core::Rgb{255, 90, 60} : core::Rgb{255, 0, 0}, 16.0f});
-    if (auto st = drawAugmented(detected, overlays, camera, o.width, o.height, o.screenshot); !st)
-      return fail(st.error().message);
+    auto picture = drawAugmented(detected, overlays, camera, o.width, o.height);
+    if (!picture) return fail(picture.error().message);
+    if (auto st = outputs.write(o.screenshot, io::pngWriter(picture.value())); !st) return fail(st.error().message);
   }
+  if (auto st = outputs.commit(); !st) return fail(st.error().message);
+  for (const std::string& out : {o.json, o.screenshot})
+    if (!out.empty()) std::printf("wrote %s\n", out.c_str());
   return path ? 0 : 1;
 }
 

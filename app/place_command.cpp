@@ -7,6 +7,8 @@
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/core/parse.h"
 #include "arsurf/io/gltf_writer.h"
+#include "arsurf/io/outputs.h"
+#include "arsurf/io/png.h"
 #include "arsurf/segment/description.h"
 #include "commands.h"
 #include "input.h"
@@ -14,6 +16,13 @@
 namespace arsurf::app {
 
 int runPlace(const PlaceOptions& o) {
+  // Every output claimed first: all are written, or (a failure anywhere) none.
+  io::OutputSet outputs;
+  if (!o.out.empty() && lowerExtension(o.out) != ".glb") return fail(o.out + ": the AR scene is written as .glb");
+  if (!o.cloudOut.empty() && lowerExtension(o.cloudOut) != ".ply" && lowerExtension(o.cloudOut) != ".pcd")
+    return fail(o.cloudOut + ": unknown output format '" + lowerExtension(o.cloudOut) + "' (use .ply or .pcd)");
+  for (const std::string& out : {o.out, o.cloudOut, o.screenshot})
+    if (auto st = outputs.claim(out); !st) return fail(st.error().message);
   std::optional<Eigen::Vector3f> at;
   if (!o.at.empty()) {
     at = core::parseVector3(o.at);
@@ -54,15 +63,20 @@ int runPlace(const PlaceOptions& o) {
               p.pointsFitted, 1000.0 * double(p.rmsM), p.local ? " (local fit around the point)" : "");
 
   const Eigen::Matrix4f pose = ar::modelPose(*model, p, o.heightM, o.yawDeg);
+  std::vector<std::string> wrote;
+  const io::GlbScene glb{cloud.get(), seg.get(), {{&model.value(), pose}}};
   if (!o.out.empty()) {
-    io::GlbScene glb{cloud.get(), seg.get(), {{&model.value(), pose}}};
-    if (auto st = io::writeGlb(o.out, glb); !st) return fail(st.error().message);
-    std::printf("wrote %s (the cloud with its labels and the placed model)\n", o.out.c_str());
+    if (auto st = outputs.write(o.out, io::glbWriter(glb)); !st) return fail(st.error().message);
+    wrote.push_back(o.out + " (the cloud with its labels and the placed model)");
   }
   if (!o.cloudOut.empty()) {
     // The paper's advice (METHOD.md §6): add points to sparse clouds, reproject RGB on dense (organized) ones.
     const bool combineMode = o.mode == "combine" || (o.mode == "auto" && !cloud->organized());
     const ar::ModelSamples samples = ar::sampleModel(*model, pose);
+    const std::string note = samples.spacingM > 0.0041f
+                                 ? "; the model's surface sampled every " + core::formatNumber(1000.0 * double(samples.spacingM)) +
+                                       " mm, not 4, to stay within " + std::to_string(ar::kMaxModelSamples) + " samples"
+                                 : std::string();
     if (combineMode) {
       const core::Cloud aug = ar::combine(*cloud, samples);
       core::Segmentation labels;  // the real points keep their surfaces; the model's samples are one more label
@@ -71,23 +85,33 @@ int runPlace(const PlaceOptions& o) {
       const auto modelLabel = static_cast<std::uint32_t>(seg->surfaces.size() + 1);
       labels.labels.resize(aug.size(), modelLabel);
       labels.curvature.resize(aug.size(), 0.0f);
-      if (auto st = io::writeLabelled(o.cloudOut, aug, labels); !st) return fail(st.error().message);
-      std::printf("wrote %s (combine: %zu model points added as label %u)\n", o.cloudOut.c_str(),
-                  samples.positions.size(), modelLabel);
+      auto writer = io::labelledCloud(o.cloudOut, aug, labels);
+      if (!writer) return fail(writer.error().message);
+      if (auto st = outputs.write(o.cloudOut, writer.value()); !st) return fail(st.error().message);
+      wrote.push_back(o.cloudOut + " (combine: " + std::to_string(samples.positions.size()) +
+                      " model points added as label " + std::to_string(modelLabel) + note + ")");
     } else {
       std::size_t changed = 0;
       const core::Cloud aug = ar::reproject(*cloud, samples, 0.02f, &changed);
-      if (auto st = io::writeLabelled(o.cloudOut, aug, *seg); !st) return fail(st.error().message);
-      std::printf("wrote %s (reproject: %zu points within 2 cm of the model took its colours)\n", o.cloudOut.c_str(),
-                  changed);
+      auto writer = io::labelledCloud(o.cloudOut, aug, *seg);
+      if (!writer) return fail(writer.error().message);
+      if (auto st = outputs.write(o.cloudOut, writer.value()); !st) return fail(st.error().message);
+      wrote.push_back(o.cloudOut + " (reproject: " + std::to_string(changed) +
+                      " points within 2 cm of the model took its colours" + note + ")");
     }
   }
+  std::optional<core::Image> picture;
   if (!o.screenshot.empty()) {
     auto overlays = std::make_shared<render::Overlays>();
-    overlays->models.push_back({std::make_shared<const core::Model>(std::move(model.value())), pose});
-    if (auto st = drawAugmented(detected, overlays, camera, o.width, o.height, o.screenshot); !st)
-      return fail(st.error().message);
+    overlays->models.push_back({std::make_shared<const core::Model>(model.value()), pose});
+    auto drawn = drawAugmented(detected, overlays, camera, o.width, o.height);
+    if (!drawn) return fail(drawn.error().message);
+    picture = std::move(drawn.value());
+    if (auto st = outputs.write(o.screenshot, io::pngWriter(*picture)); !st) return fail(st.error().message);
+    wrote.push_back(o.screenshot);
   }
+  if (auto st = outputs.commit(); !st) return fail(st.error().message);
+  for (const auto& w : wrote) std::printf("wrote %s\n", w.c_str());
   return 0;
 }
 

@@ -38,28 +38,25 @@ core::Result<LoadedScene> loadAndDetect(const DetectOptions& o, const std::strin
   return LoadedScene{std::move(detected.value()), camera.value()};
 }
 
-core::Status drawAugmented(render::Scene scene, std::shared_ptr<const render::Overlays> overlays,
-                           const render::Camera& camera, int width, int height, const std::string& png) {
+core::Result<core::Image> drawAugmented(render::Scene scene, std::shared_ptr<const render::Overlays> overlays,
+                                        const render::Camera& camera, int width, int height) {
   render::ViewOptions view;
   view.color = scene.cloud && scene.cloud->hasColors() ? render::ColorMode::Rgb : render::ColorMode::Labels;
   view.legend = false;
   view.pointSizePx = 2.0f;
   scene.overlays = std::move(overlays);
-  return drawOffscreen(scene, camera, view, width, height, png);
+  return drawOffscreen(scene, camera, view, width, height);
 }
 
-core::Status drawOffscreen(const render::Scene& scene, const render::Camera& camera, const render::ViewOptions& view,
-                           int width, int height, const std::string& png) {
+core::Result<core::Image> drawOffscreen(const render::Scene& scene, const render::Camera& camera,
+                                        const render::ViewOptions& view, int width, int height) {
   auto context = render::HeadlessContext::create(width, height);
   if (!context) return context.error();
   auto renderer = render::Renderer::create(render::HeadlessContext::procLoader());
   if (!renderer) return renderer.error();
   renderer.value()->setScene(scene);
-  if (auto s = renderer.value()->draw(camera, view, width, height); !s) return s;
-  if (auto s = io::writePng(png, renderer.value()->readPixels()); !s) return s;
-  std::printf("wrote %s (%dx%d, camera %s; %s)\n", png.c_str(), width, height, camera.toString().c_str(),
-              renderer.value()->glRenderer().c_str());
-  return {};
+  if (auto s = renderer.value()->draw(camera, view, width, height); !s) return s.error();
+  return renderer.value()->readPixels();
 }
 
 core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud, const DetectOptions& o) {
@@ -78,9 +75,8 @@ int runRender(const RenderOptions& o) {
   auto view = render::parseViews(o.view);
   if (!view) return fail("--view: " + view.error().message);
   view->pointSizePx = o.pointSize;
-  const std::filesystem::path dir = std::filesystem::absolute(o.out).parent_path();
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) return fail(o.out + ": the folder " + dir.string() + " does not exist");
+  io::OutputSet outputs;
+  if (auto s = outputs.claim(o.out); !s) return fail(s.error().message);
 
   auto loaded = loadInput(o.detect.input, o.detect.rgbd);
   if (!loaded) return fail(loaded.error().message);
@@ -98,8 +94,11 @@ int runRender(const RenderOptions& o) {
                 scene.segmentation->surfaces.size(), scene.supervoxels->size(), scene.segmentation->totalMs());
   }
 
-  if (auto s = drawOffscreen(scene, camera.value(), view.value(), o.width, o.height, o.out); !s)
-    return fail(s.error().message);
+  auto picture = drawOffscreen(scene, camera.value(), view.value(), o.width, o.height);
+  if (!picture) return fail(picture.error().message);
+  if (auto s = outputs.write(o.out, io::pngWriter(picture.value())); !s) return fail(s.error().message);
+  if (auto s = outputs.commit(); !s) return fail(s.error().message);
+  std::printf("wrote %s (%dx%d, camera %s)\n", o.out.c_str(), o.width, o.height, camera->toString().c_str());
   return 0;
 }
 

@@ -1,9 +1,12 @@
 // The frame sources: a recording's player with its clock and controls, a device's hand-over, and openSource.
 #include "frame_source.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "arsurf/core/limits.h"
+#include "arsurf/core/parse.h"
 #include "arsurf/scene/builtin.h"
 
 namespace arsurf::app {
@@ -24,11 +27,25 @@ std::string rate(double fps) {
 // --- SequencePlayer ---------------------------------------------------------------------------------------------
 
 SequencePlayer::SequencePlayer(io::Sequence sequence, Pace pace, bool loop)
-    : sequence_(std::move(sequence)), pace_(pace), loop_(loop) {}
+    : sequence_(std::move(sequence)), pace_(pace), loop_(loop) {
+  // The recording's times with every gap longer than kMaxFrameGapSeconds (a paused recording: 1,000 s between two
+  // frames would be 1,000 s of a window that seems hung) cut to that long.
+  playTime_.resize(sequence_.size(), 0.0);
+  for (std::size_t k = 1; k < sequence_.size(); ++k) {
+    const double gap = sequence_.frame(k).time - sequence_.frame(k - 1).time;
+    if (gap > core::limits::kMaxFrameGapSeconds) ++shortenedGaps_;
+    playTime_[k] = playTime_[k - 1] + std::min(gap, core::limits::kMaxFrameGapSeconds);
+  }
+}
 
 std::string SequencePlayer::describe() const {
+  std::string gaps;
+  if (shortenedGaps_ > 0 && pace_ == Pace::RealTime)
+    gaps = ", " + std::to_string(shortenedGaps_) + (shortenedGaps_ == 1 ? " pause" : " pauses") + " longer than " +
+           core::formatNumber(core::limits::kMaxFrameGapSeconds) + " s played as " +
+           core::formatNumber(core::limits::kMaxFrameGapSeconds) + " s";
   return sequence_.name() + " (" + std::to_string(sequence_.size()) + " frames, " + rate(sequence_.frameRate()) +
-         (pace_ == Pace::AsFastAsPossible ? ", played as fast as possible" : "") + ")";
+         (pace_ == Pace::AsFastAsPossible ? ", played as fast as possible" : "") + gaps + ")";
 }
 
 SourceEvent SequencePlayer::next() {
@@ -52,12 +69,14 @@ SourceEvent SequencePlayer::next() {
       loaded.emplace(k, std::move(cloud));
       if (epoch_ != epoch) continue;  // a control meanwhile: look again (the load is kept while k is still next)
     }
-    if (pace_ == Pace::RealTime && !paused_) {
+    // A frame that could not be read is reported at once rather than at its time: a folder of 5,000 broken
+    // frames says so in a moment, not after their 167 s of recorded time.
+    if (pace_ == Pace::RealTime && !paused_ && loaded->second.ok()) {
       // Frame k is due at the anchor plus its recorded time after the anchor frame. Behind by more than kMaxLag
       // (slow loads), the clock carries on from now rather than rushing to catch up.
       const auto now = Clock::now();
       if (!anchor_ || k < anchorFrame_) anchor_ = now, anchorFrame_ = k;
-      const double after = sequence_.frame(k).time - sequence_.frame(anchorFrame_).time;
+      const double after = playTime_[k] - playTime_[anchorFrame_];
       auto due = *anchor_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(after));
       if (due + kMaxLag < now) anchor_ = due = now, anchorFrame_ = k;
       const std::uint64_t epoch = epoch_;
@@ -74,10 +93,15 @@ SourceEvent SequencePlayer::next() {
   e.frame.name = sequence_.frame(k).name;
   e.frame.time = sequence_.frame(k).time;
   if (!loaded->second) {
+    // A whole lap of frames none of which could be read: a looping recording would report them for ever.
+    if (++unreadable_ >= sequence_.size())
+      return {SourceEvent::Kind::End, {}, "none of the recording's " + std::to_string(sequence_.size()) +
+                                              " frames could be read (the last: " + loaded->second.error().message + ")"};
     e.kind = SourceEvent::Kind::Skipped;
     e.message = loaded->second.error().message;
     return e;
   }
+  unreadable_ = 0;
   e.kind = SourceEvent::Kind::Frame;
   e.frame.cloud = std::make_shared<const core::Cloud>(std::move(loaded->second.value()));
   return e;

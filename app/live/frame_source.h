@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "arsurf/core/cloud.h"
 #include "arsurf/io/cloud_io.h"
@@ -45,8 +46,10 @@ class FrameSource {
 };
 
 // A recorded sequence, played from frame 0. Real time: frame k is due at its recorded time after the start (a slow
-// load delays it, and the clock then carries on from there rather than rushing to catch up). As fast as possible:
-// each frame as soon as asked for.
+// load delays it, and the clock then carries on from there rather than rushing to catch up), except that a pause in
+// the recording longer than core::limits::kMaxFrameGapSeconds is played as that long, and a frame that cannot be
+// read is reported at once. As fast as possible: each frame as soon as asked for. A whole lap of frames that cannot
+// be read ends the stream (with why), rather than looping over them for ever.
 class SequencePlayer final : public FrameSource {
  public:
   enum class Pace { RealTime, AsFastAsPossible };
@@ -86,6 +89,9 @@ class SequencePlayer final : public FrameSource {
   // The real-time clock: frame `anchorFrame_` was (or is) due at `anchor_`.
   std::optional<Clock::time_point> anchor_;
   std::size_t anchorFrame_ = 0;
+  std::vector<double> playTime_;   // s: each frame's time as played (long pauses shortened)
+  std::size_t shortenedGaps_ = 0;
+  std::size_t unreadable_ = 0;     // frames in a row that could not be read
 };
 
 // A device (io::Device), its frames handed over from its own thread; the newest one wins.

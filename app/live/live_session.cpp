@@ -1,6 +1,8 @@
 // LiveSession: the reader and detection threads and the one-frame hand-over between them.
 #include "live_session.h"
 
+#include <new>
+
 namespace arsurf::app {
 
 namespace {
@@ -66,7 +68,8 @@ void LiveSession::read() {
       break;
     }
     if (e.kind == SourceEvent::Kind::Skipped) {
-      skip(e.frame.name + ": " + e.message);
+      // The reader's message names the frame's file already; the frame's name only when it does not.
+      skip(e.message.find(e.frame.name) != std::string::npos ? e.message : e.frame.name + ": " + e.message);
       continue;
     }
     const auto now = Clock::now();
@@ -122,17 +125,26 @@ void LiveSession::detect() {
       taken_.notify_all();
     }
     const auto t0 = Clock::now();
-    pipeline.setCloud(job.frame.cloud);
-    pipeline.setParams(params);
-    core::Status status = pipeline.update();
     LiveFrame out;
-    if (status) {
-      // The tracked keys go into a copy the session owns; the pipeline's own result stays as it described it.
-      auto seg = std::make_shared<core::Segmentation>(pipeline.takeResult());
-      status = tracker.track(*job.frame.cloud, *seg);
-      out.snapshot = pipeline.snapshot();
-      out.snapshot.result = std::move(seg);
-      out.runs = pipeline.runCounts();
+    core::Status status;
+    // A frame whose detection throws (out of memory on a huge frame) is skipped as an unreadable one is: the
+    // stream goes on, and the thread never ends the process.
+    try {
+      pipeline.setCloud(job.frame.cloud);
+      pipeline.setParams(params);
+      status = pipeline.update();
+      if (status) {
+        // The tracked keys go into a copy the session owns; the pipeline's own result stays as it described it.
+        auto seg = std::make_shared<core::Segmentation>(pipeline.takeResult());
+        status = tracker.track(*job.frame.cloud, *seg);
+        out.snapshot = pipeline.snapshot();
+        out.snapshot.result = std::move(seg);
+        out.runs = pipeline.runCounts();
+      }
+    } catch (const std::bad_alloc&) {
+      status = core::makeError("out of memory while detecting the frame");
+    } catch (const std::exception& e) {
+      status = core::makeError(e.what());
     }
     const auto t1 = Clock::now();
     if (status) {

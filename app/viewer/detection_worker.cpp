@@ -66,7 +66,7 @@ Job::Job(DetectionWorker::State* s)
       }) {}
 
 // Loads the input when the pipeline does not hold it yet, then brings the pipeline up to date. No lock held.
-DetectOutcome execute(Job& job) {
+DetectOutcome executeUnguarded(Job& job) {
   Warm& w = *job.warm;
   const DetectRequest& req = job.request;
   DetectOutcome out;
@@ -98,6 +98,27 @@ DetectOutcome execute(Job& job) {
     }
   }
   out.runs = w.pipeline.runCounts();
+  return out;
+}
+
+// executeUnguarded, with what escapes it (out of memory on a huge input, a library's exception) as the job's error
+// shown in the panel, where the previous scene stays: a job thread must never end the process. The warm pipeline
+// is dropped with its cloud, since a stage left half-done by the exception is no cache to keep.
+DetectOutcome execute(Job& job) {
+  std::string error;
+  try {
+    return executeUnguarded(job);
+  } catch (const std::bad_alloc&) {
+    error = job.request.input + ": out of memory (the input asks for more than this machine can give)";
+  } catch (const std::exception& e) {
+    error = job.request.input + ": " + e.what();
+  }
+  DetectOutcome out;
+  out.generation = job.generation;
+  out.request = job.request;
+  out.error = error;
+  job.warm->cloud.reset();
+  job.warm->input.clear();
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <new>
 #include <thread>
 
 #include "arsurf/nav/display.h"
@@ -98,7 +99,16 @@ void Navigation::startBuild() {
   }
   progress_ = progress;
   std::thread([mail = mail_, id, cloud = cloud_, seg = seg_, params = params_, progress] {
-    auto r = nav::buildNavMap(*cloud, seg.get(), params, progress.get());
+    // What escapes the build (out of memory on a huge cloud) is its error, shown in the panel: a thread of the
+    // viewer's never ends the process.
+    core::Result<nav::NavMap> r = core::makeError("");
+    try {
+      r = nav::buildNavMap(*cloud, seg.get(), params, progress.get());
+    } catch (const std::bad_alloc&) {
+      r = core::makeError("the walkable map: out of memory");
+    } catch (const std::exception& e) {
+      r = core::makeError(std::string("the walkable map: ") + e.what());
+    }
     std::lock_guard lock(mail->mutex);
     if (id != mail->newest) return;  // superseded
     mail->building = false;

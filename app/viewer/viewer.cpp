@@ -4,6 +4,7 @@
 
 #include "history.h"
 #include "input.h"
+#include "model_loader.h"
 
 #include <imgui.h>
 
@@ -14,7 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <limits>
 #include <numbers>
 #include <thread>
@@ -25,6 +26,7 @@
 #include "arsurf/core/parse.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
+#include "arsurf/io/text_file.h"
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/render/layers.h"
 #include "arsurf/render/palette.h"
@@ -87,6 +89,13 @@ struct Viewer::State {
   bool placeMode = false;         // the next click on a surface places `placeWhat` (or moves the selected model)
   bool moveMode = false;
   std::string placeWhat = "builtin:tower";
+  ModelLoader models;  // every model the user picks, loaded off the UI thread
+  struct PendingPlace {  // a click that placed a model still loading
+    std::string what;
+    ar::Placement fit;
+    std::uint32_t surface = 0, surfaceKey = 0;
+  };
+  std::optional<PendingPlace> pendingPlace;
   char modelPath[1024] = "";
   bool boxMode = false;                  // the next left drag in the scene selects a box to split off
   ImVec2 boxStart{0, 0};
@@ -117,7 +126,7 @@ struct Viewer::State {
       : options(std::move(o)), wanted(options.start), history(DocumentState{options.start.params, {}}) {
     loadRecent();
     std::snprintf(openPath, sizeof openPath, "%s", wanted.input.c_str());
-    if (!options.placeModel.empty()) placeWhat = options.placeModel, placeMode = true;
+    if (!options.placeModel.empty()) placeWhat = options.placeModel, placeMode = true, models.request(placeWhat);
     demoPending = options.demo;
     if (options.walkable || options.spawn || options.goal) navigation.enable(true);
     if (options.spawn) (void)navigation.setSpawn(*options.spawn);
@@ -127,9 +136,13 @@ struct Viewer::State {
   std::filesystem::path recentFile() const { return std::filesystem::path(options.configDir) / "recent.txt"; }
   void loadRecent() {
     if (options.configDir.empty()) return;
-    std::ifstream in(recentFile());
+    // Read as every input is: a FIFO or a device in its place is passed over, never waited on (a window that
+    // hangs before it opens cannot even be closed), and a huge file is not read.
+    auto text = io::readTextFile(recentFile(), 64 * 1024);
+    if (!text) return;
+    std::istringstream in(text.value());
     for (std::string line; std::getline(in, line) && recent.size() < kMaxRecent;)
-      if (!line.empty()) recent.push_back(line);
+      if (!line.empty() && line.size() < sizeof openPath) recent.push_back(line);
   }
   void remember(const std::string& input) {
     if (scene::isBuiltinSpec(input)) return;
@@ -143,7 +156,7 @@ struct Viewer::State {
     (void)io::writeAtomically(recentFile(), [&](std::ostream& os) -> core::Status {
       for (const auto& r : recent) os << r << "\n";
       return {};
-    }, false);
+    });
   }
 
   // New parameters or input: to the live session (from its next frame on) or to the worker.
@@ -230,6 +243,7 @@ struct Viewer::State {
       selection.clear();
       history = History(DocumentState{history.current().params, {}});
       placed.clear();
+      pendingPlace.reset();
       placedSelected = -1;
       scene.overlays = nullptr;
       navigation.setScene(scene.cloud, seg);
@@ -294,6 +308,7 @@ struct Viewer::State {
   }
 
   void takeNews() {
+    finishPlacing();
     if (live) {
       (void)worker.poll();  // an answer from before the stream opened is not news any more
       takeLive();
@@ -329,6 +344,7 @@ struct Viewer::State {
       message.clear();
       history = History(DocumentState{history.current().params, {}});  // edits and their undo belong to the old cloud
       placed.clear();  // so do the models standing on it
+      pendingPlace.reset();
       placedSelected = -1;
       scene.overlays = nullptr;
     }
@@ -811,16 +827,37 @@ struct Viewer::State {
       placed[static_cast<std::size_t>(placedSelected)].surface = id;
       placed[static_cast<std::size_t>(placedSelected)].surfaceKey = scene.segmentation->surfaces[id - 1].key;
     } else {
-      auto model = loadModel(placeWhat);
-      if (!model) {
-        message = model.error().message;  // a broken model changes nothing else
-        messageIsError = true;
-        return;
-      }
-      placed.push_back({placeWhat, std::make_shared<const core::Model>(std::move(model.value())), fit.value(), id});
-      placed.back().surfaceKey = scene.segmentation->surfaces[id - 1].key;
-      placedSelected = static_cast<int>(placed.size()) - 1;
+      // The model stands there as soon as it has loaded (off the UI thread: finishPlacing, every frame). One that
+      // failed to load is not tried again by the click: its message is shown again.
+      models.request(placeWhat, false);
+      pendingPlace = PendingPlace{placeWhat, fit.value(), id, scene.segmentation->surfaces[id - 1].key};
+      finishPlacing();
+      return;
     }
+    message.clear();
+    updateOverlays();
+  }
+
+  // A placement waiting for its model: done when the model has loaded, a message when it failed (a broken model
+  // changes nothing else), "loading" meanwhile.
+  void finishPlacing() {
+    if (!pendingPlace) return;
+    const auto entry = models.get(pendingPlace->what);
+    if (entry && !entry->done) {
+      message = "loading " + pendingPlace->what + " ...";
+      messageIsError = false;
+      return;
+    }
+    PendingPlace p = std::move(*pendingPlace);
+    pendingPlace.reset();
+    if (!entry || !entry->model) {
+      message = entry ? entry->error : p.what + ": not loaded";
+      messageIsError = true;
+      return;
+    }
+    placed.push_back({p.what, entry->model, p.fit, p.surface});
+    placed.back().surfaceKey = p.surfaceKey;
+    placedSelected = static_cast<int>(placed.size()) - 1;
     message.clear();
     updateOverlays();
   }
@@ -1010,13 +1047,14 @@ struct Viewer::State {
     const char* current = placeWhat.c_str();
     if (ImGui::BeginCombo("model", current)) {
       for (const std::string& n : scene::builtinModelNames())
-        if (ImGui::Selectable(("builtin:" + n).c_str(), placeWhat == "builtin:" + n)) placeWhat = "builtin:" + n;
+        if (ImGui::Selectable(("builtin:" + n).c_str(), placeWhat == "builtin:" + n))
+          placeWhat = "builtin:" + n, models.request(placeWhat);
       ImGui::EndCombo();
     }
     ImGui::SetNextItemWidth(-60);
     ImGui::InputText("##model", modelPath, sizeof modelPath);
     ImGui::SameLine();
-    if (ImGui::Button("Use") && modelPath[0]) placeWhat = modelPath;
+    if (ImGui::Button("Use") && modelPath[0]) placeWhat = modelPath, models.request(placeWhat);
     ImGui::BeginDisabled(!hasScene);
     if (ImGui::Button(placeMode ? "Click a surface..." : "Place")) placeMode = !placeMode, moveMode = false;
     ImGui::EndDisabled();
@@ -1177,6 +1215,10 @@ bool Viewer::settle(double timeoutSeconds) {
   if (s_->live) return waitLive(1, timeoutSeconds);  // a stream: its first frame at least
   bool idle = s_->worker.waitIdle(timeoutSeconds);
   s_->takeNews();
+  if (s_->pendingPlace) {
+    idle = s_->models.wait(s_->pendingPlace->what, timeoutSeconds) && idle;
+    s_->finishPlacing();
+  }
   if (s_->navigation.enabled()) {
     idle = s_->navigation.waitIdle(timeoutSeconds) && idle;
     s_->drawOverlays();
@@ -1207,6 +1249,8 @@ core::Status Viewer::placeModel(const std::string& model, const Eigen::Vector3f&
   s.placeWhat = model;
   s.placeMode = true;
   s.moveMode = false;
+  s.models.request(model);
+  s.models.wait(model, 600.0);
   const std::size_t before = s.placed.size();
   s.placeAt(nearest);
   if (s.placed.size() == before) return core::Error{s.message};

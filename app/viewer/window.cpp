@@ -17,7 +17,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "arsurf/io/outputs.h"
 #include "arsurf/io/png.h"
+#include "arsurf/io/text_file.h"
 #include "arsurf/render/headless_context.h"
 #include "arsurf/render/ui_font.h"
 
@@ -29,13 +31,34 @@ int fail(const std::string& m) {
   return 1;
 }
 
-// Dear ImGui with DejaVu Sans (the renderer's font) and a dark style; the ini file only when persisting.
-void setUpImGui(const std::string& iniPath, std::string& iniStorage) {
+// The panel layout (Dear ImGui's ini text) is read and written here rather than by Dear ImGui itself, which opens
+// its file with fopen(): an imgui.ini that is a FIFO would block the window before it opens, out of reach of the
+// close button and of SIGTERM. Read as every input is read (never waiting on a FIFO or device, at most 1 MB),
+// written as every output (atomically; a FIFO nothing reads is refused). A layout that cannot be read or written
+// is passed over: it is a convenience, not the user's data.
+constexpr std::uint64_t kMaxIniBytes = 1u << 20;
+
+void loadLayout(const std::string& iniPath) {
+  if (iniPath.empty()) return;
+  if (auto text = io::readTextFile(iniPath, kMaxIniBytes))
+    ImGui::LoadIniSettingsFromMemory(text.value().data(), text.value().size());
+}
+
+void saveLayout(const std::string& iniPath) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.WantSaveIniSettings = false;
+  if (iniPath.empty()) return;
+  std::size_t size = 0;
+  const char* text = ImGui::SaveIniSettingsToMemory(&size);
+  (void)io::writeTextAtomically(iniPath, std::string(text, size));
+}
+
+// Dear ImGui with DejaVu Sans (the renderer's font) and a dark style; the layout only when persisting.
+void setUpImGui(const std::string& iniPath) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  iniStorage = iniPath;
-  io.IniFilename = iniStorage.empty() ? nullptr : iniStorage.c_str();
+  io.IniFilename = nullptr;  // loadLayout/saveLayout instead (see there)
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 4.0f;
@@ -45,6 +68,7 @@ void setUpImGui(const std::string& iniPath, std::string& iniStorage) {
   const auto ttf = render::uiFontTtf();
   io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(ttf.data()), static_cast<int>(ttf.size()), 15.0f, &cfg,
                                  io.Fonts->GetGlyphRangesDefault());
+  loadLayout(iniPath);
 }
 
 // One frame after ImGui::NewFrame(): the cleared window, the scene and panels, then Dear ImGui's draw lists.
@@ -99,8 +123,9 @@ int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
 
-  std::string ini;
-  setUpImGui(options.configDir.empty() ? "" : (std::filesystem::path(options.configDir) / "imgui.ini").string(), ini);
+  const std::string ini =
+      options.configDir.empty() ? "" : (std::filesystem::path(options.configDir) / "imgui.ini").string();
+  setUpImGui(ini);
   if (!options.configDir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(options.configDir, ec);
@@ -127,6 +152,7 @@ int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
         int w = 0, h = 0;
         glfwGetFramebufferSize(window, &w, &h);
         drawFrame(viewer, w, h);
+        if (ImGui::GetIO().WantSaveIniSettings) saveLayout(ini);
         if (!shot.path.empty() && frame + 1 >= shot.frames) {
           if (auto saved = savePicture(shot.path, w, h); !saved) code = fail(saved.error().message);
           else std::printf("wrote %s (%dx%d, the window)\n", shot.path.c_str(), w, h);
@@ -134,6 +160,7 @@ int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
         }
         glfwSwapBuffers(window);
       }
+      saveLayout(ini);
       ImGui_ImplOpenGL3_Shutdown();
       ImGui_ImplGlfw_Shutdown();
     }
@@ -147,8 +174,7 @@ int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
 int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
   auto context = render::HeadlessContext::create(shot.width, shot.height);
   if (!context) return fail(context.error().message);
-  std::string ini;
-  setUpImGui("", ini);  // off screen: a fixed layout, never the user's
+  setUpImGui("");  // off screen: a fixed layout, never the user's
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(shot.width), static_cast<float>(shot.height));
   io.DisplayFramebufferScale = ImVec2(1, 1);

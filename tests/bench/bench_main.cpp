@@ -118,8 +118,7 @@ int main(int argc, char** argv) {
           o << table;
           if (!o) return core::makeError(markdown + ": write failed");
           return {};
-        },
-        false);
+        });
     if (!s) {
       std::cerr << "arsurf_bench: error: " << s.error().message << "\n";
       return 1;

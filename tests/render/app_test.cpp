@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 
 #include "arsurf/io/png.h"
 #include "arsurf/render/headless_context.h"
+#include "arsurf_test/corpus.h"
 #include "arsurf_test/data.h"
 #include "arsurf_test/golden.h"
 #include "arsurf/scene/builtin.h"
@@ -360,29 +362,26 @@ TEST_F(AppReliability, ClosingDuringAHugeLiveFrameDoesNotWait) {
 TEST_F(AppReliability, EveryBadInputOfTheCorpusIsAMessageAndTheSceneStays) {
   const Eigen::Vector3f onTheFloor = before->surfaces.at(0).centroid;
   std::map<std::string, int> cases;
-  for (const std::string kind : {"pcd", "ply", "depth", "gltf"}) {
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(ARSURF_CORPUS_DIR) / kind)) {
-      const std::string stem = e.path().stem().string();
-      if (stem.find("--") == std::string::npos) continue;
-      const std::string word = stem.substr(stem.rfind("--") + 2);
-      ++cases[kind];
-      if (kind == "gltf") {
-        const core::Status st = v->placeModel(e.path().string(), onTheFloor);
-        ASSERT_FALSE(st.ok()) << e.path();
-        EXPECT_NE(st.error().message.find(word), std::string::npos) << e.path() << ": " << st.error().message;
-        EXPECT_TRUE(v->placedModels().empty()) << e.path();
-        continue;
-      }
-      v->open(e.path().string());
-      ASSERT_TRUE(v->settle(120.0)) << e.path();
-      const std::string m = v->message();
-      EXPECT_NE(m.find(e.path().filename().string()), std::string::npos) << e.path() << ": " << m;
-      const std::string twice = e.path().string() + ": " + e.path().string();
-      EXPECT_NE(m.rfind(twice, 0), 0u) << "the file is named once: " << m;
-      EXPECT_NE(m.find(word), std::string::npos) << e.path() << ": " << m;
-      EXPECT_EQ(v->shown(), before) << e.path();
-      EXPECT_EQ(v->shownInput(), kSmallRoom) << e.path();
+  for (const auto& c : corpusCases(ARSURF_CORPUS_DIR)) {
+    if (c.accepted) continue;  // the command-line test reads those; here only refusals are the viewer's concern
+    SCOPED_TRACE(c.input.string());
+    ++cases[c.kind];
+    if (c.kind == "gltf") {
+      const core::Status st = v->placeModel(c.input.string(), onTheFloor);
+      ASSERT_FALSE(st.ok());
+      EXPECT_TRUE(saysWord(st.error().message, c)) << st.error().message;
+      EXPECT_TRUE(v->placedModels().empty());
+      continue;
     }
+    v->open(c.input.string());
+    ASSERT_TRUE(v->settle(120.0));
+    const std::string m = v->message();
+    EXPECT_NE(m.find(c.input.filename().string()), std::string::npos) << m;
+    const std::string twice = c.input.string() + ": " + c.input.string();
+    EXPECT_NE(m.rfind(twice, 0), 0u) << "the file is named once: " << m;
+    EXPECT_TRUE(saysWord(m, c)) << m;
+    EXPECT_EQ(v->shown(), before);
+    EXPECT_EQ(v->shownInput(), kSmallRoom);
   }
   EXPECT_GE(cases["pcd"], 20);
   EXPECT_GE(cases["ply"], 16);
@@ -407,11 +406,11 @@ TEST_F(AppReliability, ParametersOutOfRangeAreRefusedNamingTheirRange) {
            {"mu above 1", [](core::DetectParams& p, float x) { p.growing.mu = x; }, 1.5f, "mu must be in [0, 1]"},
            {"mu NaN", [](core::DetectParams& p, float x) { p.growing.mu = x; }, nan, "mu must be in [0, 1]"},
            {"voxel 0", [](core::DetectParams& p, float x) { p.supervoxels.voxelResolution = x; }, 0.0f,
-            "voxel resolution must be in (0, 10] m"},
+            "voxel resolution must be in [0.0001, 10] m"},
            {"voxel negative", [](core::DetectParams& p, float x) { p.supervoxels.voxelResolution = x; }, -0.01f,
-            "voxel resolution must be in (0, 10] m"},
+            "voxel resolution must be in [0.0001, 10] m"},
            {"seed resolution NaN", [](core::DetectParams& p, float x) { p.supervoxels.seedResolution = x; }, nan,
-            "seed resolution must be in (0, 100] m"},
+            "seed resolution must be in [0.0001, 100] m"},
            {"angle infinite", [](core::DetectParams& p, float x) { p.growing.angleDeg = x; },
             std::numeric_limits<float>::infinity(), "angle must be in [0, 90] degrees"},
        }) {
@@ -428,35 +427,73 @@ TEST_F(AppReliability, ParametersOutOfRangeAreRefusedNamingTheirRange) {
   }
 }
 
-// Run under xvfb-run: the real executable opening the huge room gets SIGTERM (as a closing session sends; Ctrl-C
-// does the same) while it loads, and exits 0 at once, its layout saved, without waiting for the load and VCCS.
-TEST(AppWindow, ClosingDuringAHugeDetectionExitsAtOnce) {
-  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this under xvfb-run)";
-  const auto dir = scratchDir("app-window-close");
+// The real executable, started on `input` with its config folder under `dir` (XDG_CONFIG_HOME) and its output in
+// dir/log.txt, as a desktop session starts it.
+pid_t startViewer(const std::filesystem::path& dir, const char* input) {
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
     setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
     const std::string log = (dir / "log.txt").string();
     if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(127);
-    execl(ARSURF_CLI_PATH, ARSURF_CLI_PATH, kHugeRoom, static_cast<char*>(nullptr));
+    execl(ARSURF_CLI_PATH, ARSURF_CLI_PATH, input, static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::seconds(2));  // the window is up; the room is being ray cast
-  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  return pid;
+}
+
+// Sends SIGTERM (as a closing session does; Ctrl-C does the same) and returns the seconds until the process exited;
+// `status` is its wait status, `done` whether it exited before `limit` seconds (else it is killed).
+double terminateViewer(pid_t pid, double limit, int& status, bool& done) {
+  EXPECT_EQ(kill(pid, SIGTERM), 0);
   const auto t0 = Clock::now();
-  int status = 0;
-  pid_t done = 0;
-  while ((done = waitpid(pid, &status, WNOHANG)) == 0 && secondsSince(t0) < 60.0)
+  pid_t waited = 0;
+  while ((waited = waitpid(pid, &status, WNOHANG)) == 0 && secondsSince(t0) < limit)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  if (done == 0) kill(pid, SIGKILL), waitpid(pid, &status, 0);
+  if (waited == 0) kill(pid, SIGKILL), waitpid(pid, &status, 0);
+  done = waited == pid;
   const double exiting = secondsSince(t0);
   std::printf("the viewer exited %.3f s after SIGTERM\n", exiting);
-  ASSERT_EQ(done, pid) << "still running a minute after SIGTERM";
+  return exiting;
+}
+
+// Run under xvfb-run: the real executable opening the huge room gets SIGTERM while it loads, and exits 0 at once,
+// its layout saved, without waiting for the load and VCCS.
+TEST(AppWindow, ClosingDuringAHugeDetectionExitsAtOnce) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this under xvfb-run)";
+  const auto dir = scratchDir("app-window-close");
+  const pid_t pid = startViewer(dir, kHugeRoom);
+  ASSERT_GE(pid, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // the window is up; the room is being ray cast
+  int status = 0;
+  bool done = false;
+  const double exiting = terminateViewer(pid, 60.0, status, done);
+  ASSERT_TRUE(done) << "still running a minute after SIGTERM";
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   EXPECT_EQ(WEXITSTATUS(status), 0) << "see " << (dir / "log.txt");
   EXPECT_LT(exiting, 2.0) << "loading and VCCS take 5 s on this cloud: the viewer must not wait for them";
   EXPECT_TRUE(std::filesystem::exists(dir / "arsurf" / "imgui.ini")) << "the layout is saved as on a normal close";
+}
+
+// The viewer's own files in its config folder are inputs too. A recent-files list and a layout that are FIFOs
+// (opening one for reading waits for a writer for ever, which kept the window from opening and SIGTERM from
+// closing it) are passed over: the window opens, and SIGTERM closes it at once; the FIFOs stay FIFOs.
+TEST(AppWindow, ConfigFilesThatAreFifosHangNeitherTheWindowNorItsClosing) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this under xvfb-run)";
+  const auto dir = scratchDir("app-window-fifo");
+  std::filesystem::create_directories(dir / "arsurf");
+  for (const char* f : {"recent.txt", "imgui.ini"}) ASSERT_EQ(mkfifo((dir / "arsurf" / f).c_str(), 0600), 0) << f;
+  const pid_t pid = startViewer(dir, kSmallRoom);
+  ASSERT_GE(pid, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, WNOHANG), 0) << "the viewer stopped on its own; see " << (dir / "log.txt");
+  bool done = false;
+  const double exiting = terminateViewer(pid, 30.0, status, done);
+  ASSERT_TRUE(done) << "still running 30 s after SIGTERM";
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "see " << (dir / "log.txt");
+  EXPECT_LT(exiting, 2.0);
+  for (const char* f : {"recent.txt", "imgui.ini"}) EXPECT_TRUE(std::filesystem::is_fifo(dir / "arsurf" / f)) << f;
 }
 
 }  // namespace

@@ -33,12 +33,34 @@ core::Rgb shade(const core::Model& model, int materialIndex, const Eigen::Vector
   return {byte(c.x()), byte(c.y()), byte(c.z())};
 }
 
+// Calls f(a, b, c) for each triangle of the model in the cloud's frame (indices out of range skipped).
+template <class F>
+void forEachTriangle(const core::Model& model, const Eigen::Matrix4f& pose, F&& f) {
+  for (const core::MeshPart& part : model.parts) {
+    const Eigen::Matrix4f m = pose * part.transform;
+    for (std::size_t t = 0; t + 2 < part.indices.size(); t += 3) {
+      const std::uint32_t i0 = part.indices[t], i1 = part.indices[t + 1], i2 = part.indices[t + 2];
+      if (i0 >= part.positions.size() || i1 >= part.positions.size() || i2 >= part.positions.size()) continue;
+      f((m * part.positions[i0].homogeneous()).hnormalized(), (m * part.positions[i1].homogeneous()).hnormalized(),
+        (m * part.positions[i2].homogeneous()).hnormalized());
+    }
+  }
+}
+
 }  // namespace
 
 ModelSamples sampleModel(const core::Model& model, const Eigen::Matrix4f& pose, float spacingM, std::uint64_t seed) {
   ModelSamples out;
   core::Rng rng(seed);
-  const double perArea = 1.0 / (double(spacingM) * double(spacingM));
+  // The whole surface first, so that the number of samples is bounded before any is made.
+  double area = 0.0;
+  forEachTriangle(model, pose, [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c) {
+    area += 0.5 * double((b - a).cross(c - a).norm());
+  });
+  double spacing = double(spacingM);
+  if (area / (spacing * spacing) > double(kMaxModelSamples)) spacing = std::sqrt(area / double(kMaxModelSamples));
+  out.spacingM = float(spacing);
+  const double perArea = 1.0 / (spacing * spacing);
   for (const core::MeshPart& part : model.parts) {
     const Eigen::Matrix4f m = pose * part.transform;
     const bool uvs = part.uvs.size() == part.positions.size();

@@ -28,8 +28,8 @@ std::optional<std::string> validate(const DetectParams& p) {
   const auto& g = p.growing;
   const auto& r = p.refine;
   for (auto check : {
-           positive("voxel resolution", sv.voxelResolution, 10.0, " m"),
-           positive("seed resolution", sv.seedResolution, 100.0, " m"),
+           range("voxel resolution", sv.voxelResolution, 1e-4, 10.0, " m"),
+           range("seed resolution", sv.seedResolution, 1e-4, 100.0, " m"),
            range("colour weight", sv.colorWeight, 0.0, 1e6, ""),
            range("spatial weight", sv.spatialWeight, 0.0, 1e6, ""),
            range("normal weight", sv.normalWeight, 0.0, 1e6, ""),

@@ -6,12 +6,11 @@
 #include <limits>
 #include <sstream>
 
+#include "arsurf/core/limits.h"
+
 namespace arsurf::io::detail {
 
 namespace {
-
-// Largest coordinate magnitude accepted, metres: beyond it a value is a corrupt file, not a measurement.
-constexpr double kMaxCoordinate = 1e8;
 
 template <class T>
 double loadAs(const std::uint8_t* p) {
@@ -88,7 +87,9 @@ std::string formatValue(double v) {
 core::Result<core::Cloud> blobToCloud(const pcl::PCLPointCloud2& blob, const std::string& name) {
   const std::size_t n = std::size_t{blob.width} * blob.height;
   if (n == 0) return core::makeError(name + ": no points");
-  if (blob.point_step == 0 || blob.data.size() < n * blob.point_step)
+  // The sides come from the file (a PLY camera element can set them after the data was sized): overflow-checked.
+  const auto bytes = core::checkedMul(n, blob.point_step);
+  if (blob.point_step == 0 || !bytes || blob.data.size() < *bytes)
     return core::makeError(name + ": the reader returned " + std::to_string(blob.data.size()) + " bytes for " +
                            std::to_string(n) + " points of " + std::to_string(blob.point_step) + " bytes");
 

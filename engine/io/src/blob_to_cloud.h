@@ -10,6 +10,9 @@
 
 namespace arsurf::io::detail {
 
+// Largest coordinate magnitude accepted, metres: beyond it a value is a corrupt file, not a measurement.
+inline constexpr double kMaxCoordinate = 1e8;
+
 // Copies x y z, rgb/rgba (packed float or uint, 0x00RRGGBB in the low 24 bits), normal_x/y/z and label (any integer
 // or float type) into a Cloud. Organized blobs (height > 1) keep their NaN points; unorganized ones drop them,
 // with their attributes. Errors, prefixed by `name`: no points, no valid point, a ±Inf or |value| > 1e8 coordinate,

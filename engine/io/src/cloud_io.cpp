@@ -1,4 +1,4 @@
-// readCloud and writeLabelled: the choice of reader or writer by file extension.
+// readCloud: the choice of reader by file extension.
 #include "arsurf/io/cloud_io.h"
 
 #include "file_access.h"
@@ -14,14 +14,6 @@ core::Result<core::Cloud> readCloud(const std::filesystem::path& path, const Rgb
   if (ext == ".png" || ext == ".tif" || ext == ".tiff" || ext == ".pgm") return readRgbd(path, rgbd);
   return core::makeError(detail::displayName(path) + ": unknown extension '" + ext +
                          "' (expected .pcd, .ply, or a 16-bit depth image .png, .tif, .tiff, .pgm)");
-}
-
-core::Status writeLabelled(const std::filesystem::path& path, const core::Cloud& cloud, const core::Segmentation& seg) {
-  const std::string ext = detail::lowerExtension(path);
-  if (ext == ".ply") return writeLabelledPly(path, cloud, seg);
-  if (ext == ".pcd") return writeLabelledPcd(path, cloud, seg);
-  return core::makeError(detail::displayName(path) + ": unknown extension '" + ext +
-                         "' for labelled output (expected .ply or .pcd)");
 }
 
 }  // namespace arsurf::io

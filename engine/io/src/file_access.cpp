@@ -12,6 +12,7 @@
 #include <cstring>
 
 #include "arsurf/core/parse.h"
+#include "arsurf/io/text_file.h"
 
 namespace arsurf::io::detail {
 
@@ -124,7 +125,7 @@ core::Result<std::string> readWholeFile(const fs::path& path, std::uint64_t maxB
   return readAt(fd->get(), name, 0, size);
 }
 
-core::Result<fs::path> confinedPath(const fs::path& folder, std::string_view relative, const std::string& what) {
+core::Status checkConfinedName(std::string_view relative, const std::string& what) {
   const std::string shown = core::quoted(relative, 120);
   if (relative.empty()) return core::makeError(what + ": an empty file name");
   for (const char c : relative)
@@ -142,6 +143,12 @@ core::Result<fs::path> confinedPath(const fs::path& folder, std::string_view rel
                              "its own folder");
     start = end + 1;
   }
+  return {};
+}
+
+core::Result<fs::path> confinedPath(const fs::path& folder, std::string_view relative, const std::string& what) {
+  if (auto s = checkConfinedName(relative, what); !s) return s.error();
+  const std::string shown = core::quoted(relative, 120);
   std::error_code ec;
   const fs::path root = fs::canonical(folder.empty() ? fs::path(".") : folder, ec);
   if (ec) return core::makeError(what + ": its folder '" + folder.string() + "' cannot be resolved: " + ec.message());
@@ -167,3 +174,11 @@ std::string lowerExtension(const fs::path& path) {
 }
 
 }  // namespace arsurf::io::detail
+
+namespace arsurf::io {
+
+core::Result<std::string> readTextFile(const std::filesystem::path& path, std::uint64_t maxBytes) {
+  return detail::readWholeFile(path, maxBytes);
+}
+
+}  // namespace arsurf::io

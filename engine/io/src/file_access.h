@@ -30,6 +30,11 @@ class UniqueFd {
   UniqueFd& operator=(const UniqueFd&) = delete;
   ~UniqueFd();
   int get() const { return fd_; }
+  int release() {  // the descriptor, no longer closed by this object
+    const int fd = fd_;
+    fd_ = -1;
+    return fd;
+  }
 
  private:
   int fd_ = -1;
@@ -57,6 +62,9 @@ core::Result<std::string> readWholeFile(const std::filesystem::path& path,
 // Returns the path with its links resolved, inside the resolved `folder`.
 core::Result<std::filesystem::path> confinedPath(const std::filesystem::path& folder, std::string_view relative,
                                                  const std::string& what);
+// The checks of confinedPath that need no file system (empty, absolute, "..", control characters): for a list of
+// names checked when it is read, each resolved with confinedPath when it is used.
+core::Status checkConfinedName(std::string_view relative, const std::string& what);
 
 // The extension in lower case with its dot (".pcd"), "" when there is none.
 std::string lowerExtension(const std::filesystem::path& path);

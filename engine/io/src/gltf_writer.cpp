@@ -186,25 +186,29 @@ class Document {
 
 }  // namespace
 
-core::Status writeGlb(const std::filesystem::path& path, const GlbScene& scene) {
-  const std::string name = detail::displayName(path);
-  if (detail::lowerExtension(path) != ".glb") return core::makeError(name + ": the scene is written as .glb");
-  if (!scene.cloud && scene.models.empty()) return core::makeError(name + ": nothing to export");
-  if (scene.segmentation && scene.cloud && scene.segmentation->labels.size() != scene.cloud->size())
-    return core::makeError(name + ": the segmentation is not of this cloud");
-  Document doc;
-  if (scene.cloud)
-    if (auto s = doc.addCloud(*scene.cloud, scene.segmentation); !s) return core::makeError(name + ": " + s.error().message);
-  for (const PlacedModel& pm : scene.models)
-    if (pm.model)
-      if (auto s = doc.addModel(*pm.model, pm.pose); !s) return core::makeError(name + ": " + s.error().message);
-  doc.model().buffers[0].data.resize((doc.model().buffers[0].data.size() + 3) / 4 * 4, 0);
-  return writeAtomically(path, [&](std::ostream& os) -> core::Status {
+Writer glbWriter(const GlbScene& scene) {
+  return [&scene](std::ostream& os, const std::string& name) -> core::Status {
+    if (!scene.cloud && scene.models.empty()) return core::makeError(name + ": nothing to export");
+    if (scene.segmentation && scene.cloud && scene.segmentation->labels.size() != scene.cloud->size())
+      return core::makeError(name + ": the segmentation is not of this cloud");
+    Document doc;
+    if (scene.cloud)
+      if (auto s = doc.addCloud(*scene.cloud, scene.segmentation); !s) return core::makeError(name + ": " + s.error().message);
+    for (const PlacedModel& pm : scene.models)
+      if (pm.model)
+        if (auto s = doc.addModel(*pm.model, pm.pose); !s) return core::makeError(name + ": " + s.error().message);
+    doc.model().buffers[0].data.resize((doc.model().buffers[0].data.size() + 3) / 4 * 4, 0);
     tinygltf::TinyGLTF writer;
     if (!writer.WriteGltfSceneToStream(&doc.model(), os, false, true))
       return core::makeError(name + ": tinygltf could not write the scene");
     return {};
-  });
+  };
+}
+
+core::Status writeGlb(const std::filesystem::path& path, const GlbScene& scene) {
+  if (detail::lowerExtension(path) != ".glb")
+    return core::makeError(detail::displayName(path) + ": the scene is written as .glb");
+  return writeAtomically(path, glbWriter(scene));
 }
 
 }  // namespace arsurf::io

@@ -12,20 +12,34 @@
 #include <memory>
 #include <string>
 
+#include "arsurf/core/limits.h"
 #include "file_access.h"
 
 namespace arsurf::io::detail {
 
 namespace {
 
-// Larger images are corrupt headers, not camera frames (2^28 pixels = 16384 x 16384).
-constexpr std::uint64_t kMaxPixels = 1ull << 28;
-
+// The size an image's header gives, checked before anything is decoded: a mostly-blank image compresses to almost
+// nothing, so only its pixel count bounds what decoding it costs (core::limits::kMaxImagePixels).
 core::Status checkDimensions(const std::string& name, long long w, long long h) {
   if (w <= 0 || h <= 0)
     return core::makeError(name + ": image has no pixels (" + std::to_string(w) + "x" + std::to_string(h) + ")");
-  if (static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > kMaxPixels)
-    return core::makeError(name + ": image size " + std::to_string(w) + "x" + std::to_string(h) + " is implausible");
+  const auto pixels = core::checkedMul(static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h));
+  if (!pixels || *pixels > core::limits::kMaxImagePixels)
+    return core::makeError(name + ": image size " + std::to_string(w) + "x" + std::to_string(h) + " is " +
+                           (pixels ? std::to_string(*pixels) : std::string("more than 2^64")) +
+                           " pixels, more than the " + std::to_string(core::limits::kMaxImagePixels) +
+                           " arsurf decodes (3840 x 2160 fits)");
+  return {};
+}
+
+// A colour image's size from its header against the depth image's, before the colour is decoded.
+core::Status checkSameSize(const std::string& name, long long w, long long h, const FrameSize& depth) {
+  if (auto s = checkDimensions(name, w, h); !s) return s;
+  if (w != depth.width || h != depth.height)
+    return core::makeError(name + ": colour image is " + std::to_string(w) + "x" + std::to_string(h) +
+                           " but the depth image is " + std::to_string(depth.width) + "x" +
+                           std::to_string(depth.height) + " (they must match pixel for pixel)");
   return {};
 }
 
@@ -80,7 +94,7 @@ core::Result<DepthImage> readDepthTiff(const std::filesystem::path& path) {
                            std::to_string(bits) + "-bit samples, " + std::to_string(channels) + " channel(s)" +
                            (format == SAMPLEFORMAT_UINT ? "" : ", not unsigned"));
   if (TIFFIsTiled(tif.get())) return core::makeError(name + ": tiled TIFFs are not supported for depth");
-  if (TIFFScanlineSize64(tif.get()) != static_cast<std::int64_t>(w) * 2)
+  if (TIFFScanlineSize64(tif.get()) != std::uint64_t{w} * 2)
     return core::makeError(name + ": unexpected TIFF row size" + tiffWhy(errors));
 
   DepthImage img;
@@ -93,7 +107,7 @@ core::Result<DepthImage> readDepthTiff(const std::filesystem::path& path) {
   return img;
 }
 
-core::Result<ColorImage> readColorTiff(const std::filesystem::path& path) {
+core::Result<ColorImage> readColorTiff(const std::filesystem::path& path, const FrameSize& depth) {
   const std::string name = displayName(path);
   std::string errors;
   TiffPtr tif = openTiff(path, &errors);
@@ -101,7 +115,7 @@ core::Result<ColorImage> readColorTiff(const std::filesystem::path& path) {
   std::uint32_t w = 0, h = 0;
   TIFFGetField(tif.get(), TIFFTAG_IMAGEWIDTH, &w);
   TIFFGetField(tif.get(), TIFFTAG_IMAGELENGTH, &h);
-  if (auto s = checkDimensions(name, w, h); !s) return s.error();
+  if (auto s = checkSameSize(name, w, h, depth); !s) return s.error();
   // libtiff's RGBA interface handles every photometric interpretation, bit depth and compression it knows.
   std::vector<std::uint32_t> raster(std::size_t{w} * h);
   if (!TIFFReadRGBAImageOriented(tif.get(), w, h, raster.data(), ORIENTATION_TOPLEFT, 0))
@@ -167,7 +181,7 @@ core::Result<DepthImage> readDepthPgm(const std::filesystem::path& path) {
   if (maxval < 256 || maxval > 65535)
     return core::makeError(name + ": a depth PGM must have 16-bit samples (maxval 256..65535); maxval is " +
                            std::to_string(maxval));
-  const std::uint64_t needed = static_cast<std::uint64_t>(w * h) * 2;
+  const std::uint64_t needed = static_cast<std::uint64_t>(w * h) * 2;  // w * h <= kMaxImagePixels
   if (size.value() - pos < needed)
     return core::makeError(name + ": PGM is truncated: " + std::to_string(size.value() - pos) +
                            " bytes of samples, needs " + std::to_string(needed));
@@ -183,14 +197,15 @@ core::Result<DepthImage> readDepthPgm(const std::filesystem::path& path) {
   return img;
 }
 
-core::Result<ColorImage> readColorStb(const std::filesystem::path& path) {
+core::Result<ColorImage> readColorStb(const std::filesystem::path& path, const FrameSize& depth) {
   const std::string name = displayName(path);
   int w = 0, h = 0, channels = 0;
   if (!stbi_info(path.c_str(), &w, &h, &channels))
     return core::makeError(name + ": not a readable image (" + stbi_failure_reason() + ")");
-  if (auto s = checkDimensions(name, w, h); !s) return s.error();
+  if (auto s = checkSameSize(name, w, h, depth); !s) return s.error();
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &w, &h, &channels, 3), &stbi_image_free);
   if (!data) return core::makeError(name + ": cannot decode the image (" + stbi_failure_reason() + ")");
+  if (auto s = checkSameSize(name, w, h, depth); !s) return s.error();  // the file read twice: the same size still
   ColorImage img;
   img.width = static_cast<std::uint32_t>(w);
   img.height = static_cast<std::uint32_t>(h);
@@ -212,12 +227,12 @@ core::Result<DepthImage> readDepthImage(const std::filesystem::path& path) {
                          "' (expected .png, .tif, .tiff or .pgm)");
 }
 
-core::Result<ColorImage> readColorImage(const std::filesystem::path& path) {
+core::Result<ColorImage> readColorImage(const std::filesystem::path& path, const FrameSize& depth) {
   if (auto s = checkReadableFile(path); !s) return s.error();
   const std::string ext = lowerExtension(path);
-  if (ext == ".tif" || ext == ".tiff") return readColorTiff(path);
+  if (ext == ".tif" || ext == ".tiff") return readColorTiff(path, depth);
   if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".ppm" || ext == ".pgm" || ext == ".bmp")
-    return readColorStb(path);
+    return readColorStb(path, depth);
   return core::makeError(displayName(path) + ": unknown colour image extension '" + ext +
                          "' (expected .png, .jpg, .jpeg, .tif, .tiff, .ppm, .pgm or .bmp)");
 }

@@ -1,18 +1,26 @@
 // Intrinsics files: PCL grabber XML (a fixed, flat layout, so a few tag look-ups do, no XML library) and Open3D JSON.
 #include "intrinsics_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
+#include "arsurf/core/limits.h"
+#include "arsurf/core/parse.h"
+#include "arsurf/io/cloud_io.h"
 #include "file_access.h"
 
 namespace arsurf::io::detail {
 
 namespace {
+
+// An intrinsics file is a few hundred bytes; one of more than 1 MiB is something else.
+constexpr std::uint64_t kMaxIntrinsicsBytes = 1u << 20;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -30,12 +38,12 @@ std::optional<std::string_view> tagText(std::string_view section, const std::str
   return trim(section.substr(a + open.size(), b - a - open.size()));
 }
 
-core::Status validate(const std::string& name, const core::Intrinsics& k) {
-  if (!(std::isfinite(k.fx) && k.fx > 0 && std::isfinite(k.fy) && k.fy > 0))
-    return core::makeError(name + ": focal lengths must be positive (fx " + std::to_string(k.fx) + ", fy " +
-                           std::to_string(k.fy) + ")");
-  if (!(std::isfinite(k.cx) && std::isfinite(k.cy)))
-    return core::makeError(name + ": the principal point is not finite");
+// What the file gives, in the ranges the command line's values must lie in too (io::validate).
+core::Status validate(const std::string& name, const IntrinsicsFile& file) {
+  RgbdOptions given;
+  given.intrinsics = file.intrinsics;
+  given.depthScale = file.depthScale;
+  if (auto e = io::validate(given)) return core::makeError(name + ": " + *e);
   return {};
 }
 
@@ -57,7 +65,7 @@ core::Result<IntrinsicsFile> readXml(const std::filesystem::path& path, const st
     double v = 0;
     const auto [p, ec] = std::from_chars(t->data(), t->data() + t->size(), v);
     if (ec != std::errc() || p != t->data() + t->size() || !std::isfinite(v))
-      return core::makeError(name + ": <" + tag + "> '" + std::string(*t) + "' is not a number");
+      return core::makeError(name + ": <" + tag + "> " + core::quoted(*t) + " is not a number");
     return std::optional<double>{v};
   };
 
@@ -69,18 +77,41 @@ core::Result<IntrinsicsFile> readXml(const std::filesystem::path& path, const st
     if (!v) return v.error();
     *targets[i] = *v.value();
   }
-  auto z = number("z_multiplication_factor", false);
+  auto z = number("z_multiplication_factor", false);  // the depth scale
   if (!z) return z.error();
-  if (z.value()) {
-    if (!(*z.value() > 0)) return core::makeError(name + ": <z_multiplication_factor> must be positive");
-    out.depthScale = *z.value();
-  }
-  if (auto s = validate(name, out.intrinsics); !s) return s.error();
+  out.depthScale = z.value();
+  if (auto s = validate(name, out); !s) return s.error();
   return out;
+}
+
+// The deepest nesting of arrays and objects in JSON `text`, brackets inside strings aside.
+int jsonDepth(std::string_view text) {
+  int depth = 0, deepest = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\')
+        ++i;  // an escaped character, '"' too
+      else if (c == '"')
+        inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
 }
 
 core::Result<IntrinsicsFile> readJson(const std::filesystem::path& path, const std::string& text) {
   const std::string name = displayName(path);
+  // Open3D's file is 2 levels deep; the parser would follow any depth (core::limits::kMaxJsonDepth).
+  if (const int depth = jsonDepth(text); depth > core::limits::kMaxJsonDepth)
+    return core::makeError(name + ": JSON nested " + std::to_string(depth) + " levels deep, more than the " +
+                           std::to_string(core::limits::kMaxJsonDepth) + " arsurf reads");
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) return core::makeError(name + ": not valid JSON");
   const auto m = j.find("intrinsic_matrix");
@@ -100,13 +131,14 @@ core::Result<IntrinsicsFile> readJson(const std::filesystem::path& path, const s
   if (k[3] != 0) return core::makeError(name + ": intrinsic_matrix has a skew term, which is not supported");
   IntrinsicsFile out;
   out.intrinsics = {k[0], k[4], k[6], k[7]};
-  if (auto s = validate(name, out.intrinsics); !s) return s.error();
+  if (auto s = validate(name, out); !s) return s.error();
   for (const char* key : {"width", "height"}) {
     const auto it = j.find(key);
     if (it == j.end()) continue;
-    if (!it->is_number_integer() || it->get<long long>() <= 0)
-      return core::makeError(name + ": \"" + key + "\" is not a positive whole number");
-    (std::string(key) == "width" ? out.width : out.height) = static_cast<std::uint32_t>(it->get<long long>());
+    if (!it->is_number_unsigned() || it->get<std::uint64_t>() == 0 ||
+        it->get<std::uint64_t>() > std::numeric_limits<std::uint32_t>::max())
+      return core::makeError(name + ": \"" + key + "\" is not a whole number from 1 to 2^32 - 1");
+    (std::string(key) == "width" ? out.width : out.height) = static_cast<std::uint32_t>(it->get<std::uint64_t>());
   }
   return out;
 }
@@ -115,10 +147,7 @@ core::Result<IntrinsicsFile> readJson(const std::filesystem::path& path, const s
 
 core::Result<IntrinsicsFile> readIntrinsicsFile(const std::filesystem::path& path) {
   if (auto s = checkReadableFile(path); !s) return s.error();
-  auto size = fileSize(path);
-  if (!size) return size.error();
-  if (size.value() > (1u << 20)) return core::makeError(displayName(path) + ": too large for an intrinsics file");
-  auto text = readBytes(path, 0, size.value());
+  auto text = readWholeFile(path, kMaxIntrinsicsBytes);
   if (!text) return text.error();
   const std::string ext = lowerExtension(path);
   if (ext == ".xml") return readXml(path, text.value());

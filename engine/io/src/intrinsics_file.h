@@ -18,6 +18,7 @@ struct IntrinsicsFile {
 
 // By extension: .xml = PCL grabber (<depth> focal_length_x/y, principal_point_x/y, z_multiplication_factor),
 // .json = Open3D PinholeCameraIntrinsic (width, height, intrinsic_matrix 3x3 column-major).
+// The values must lie in the ranges of io::validate (cloud_io.h), as the command line's do; errors name the file.
 core::Result<IntrinsicsFile> readIntrinsicsFile(const std::filesystem::path& path);
 
 }  // namespace arsurf::io::detail

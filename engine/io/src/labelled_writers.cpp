@@ -1,5 +1,5 @@
-// writeLabelledPly / writeLabelledPcd: a cloud with the detector's label and curvature per point; writeCloudPcd:
-// the cloud alone (recordings).
+// The labelled PLY and PCD (a cloud with the detector's label and curvature per point) and the plain PCD of
+// recordings, as Writers for an OutputSet and as single atomic writes.
 #include <bit>
 #include <cstring>
 #include <locale>
@@ -11,7 +11,7 @@
 #include "file_access.h"
 
 // Both formats are written by hand rather than through PCL's writers: each is a short text header and a packed
-// array, and PCL's writers open files by name themselves, which would bypass writeAtomically's temporary file and
+// array, and PCL's writers open files by name themselves, which would bypass OutputSet's temporary file and
 // rename (the guarantee that a failed write leaves the previous file intact).
 namespace arsurf::io {
 
@@ -44,50 +44,61 @@ core::Status checkSizes(const std::string& name, const core::Cloud& cloud, const
   return {};
 }
 
-core::Status writeAll(std::ostream& os, const std::string& bytes, const std::string& name) {
-  os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!os) return core::makeError(name + ": writing failed (disk full?)");
-  return {};
-}
+// The output built a megabyte at a time and handed to the stream, so that a large cloud is never held twice.
+struct Chunks {
+  explicit Chunks(std::ostream& stream) : os(stream) {}
+  void pass() {
+    if (bytes.size() < (1u << 20)) return;
+    os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    bytes.clear();
+  }
+  core::Status finish(const std::string& name) {
+    os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!os) return core::makeError(name + ": writing failed");
+    return {};
+  }
+  std::ostream& os;
+  std::string bytes;
+};
 
 }  // namespace
 
-core::Status writeLabelledPly(const std::filesystem::path& path, const core::Cloud& cloud,
-                              const core::Segmentation& seg) {
-  const std::string name = detail::displayName(path);
-  if (auto s = checkSizes(name, cloud, seg); !s) return s;
-  const std::size_t valid = cloud.validCount();
-
-  std::string out =
-      "ply\nformat binary_little_endian 1.0\ncomment written by arsurf: label 0 = no surface\n"
-      "element vertex " +
-      std::to_string(valid) +
-      "\nproperty float x\nproperty float y\nproperty float z\n"
-      "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-      "property uint label\nproperty float curvature\nend_header\n";
-  out.reserve(out.size() + valid * 23);
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (!cloud.isValid(i)) continue;
-    const Eigen::Vector3f& p = cloud.positions[i];
-    putLe(out, p.x());
-    putLe(out, p.y());
-    putLe(out, p.z());
-    const core::Rgb c = cloud.hasColors() ? cloud.colors[i] : core::Rgb{kNoColorGrey, kNoColorGrey, kNoColorGrey};
-    out.push_back(static_cast<char>(c.r));
-    out.push_back(static_cast<char>(c.g));
-    out.push_back(static_cast<char>(c.b));
-    putLe(out, seg.labels[i]);
-    putLe(out, seg.curvature[i]);
-  }
-  return writeAtomically(path, [&](std::ostream& os) { return writeAll(os, out, name); });
+Writer labelledPly(const core::Cloud& cloud, const core::Segmentation& seg) {
+  return [&cloud, &seg](std::ostream& os, const std::string& name) -> core::Status {
+    if (auto s = checkSizes(name, cloud, seg); !s) return s;
+    const std::size_t valid = cloud.validCount();
+    Chunks out(os);
+    out.bytes =
+        "ply\nformat binary_little_endian 1.0\ncomment written by arsurf: label 0 = no surface\n"
+        "element vertex " +
+        std::to_string(valid) +
+        "\nproperty float x\nproperty float y\nproperty float z\n"
+        "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+        "property uint label\nproperty float curvature\nend_header\n";
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      if (!cloud.isValid(i)) continue;
+      const Eigen::Vector3f& p = cloud.positions[i];
+      putLe(out.bytes, p.x());
+      putLe(out.bytes, p.y());
+      putLe(out.bytes, p.z());
+      const core::Rgb c = cloud.hasColors() ? cloud.colors[i] : core::Rgb{kNoColorGrey, kNoColorGrey, kNoColorGrey};
+      out.bytes.push_back(static_cast<char>(c.r));
+      out.bytes.push_back(static_cast<char>(c.g));
+      out.bytes.push_back(static_cast<char>(c.b));
+      putLe(out.bytes, seg.labels[i]);
+      putLe(out.bytes, seg.curvature[i]);
+      out.pass();
+    }
+    return out.finish(name);
+  };
 }
 
 namespace {
 
 // A binary PCD of `cloud` (organized layout and missing points kept): x y z [rgb], with `seg`'s label and curvature
 // per point when it is given.
-core::Status writePcd(const std::filesystem::path& path, const core::Cloud& cloud, const core::Segmentation* seg) {
-  const std::string name = detail::displayName(path);
+core::Status writePcd(std::ostream& os, const std::string& name, const core::Cloud& cloud,
+                      const core::Segmentation* seg) {
   if (seg) {
     if (auto s = checkSizes(name, cloud, *seg); !s) return s;
   } else if (cloud.hasColors() && cloud.colors.size() != cloud.size()) {
@@ -122,8 +133,9 @@ core::Status writePcd(const std::filesystem::path& path, const core::Cloud& clou
   header << "VERSION 0.7\nFIELDS " << fields << "\nSIZE " << sizes << "\nTYPE " << types << "\nCOUNT " << counts
          << "\nWIDTH " << width << "\nHEIGHT " << height << "\nVIEWPOINT " << vp.x() << ' ' << vp.y() << ' '
          << vp.z() << " 1 0 0 0\nPOINTS " << cloud.size() << "\nDATA binary\n";
-  std::string out = header.str();
-  out.reserve(out.size() + cloud.size() * (12 + (rgb ? 4 : 0) + (seg ? 8 : 0)));
+  Chunks chunks(os);
+  std::string& out = chunks.bytes;
+  out = header.str();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const bool valid = cloud.isValid(i);
     // A missing point stays missing in every coordinate, whatever partial values it held.
@@ -139,19 +151,48 @@ core::Status writePcd(const std::filesystem::path& path, const core::Cloud& clou
       putLe(out, valid ? seg->labels[i] : 0u);
       putLe(out, valid ? seg->curvature[i] : std::numeric_limits<float>::quiet_NaN());
     }
+    chunks.pass();
   }
-  return writeAtomically(path, [&](std::ostream& os) { return writeAll(os, out, name); });
+  return chunks.finish(name);
 }
 
 }  // namespace
 
+Writer labelledPcd(const core::Cloud& cloud, const core::Segmentation& seg) {
+  return [&cloud, &seg](std::ostream& os, const std::string& name) { return writePcd(os, name, cloud, &seg); };
+}
+
+Writer cloudPcd(const core::Cloud& cloud) {
+  return [&cloud](std::ostream& os, const std::string& name) { return writePcd(os, name, cloud, nullptr); };
+}
+
+core::Result<Writer> labelledCloud(const std::filesystem::path& path, const core::Cloud& cloud,
+                                   const core::Segmentation& seg) {
+  const std::string ext = detail::lowerExtension(path);
+  if (ext == ".ply") return labelledPly(cloud, seg);
+  if (ext == ".pcd") return labelledPcd(cloud, seg);
+  return core::makeError(detail::displayName(path) + ": unknown extension '" + ext +
+                         "' for labelled output (expected .ply or .pcd)");
+}
+
+core::Status writeLabelledPly(const std::filesystem::path& path, const core::Cloud& cloud,
+                              const core::Segmentation& seg) {
+  return writeAtomically(path, labelledPly(cloud, seg));
+}
+
 core::Status writeLabelledPcd(const std::filesystem::path& path, const core::Cloud& cloud,
                               const core::Segmentation& seg) {
-  return writePcd(path, cloud, &seg);
+  return writeAtomically(path, labelledPcd(cloud, seg));
 }
 
 core::Status writeCloudPcd(const std::filesystem::path& path, const core::Cloud& cloud) {
-  return writePcd(path, cloud, nullptr);
+  return writeAtomically(path, cloudPcd(cloud));
+}
+
+core::Status writeLabelled(const std::filesystem::path& path, const core::Cloud& cloud, const core::Segmentation& seg) {
+  auto writer = labelledCloud(path, cloud, seg);
+  if (!writer) return writer.error();
+  return writeAtomically(path, writer.value());
 }
 
 }  // namespace arsurf::io

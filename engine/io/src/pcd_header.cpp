@@ -10,12 +10,15 @@
 #include <optional>
 #include <string_view>
 
+#include "arsurf/core/limits.h"
+#include "arsurf/core/parse.h"
 #include "file_access.h"
 #include "header_text.h"
 
-// Why: PCL's reader maps a binary file for as many bytes as POINTS says, zero-fills an ascii line it cannot read
-// and goes on, throws out of its API on "DATA" without a value, and returns an empty cloud for a header with a
-// blank line in it. Each check below names the file, the line and what is wrong instead.
+// Why: PCL's reader allocates as many bytes as POINTS says before it looks at the body (and for binary_compressed
+// as many again as the block says), maps a binary file for as many bytes as POINTS says, zero-fills an ascii line
+// it cannot read and goes on, throws out of its API on "DATA" without a value, and returns an empty cloud for a
+// header with a blank line in it. Each check below names the file, the line and what is wrong instead.
 namespace arsurf::io::detail {
 
 namespace {
@@ -33,11 +36,15 @@ std::optional<std::array<float, 3>> parseUp(const std::vector<std::string_view>&
   return v;
 }
 
-bool equalsIgnoreCase(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
+// More values of one field in one point than any real file has (PCL reads COUNT as an int).
+constexpr std::uint64_t kMaxCount = 1u << 20;
+
+// PCL's header reader splits the lines it reads on after DATA into words, a std::string each (64 bytes with the
+// vector's growth): a binary body that reads as millions of words before its first '\n' byte costs it gigabytes (a
+// 100 MB body of "a a a ..." 2.4 GB and 20 s). Real point data has a '\n' byte within some hundred bytes, and a
+// separator
+// (' ', '\t', '\r') about once in 85: 2^20 words would be some 90 MB without a single '\n'.
+constexpr std::uint64_t kMaxBinaryBodyLineWords = 1u << 20;
 
 std::string upper(std::string_view s) {  // TYPE letters: PCL upper-cases them too
   std::string out(s);
@@ -65,40 +72,46 @@ int PcdHeader::fieldIndex(const std::string& name) const {
   return -1;
 }
 
-// Checked: VERSION, FIELDS, SIZE, TYPE, WIDTH, HEIGHT, POINTS and DATA present, each once; SIZE/TYPE/COUNT as many
-// entries as FIELDS; sizes 1/2/4/8, types I/U/F (F only 4 or 8 bytes), counts >= 1; x, y, z present, float, count
-// 1; POINTS == WIDTH * HEIGHT; VIEWPOINT 7 numbers; DATA ascii/binary/binary_compressed. COUNT and VIEWPOINT may be
-// absent (PCD v0.6 files have neither; PCL then takes counts 1 and the identity pose), the rest may not.
+// Checked: FIELDS, POINTS and DATA present, and each keyword at most once; SIZE and TYPE both or neither (neither:
+// 4-byte floats, as PCL reads them); SIZE/TYPE/COUNT as many entries as FIELDS; sizes 1/2/4/8, types I/U/F (F
+// only 4 or 8 bytes), counts 1..2^20; x, y, z present, float, count 1; POINTS == WIDTH * HEIGHT; VIEWPOINT 7
+// numbers; DATA ascii/binary/binary_compressed. VERSION, COUNT, VIEWPOINT, WIDTH and HEIGHT may be absent, as PCL
+// 1.13's pcd_io.cpp takes them: counts 1, the identity pose, and without WIDTH and HEIGHT (PCD v0.5) a WIDTH of
+// POINTS and a HEIGHT of 1; without HEIGHT alone a HEIGHT of 1; HEIGHT without WIDTH is an error there too.
 core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
   const std::string name = displayName(path);
   auto size = fileSize(path);
   if (!size) return size.error();
   if (size.value() == 0) return core::makeError(name + ": the file is empty (no PCD header)");
-  auto bytes = readBytes(path, 0, std::min(size.value(), kMaxHeaderBytes));
-  if (!bytes) return bytes.error();
-  const std::string& text = bytes.value();
+  auto reader = LineReader::open(path);
+  if (!reader) return reader.error();
+  LineReader& in = reader.value();
 
   PcdHeader h;
-  std::vector<std::string_view> fieldNames, sizes, types, counts;
+  std::vector<std::string> fieldNames, sizes, types, counts;
   bool seenVersion = false, seenFields = false, seenSize = false, seenType = false, seenCount = false;
   bool seenWidth = false, seenHeight = false, seenViewpoint = false, seenPoints = false, seenData = false;
-  int fieldsLine = 0, countLine = 0, sizeLine = 0, typeLine = 0, pointsLine = 0;
+  std::uint64_t fieldsLine = 0, countLine = 0, sizeLine = 0, typeLine = 0, pointsLine = 0;
+  std::uint64_t headerBytes = 0, commentBytes = 0;
 
-  std::size_t pos = 0;
-  int lineNo = 0;
-  while (pos < text.size() && !seenData) {
-    std::size_t end = text.find('\n', pos);
-    const bool lastLine = end == std::string::npos;
-    if (lastLine) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = lastLine ? end : end + 1;
-    ++lineNo;
-    const std::string where = name + ": line " + std::to_string(lineNo) + ": ";
+  while (!seenData) {
+    auto more = in.next(kMaxHeaderBytes);
+    if (!more) return more.error();
+    if (!more.value()) break;
+    const std::string_view line = in.line();
+    const std::uint64_t lineNo = in.number();
+    const std::string where = lineWhere(name, in);
 
     const auto tokens = splitTokens(line);
-    if (!tokens.empty() && tokens.front() == "#" && tokens.size() == 6 && tokens[1] == "arsurf" && tokens[2] == "up")
-      h.up = parseUp(tokens);
-    if (line.empty() || (!tokens.empty() && tokens.front().front() == '#')) continue;
+    if (!tokens.empty() && tokens.front().front() == '#') {
+      // A comment, skipped whole as PCL skips it, and counted apart from the header's own lines.
+      if (!in.cut() && tokens.front() == "#" && tokens.size() == 6 && tokens[1] == "arsurf" && tokens[2] == "up")
+        h.up = parseUp(tokens);
+      if (auto s = skipComment(in, commentBytes, where); !s) return s.error();
+      continue;
+    }
+    if (auto s = countHeaderLine(in, headerBytes, where); !s) return s.error();
+    if (line.empty()) continue;
     // PCL's reader skips empty lines but stops at a line of blanks (leaving an empty cloud): refuse it.
     if (tokens.empty()) return core::makeError(where + "a line of only blanks inside the header");
     if (lineNo == 1 && line.find('\0') != std::string_view::npos)
@@ -106,9 +119,9 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
 
     // Keywords are case-sensitive, as in PCL's reader.
     const std::string key(tokens.front());
-    const std::vector<std::string_view> args(tokens.begin() + 1, tokens.end());
+    const std::vector<std::string> args(tokens.begin() + 1, tokens.end());
     auto once = [&](bool& seen) -> core::Status {
-      if (seen) return core::makeError(where + key + " appears twice in the header");
+      if (seen) return core::makeError(where + core::quoted(key) + " appears twice in the header");
       seen = true;
       return {};
     };
@@ -141,7 +154,7 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
       if (st) st = single();
       if (st) {
         const auto v = parseUnsigned(args[0]);
-        if (!v) return core::makeError(where + key + " '" + std::string(args[0]) + "' is not a whole number >= 0");
+        if (!v) return core::makeError(where + key + " " + core::quoted(args[0]) + " is not a whole number >= 0");
         if (*v > std::numeric_limits<std::uint32_t>::max())
           return core::makeError(where + key + " " + std::to_string(*v) + " is too large (at most 2^32 - 1)");
         (key == "WIDTH" ? h.width : key == "HEIGHT" ? h.height : h.points) = *v;
@@ -155,7 +168,7 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
       for (std::size_t i = 0; st && i < 7; ++i) {
         const auto v = parseDouble(args[i]);
         if (!v || !std::isfinite(*v))
-          return core::makeError(where + "VIEWPOINT value '" + std::string(args[i]) + "' is not a finite number");
+          return core::makeError(where + "VIEWPOINT value " + core::quoted(args[i]) + " is not a finite number");
         h.viewpoint[i] = *v;
       }
     } else if (key == "DATA") {
@@ -170,36 +183,46 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
         else if (args[0] == "binary_compressed")
           h.encoding = PcdEncoding::BinaryCompressed;
         else
-          return core::makeError(where + "DATA '" + std::string(args[0]) +
-                                 "' is not one of ascii, binary, binary_compressed");
-        h.dataOffset = pos;
+          return core::makeError(where + "DATA " + core::quoted(args[0]) +
+                                 " is not one of ascii, binary, binary_compressed");
+        h.dataOffset = in.end();
+        h.headerLines = lineNo;
       }
     } else {
-      return core::makeError(where + "unknown header keyword '" + std::string(tokens.front()) +
-                             "' (is this a PCD file?)");
+      return core::makeError(where + "unknown header keyword " + core::quoted(tokens.front()) +
+                             " (is this a PCD file?)");
     }
     if (!st) return st.error();
   }
 
   // Which required keywords are missing, all at once, so a user fixes the file in one go.
   std::string missing;
-  const std::pair<bool, const char*> required[] = {
-      {seenVersion, "VERSION"}, {seenFields, "FIELDS"}, {seenSize, "SIZE"},     {seenType, "TYPE"},
-      {seenWidth, "WIDTH"},     {seenHeight, "HEIGHT"}, {seenPoints, "POINTS"}, {seenData, "DATA"}};
+  const std::pair<bool, const char*> required[] = {{seenFields, "FIELDS"}, {seenPoints, "POINTS"}, {seenData, "DATA"}};
   for (const auto& [seen, key] : required)
     if (!seen) missing += (missing.empty() ? "" : ", ") + std::string(key);
-  if (!missing.empty()) {
-    std::string msg = name + ": the PCD header has no " + missing;
-    if (!seenData && text.size() == kMaxHeaderBytes) msg += " within its first 1 MiB";
-    return core::makeError(msg);
+  if (!missing.empty()) return core::makeError(name + ": the PCD header has no " + missing);
+  // PCL's reader fails on TYPE without SIZE, and takes SIZE without TYPE as floats of those sizes.
+  if (seenSize != seenType)
+    return core::makeError(name + ": the PCD header has " + (seenSize ? "SIZE but no TYPE" : "TYPE but no SIZE") +
+                           " (both or neither: without them the fields are 4-byte floats)");
+  if (seenCount && !seenSize)
+    return core::makeError(name + ": line " + std::to_string(countLine) + ": COUNT without SIZE and TYPE");
+  if (seenHeight && !seenWidth) return core::makeError(name + ": the PCD header has HEIGHT but no WIDTH");
+  if (!seenHeight) {  // PCL 1.13: no HEIGHT is an unorganized cloud, and no WIDTH either (v0.5) one of POINTS
+    h.height = 1;
+    if (!seenWidth || h.width == 0) h.width = h.points;
+  }
+  if (!seenSize) {
+    sizes.assign(fieldNames.size(), "4");
+    types.assign(fieldNames.size(), "F");
   }
 
   // PCL's reader sizes its fields as it meets these lines and fails (or, for a late COUNT, allocates too little)
   // when they come in another order.
-  const std::pair<int, const char*> order[] = {
+  const std::pair<std::uint64_t, const char*> order[] = {
       {fieldsLine, "FIELDS"}, {sizeLine, "SIZE"}, {typeLine, "TYPE"}, {countLine, "COUNT"}, {pointsLine, "POINTS"}};
   for (std::size_t i = 1, prev = 0; i < std::size(order); ++i) {
-    if (order[i].first == 0) continue;  // an absent COUNT
+    if (order[i].first == 0) continue;  // an absent SIZE, TYPE or COUNT
     if (order[i].first < order[prev].first)
       return core::makeError(name + ": line " + std::to_string(order[i].first) + ": " + order[i].second +
                              " comes before " + order[prev].second +
@@ -207,30 +230,34 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
     prev = i;
   }
 
-  // PCL's reader keeps reading header lines after DATA: a body whose first line looks like one would change the
-  // header PCL sees. Only a made-up file does this, but it costs one look.
-  for (std::size_t p = h.dataOffset; p < text.size();) {
-    std::size_t e = text.find('\n', p);
-    if (e == std::string::npos) e = text.size();
-    const std::string_view next(text.data() + p, e - p);
-    p = e + 1;
-    if (next.empty()) continue;
-    const auto t = splitTokens(next);
-    if (t.empty()) break;
-    if (t.front().front() == '#') continue;
+  // PCL's reader keeps reading header lines after DATA, up to the first that is not empty, a comment or a
+  // keyword: a body whose first line looks like one would change the header PCL sees. Only a made-up file does
+  // this, but it costs one look; what PCL holds of those lines is kept for the allocation check.
+  for (;;) {
+    auto more = in.next(kMaxHeaderBytes);
+    if (!more) return more.error();
+    if (!more.value()) break;
+    const auto t = splitTokens(in.line());
     bool looksLikeHeader = false;
     for (const char* kw :
          {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"})
-      looksLikeHeader = looksLikeHeader || t.front().substr(0, std::strlen(kw)) == kw;
+      looksLikeHeader = looksLikeHeader || (!t.empty() && t.front().substr(0, std::strlen(kw)) == kw);
     if (looksLikeHeader)
-      return core::makeError(name + ": the data after the DATA line starts with '" + std::string(t.front()) +
-                             "', a header keyword (a second header?)");
-    break;
+      return core::makeError(name + ": the data after the DATA line starts with " + core::quoted(t.front()) +
+                             ", a header keyword (a second header?)");
+    auto length = in.finish();
+    if (!length) return length.error();
+    if (h.encoding != PcdEncoding::Ascii && in.words() > kMaxBinaryBodyLineWords)
+      return core::makeError(name + ": the binary data after the DATA line reads as " + std::to_string(in.words()) +
+                             " words of text before its first line break (PCL's header reader would split them all; "
+                             "point data has a line-break byte every few hundred bytes)");
+    h.bodyLineBytes = std::max(h.bodyLineBytes, 3 * length.value() + 64 * in.words());
+    if (!in.line().empty() && (t.empty() || t.front().front() != '#')) break;
   }
 
   const std::size_t nf = fieldNames.size();
   if (nf == 0) return core::makeError(name + ": FIELDS lists no fields");
-  auto sameCount = [&](const std::vector<std::string_view>& v, const char* key, int line) -> core::Status {
+  auto sameCount = [&](const std::vector<std::string>& v, const char* key, std::uint64_t line) -> core::Status {
     if (v.size() != nf)
       return core::makeError(name + ": line " + std::to_string(line) + ": " + key + " has " + std::to_string(v.size()) +
                              " entries but FIELDS has " + std::to_string(nf));
@@ -245,26 +272,26 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
   h.fields.resize(nf);
   for (std::size_t i = 0; i < nf; ++i) {
     PcdField& f = h.fields[i];
-    f.name = std::string(fieldNames[i]);
-    const std::string fieldDesc = "field '" + f.name + "'";
+    f.name = fieldNames[i];
+    const std::string fieldDesc = "field " + core::quoted(f.name);
     const auto sz = parseUnsigned(sizes[i]);
     if (!sz || (*sz != 1 && *sz != 2 && *sz != 4 && *sz != 8))
-      return core::makeError(name + ": line " + std::to_string(sizeLine) + ": SIZE '" + std::string(sizes[i]) +
-                             "' of " + fieldDesc + " is not 1, 2, 4 or 8");
+      return core::makeError(name + ": line " + std::to_string(sizeLine) + ": SIZE " + core::quoted(sizes[i]) + " of " +
+                             fieldDesc + " is not 1, 2, 4 or 8");
     f.size = static_cast<std::uint32_t>(*sz);
     const std::string t = upper(types[i]);
     if (t != "I" && t != "U" && t != "F")
-      return core::makeError(name + ": line " + std::to_string(typeLine) + ": TYPE '" + std::string(types[i]) +
-                             "' of " + fieldDesc + " is not I, U or F");
+      return core::makeError(name + ": line " + std::to_string(typeLine) + ": TYPE " + core::quoted(types[i]) + " of " +
+                             fieldDesc + " is not I, U or F");
     f.type = t[0];
     if (f.type == 'F' && f.size != 4 && f.size != 8)
       return core::makeError(name + ": " + fieldDesc + " is TYPE F with SIZE " + std::to_string(f.size) +
                              " (floats are 4 or 8 bytes)");
     if (seenCount) {
       const auto c = parseUnsigned(counts[i]);
-      if (!c || *c == 0 || *c > (1u << 20))
-        return core::makeError(name + ": line " + std::to_string(countLine) + ": COUNT '" + std::string(counts[i]) +
-                               "' of " + fieldDesc + " is not a whole number >= 1");
+      if (!c || *c == 0 || *c > kMaxCount)
+        return core::makeError(name + ": line " + std::to_string(countLine) + ": COUNT " + core::quoted(counts[i]) +
+                               " of " + fieldDesc + " is not a whole number from 1 to " + std::to_string(kMaxCount));
       f.count = static_cast<std::uint32_t>(*c);
     }
   }
@@ -274,9 +301,10 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
     if (idx < 0) return core::makeError(name + ": FIELDS has no '" + std::string(axis) + "' (x, y and z are needed)");
     const PcdField& f = h.fields[static_cast<std::size_t>(idx)];
     if (f.type != 'F' || f.count != 1)
-      return core::makeError(name + ": field '" + f.name + "' must be a single float (TYPE F, COUNT 1)");
+      return core::makeError(name + ": field " + core::quoted(f.name) + " must be a single float (TYPE F, COUNT 1)");
   }
 
+  // WIDTH and HEIGHT are below 2^32 each: their product fits.
   if (h.points != h.width * h.height)
     return core::makeError(name + ": line " + std::to_string(pointsLine) + ": POINTS " + std::to_string(h.points) +
                            " but WIDTH*HEIGHT is " + std::to_string(h.width * h.height) + " (WIDTH " +
@@ -287,47 +315,53 @@ core::Result<PcdHeader> readPcdHeader(const std::filesystem::path& path) {
 
 namespace {
 
-core::Status checkAsciiBody(const std::filesystem::path& path, const PcdHeader& h, const std::string& body,
-                            int headerLines) {
+// Lines from the body's start until POINTS of them held numbers, each checked as PCL will read it.
+core::Status checkAsciiBody(const std::filesystem::path& path, const PcdHeader& h) {
   const std::string name = displayName(path);
   const std::uint64_t expectValues = h.valuesPerPoint();
-  // Column of each value (which field it belongs to), to name the field and to spot ±Inf coordinates.
-  std::vector<std::size_t> columnField;
-  for (std::size_t f = 0; f < h.fields.size(); ++f) columnField.insert(columnField.end(), h.fields[f].count, f);
   const std::size_t xf = static_cast<std::size_t>(h.fieldIndex("x"));
   const std::size_t yf = static_cast<std::size_t>(h.fieldIndex("y"));
   const std::size_t zf = static_cast<std::size_t>(h.fieldIndex("z"));
+  auto reader = LineReader::open(path, h.dataOffset);
+  if (!reader) return reader.error();
+  LineReader& in = reader.value();
 
   std::uint64_t point = 0;
-  std::size_t pos = 0;
-  int lineNo = headerLines;
-  while (point < h.points && pos < body.size()) {
-    std::size_t end = body.find('\n', pos);
-    if (end == std::string::npos) end = body.size();
-    const std::string_view line(body.data() + pos, end - pos);
-    pos = end + 1;
-    ++lineNo;
+  while (point < h.points) {
+    auto more = in.next(maxDataLineBytes(expectValues));
+    if (!more) return more.error();
+    if (!more.value()) break;
+    const std::string_view line = in.line();
     if (line.empty()) continue;  // PCL skips empty lines too
-    const std::string where = name + ": line " + std::to_string(lineNo) + " (point " + std::to_string(point) + "): ";
+    const std::string where =
+        name + ": line " + std::to_string(h.headerLines + in.number()) + " (point " + std::to_string(point) + "): ";
+    if (auto s = checkDataLine(in, expectValues, where); !s) return s;
 
-    std::size_t i = 0, col = 0;
+    std::size_t i = 0;
+    std::uint64_t col = 0;
+    std::size_t f = 0;      // the field of column `col`
+    std::uint32_t nth = 0;  // and which of its values
     while (i < line.size()) {
       while (i < line.size() && isHeaderSpace(line[i])) ++i;
       const std::size_t start = i;
       while (i < line.size() && !isHeaderSpace(line[i])) ++i;
       if (i == start) break;
       const std::string_view tok = line.substr(start, i - start);
-      if (col < columnField.size() && !equalsIgnoreCase(tok, "nan")) {
-        const std::size_t f = columnField[col];
+      if (col < expectValues && h.fields[f].name != "_") {  // PCL skips padding ("_") columns unread
         const auto v = parseDouble(tok);
         const bool isCoord = f == xf || f == yf || f == zf;
+        // NaN in any spelling ("nan", C's "-nan", "+NaN") is a missing value: PCL reads "nan" so and the others
+        // through atof, which gives NaN too.
         if (v && std::isinf(*v) && isCoord)
-          return core::makeError(where + "coordinate " + h.fields[f].name + " = " + std::string(tok) +
+          return core::makeError(where + "coordinate " + h.fields[f].name + " = " + core::quoted(tok) +
                                  " is not finite");
-        // PCL reads values through an istream, which turns 'inf', '-nan' or garbage into 0: refuse them.
-        if (!v || !std::isfinite(*v))
-          return core::makeError(where + "value '" + std::string(tok) + "' of field '" + h.fields[f].name +
-                                 "' is not a number");
+        if (!v || std::isinf(*v))
+          return core::makeError(where + "value " + core::quoted(tok) + " of field " + core::quoted(h.fields[f].name) +
+                                 " is not a number");
+      }
+      if (col < expectValues && ++nth == h.fields[f].count) {
+        ++f;
+        nth = 0;
       }
       ++col;
     }
@@ -342,6 +376,40 @@ core::Status checkAsciiBody(const std::filesystem::path& path, const PcdHeader& 
   return {};
 }
 
+std::string pointsOf(const PcdHeader& h) {
+  return "POINTS " + std::to_string(h.points) + " of " + std::to_string(h.pointBytes()) + " bytes";
+}
+
+// The body of a binary_compressed file: its two sizes, each against the header and the file.
+core::Status checkCompressedBlock(const std::filesystem::path& path, const PcdHeader& h, std::uint64_t available,
+                                  std::optional<std::uint64_t> needed) {
+  const std::string name = displayName(path);
+  if (available < 8)
+    return core::makeError(name + ": binary_compressed data is truncated: " + std::to_string(available) +
+                           " bytes after the header, but the two block sizes alone need 8");
+  auto sizes = readBytes(path, h.dataOffset, 8);
+  if (!sizes) return sizes.error();
+  std::uint32_t compressed = 0, uncompressed = 0;
+  std::memcpy(&compressed, sizes.value().data(), 4);  // PCD stores them little-endian, as PCL reads them
+  std::memcpy(&uncompressed, sizes.value().data() + 4, 4);
+  if (!needed || uncompressed != *needed)
+    return core::makeError(name + ": header says " + pointsOf(h) + " (" +
+                           (needed ? std::to_string(*needed) : std::string("more than 2^64")) +
+                           " bytes uncompressed) but the compressed block says " + std::to_string(uncompressed) +
+                           " bytes");
+  if (std::uint64_t{compressed} + 8 > available)
+    return core::makeError(name + ": binary_compressed data is truncated: the block says " +
+                           std::to_string(compressed) + " compressed bytes but the file holds only " +
+                           std::to_string(available - 8));
+  if (compressed == 0) return core::makeError(name + ": binary_compressed block is empty (0 compressed bytes)");
+  if (uncompressed > kLzfMaxExpansion * compressed)
+    return core::makeError(
+        name + ": the binary_compressed block of " + std::to_string(compressed) + " bytes cannot hold the " +
+        std::to_string(uncompressed) + " bytes it says (LZF expands " + std::to_string(kLzfMaxExpansion) +
+        "-fold at most: " + std::to_string(kLzfMaxExpansion * compressed) + "); the compressed sizes lie");
+  return {};
+}
+
 }  // namespace
 
 core::Status checkPcdBody(const std::filesystem::path& path, const PcdHeader& h) {
@@ -349,45 +417,52 @@ core::Status checkPcdBody(const std::filesystem::path& path, const PcdHeader& h)
   auto size = fileSize(path);
   if (!size) return size.error();
   const std::uint64_t available = size.value() >= h.dataOffset ? size.value() - h.dataOffset : 0;
-  const std::uint64_t needed = h.points * h.pointBytes();
+  // pointBytes and valuesPerPoint cannot overflow (fields fit in a 1 MiB line, a field is at most 8 * 2^20
+  // bytes); their products with POINTS can.
+  const auto needed = core::checkedMul(h.points, h.pointBytes());
 
+  // First what the file can hold, then the limits, so that a lying header is called a lie.
   switch (h.encoding) {
     case PcdEncoding::Binary:
-      if (available < needed)
-        return core::makeError(name + ": header says POINTS " + std::to_string(h.points) + " but the file holds only " +
-                               std::to_string(available) + " bytes of data (needs " + std::to_string(needed) + ")");
-      return {};
-    case PcdEncoding::BinaryCompressed: {
-      if (available < 8)
-        return core::makeError(name + ": binary_compressed data is truncated: " + std::to_string(available) +
-                               " bytes after the header, but the two block sizes alone need 8");
-      auto sizes = readBytes(path, h.dataOffset, 8);
-      if (!sizes) return sizes.error();
-      std::uint32_t compressed = 0, uncompressed = 0;
-      std::memcpy(&compressed, sizes.value().data(), 4);  // PCD stores them little-endian, as PCL reads them
-      std::memcpy(&uncompressed, sizes.value().data() + 4, 4);
-      if (uncompressed != needed)
-        return core::makeError(name + ": header says POINTS " + std::to_string(h.points) + " (" +
-                               std::to_string(needed) + " bytes uncompressed) but the compressed block says " +
-                               std::to_string(uncompressed) + " bytes");
-      if (std::uint64_t{compressed} + 8 > available)
-        return core::makeError(name + ": binary_compressed data is truncated: the block says " +
-                               std::to_string(compressed) + " compressed bytes but the file holds only " +
-                               std::to_string(available - 8));
-      if (compressed == 0) return core::makeError(name + ": binary_compressed block is empty (0 compressed bytes)");
-      return {};
-    }
+      if (!needed || available < *needed)
+        return core::makeError(name + ": header says " + pointsOf(h) + " but the file holds only " +
+                               std::to_string(available) + " bytes of data (needs " +
+                               (needed ? std::to_string(*needed) : std::string("more than 2^64")) + ")");
+      break;
+    case PcdEncoding::BinaryCompressed:
+      if (auto s = checkCompressedBlock(path, h, available, needed); !s) return s;
+      break;
     case PcdEncoding::Ascii: {
-      auto body = readBytes(path, h.dataOffset, available);
-      if (!body) return body.error();
-      // Line numbers in messages count from the top of the file.
-      auto head = readBytes(path, 0, h.dataOffset);
-      if (!head) return head.error();
-      const int headerLines = static_cast<int>(std::count(head.value().begin(), head.value().end(), '\n'));
-      return checkAsciiBody(path, h, body.value(), headerLines);
+      // A value takes at least 2 bytes, a digit and a separator (the file's last value may end it without one).
+      const auto values = core::checkedMul(h.points, h.valuesPerPoint());
+      if (!values || *values > available / 2 + 1)
+        return core::makeError(name + ": header says POINTS " + std::to_string(h.points) + " of " +
+                               std::to_string(h.valuesPerPoint()) + " values (FIELDS/COUNT), " +
+                               (values ? std::to_string(*values) : std::string("more than 2^64")) + " values, but " +
+                               std::to_string(available) + " bytes of ascii data hold at most " +
+                               std::to_string(available / 2 + 1) + " (a value takes 2 bytes at least)");
+      break;
     }
   }
-  return {};
+  if (h.points > core::limits::kMaxPoints)
+    return core::makeError(name + ": POINTS " + std::to_string(h.points) + " is more than the " +
+                           std::to_string(core::limits::kMaxPoints) + " points arsurf reads from one cloud");
+  if (h.encoding != PcdEncoding::Ascii) return {};
+  // PCL's ascii reader finds a value's place in the data as point index * point bytes in 32-bit unsigned
+  // arithmetic (copyStringValue, pcl/io/file_io.h): beyond 4 GiB of data it would write values in the wrong place.
+  if (!needed || *needed > std::numeric_limits<std::uint32_t>::max())
+    return core::makeError(name + ": " + pointsOf(h) + " are " + core::formatBytes(needed.value_or(~0ull)) +
+                           " of data, more than the 4 GB PCL's ascii reader can place (save the cloud as binary)");
+  return checkAsciiBody(path, h);
+}
+
+std::uint64_t pclPcdBytes(const PcdHeader& h) {
+  const std::uint64_t data = h.points * h.pointBytes();  // checked by checkPcdBody
+  if (h.encoding == PcdEncoding::Ascii) return data + h.bodyLineBytes;
+  // A binary body is mapped, up to the end of the data (the block, at most about the data's size): no memory, but
+  // address space, which a limit on it (ulimit -v) counts.
+  const std::uint64_t mapped = h.dataOffset + data;
+  return data * (h.encoding == PcdEncoding::BinaryCompressed ? 2 : 1) + mapped + h.bodyLineBytes;
 }
 
 }  // namespace arsurf::io::detail

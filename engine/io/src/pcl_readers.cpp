@@ -5,6 +5,11 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
+#include <exception>
+#include <new>
+
+#include "arsurf/core/limits.h"
+#include "arsurf/core/parse.h"
 #include "blob_to_cloud.h"
 #include "file_access.h"
 #include "pcd_header.h"
@@ -23,23 +28,41 @@ void setViewpoint(core::Cloud& cloud, const Eigen::Vector4f& origin, const Eigen
   if (!identity || !atZero) cloud.viewpoint = origin.head<3>();
 }
 
-// PCD and PLY go the same way: arsurf's own check of the header against the file (`check`), then PCL's reader,
-// then the conversion to a core::Cloud.
+// What a point of arsurf's Cloud takes at most: position and normal (12 bytes each), colour (3) and label (4).
+constexpr std::uint64_t kCloudBytesPerPoint = 31;
+
+// PCD and PLY go the same way once arsurf's own check of the header against the file passed: the allocation
+// asked for (what PCL's reader will allocate, `pclBytes`, and the Cloud of `points`), then PCL's reader, then the
+// conversion to a core::Cloud. Nothing PCL throws escapes (std::bad_alloc, pcl::PCLException, anything).
 template <class Reader>
-core::Result<core::Cloud> readChecked(const std::filesystem::path& path, core::Status check, const char* format) {
-  if (!check) return check.error();
+core::Result<core::Cloud> readChecked(const std::filesystem::path& path, std::uint64_t points, std::uint64_t pclBytes,
+                                      const char* format) {
   const std::string name = displayName(path);
-  pcl::PCLPointCloud2 blob;
-  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
-  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
-  int version = 0;
-  Reader reader;
-  if (reader.read(path.string(), blob, origin, orientation, version) < 0)
-    return core::makeError(name + ": PCL's " + format + " reader could not read the file (corrupt data?)");
-  auto cloud = blobToCloud(blob, name);
-  if (!cloud) return cloud.error();
-  setViewpoint(cloud.value(), origin, orientation);
-  return cloud;
+  const auto cloudBytes = core::checkedMul(points, kCloudBytesPerPoint);
+  const auto bytes = cloudBytes ? core::checkedAdd(pclBytes, *cloudBytes) : std::nullopt;
+  if (auto s = core::checkAllocation(bytes.value_or(~std::uint64_t{0}),
+                                     name + ": reading " + std::to_string(points) + " points");
+      !s)
+    return s.error();
+  try {
+    pcl::PCLPointCloud2 blob;
+    Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+    Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+    int version = 0;
+    Reader reader;
+    if (reader.read(path.string(), blob, origin, orientation, version) < 0)
+      return core::makeError(name + ": PCL's " + format + " reader could not read the file (corrupt data?)");
+    auto cloud = blobToCloud(blob, name);
+    if (!cloud) return cloud.error();
+    setViewpoint(cloud.value(), origin, orientation);
+    return cloud;
+  } catch (const std::bad_alloc&) {
+    return core::makeError(name + ": out of memory while PCL's " + format + " reader read the file");
+  } catch (const std::exception& e) {
+    return core::makeError(name + ": PCL's " + format + " reader failed: " + core::quoted(e.what(), 200));
+  } catch (...) {
+    return core::makeError(name + ": PCL's " + format + " reader failed (an unknown exception)");
+  }
 }
 
 }  // namespace
@@ -47,7 +70,8 @@ core::Result<core::Cloud> readChecked(const std::filesystem::path& path, core::S
 core::Result<core::Cloud> readPcdFile(const std::filesystem::path& path) {
   auto header = readPcdHeader(path);
   if (!header) return header.error();
-  auto cloud = readChecked<pcl::PCDReader>(path, checkPcdBody(path, header.value()), "PCD");
+  if (auto s = checkPcdBody(path, header.value()); !s) return s.error();
+  auto cloud = readChecked<pcl::PCDReader>(path, header->points, pclPcdBytes(header.value()), "PCD");
   if (cloud && header->up) cloud->up = Eigen::Vector3f((*header->up)[0], (*header->up)[1], (*header->up)[2]).normalized();
   return cloud;
 }
@@ -55,7 +79,8 @@ core::Result<core::Cloud> readPcdFile(const std::filesystem::path& path) {
 core::Result<core::Cloud> readPlyFile(const std::filesystem::path& path) {
   auto header = readPlyHeader(path);
   if (!header) return header.error();
-  return readChecked<pcl::PLYReader>(path, checkPlyBody(path, header.value()), "PLY");
+  if (auto s = checkPlyBody(path, header.value()); !s) return s.error();
+  return readChecked<pcl::PLYReader>(path, header->points(), pclPlyBytes(header.value()), "PLY");
 }
 
 }  // namespace arsurf::io::detail

@@ -9,9 +9,13 @@
 namespace arsurf::io::detail {
 
 // A PCD file (ascii, binary or binary_compressed). Viewpoint set from VIEWPOINT unless it is the identity at 0.
+// PCL's reader runs only once the header is checked against the file (pcd_header.h) and the memory reading takes
+// (what PCL allocates and the Cloud) is asked for (core::checkAllocation); nothing it throws escapes: an error
+// naming the file.
 core::Result<core::Cloud> readPcdFile(const std::filesystem::path& path);
 
-// A PLY file (ascii or binary; a point cloud or a mesh, whose vertices are read and faces ignored).
+// A PLY file (ascii or binary; a point cloud or a mesh, whose vertices are read and faces ignored), with the same
+// checks before PCL's reader (ply_header.h).
 core::Result<core::Cloud> readPlyFile(const std::filesystem::path& path);
 
 }  // namespace arsurf::io::detail

@@ -4,16 +4,18 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string_view>
 
+#include "arsurf/core/limits.h"
+#include "arsurf/core/parse.h"
 #include "file_access.h"
 #include "header_text.h"
 
 namespace arsurf::io::detail {
 
 namespace {
-
 
 // Bytes of a PLY scalar type (both the 1.0 names and the sized aliases), 0 when unknown.
 std::uint32_t typeBytes(std::string_view t) {
@@ -47,43 +49,49 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
   auto size = fileSize(path);
   if (!size) return size.error();
   if (size.value() == 0) return core::makeError(name + ": the file is empty (no PLY header)");
-  auto bytes = readBytes(path, 0, std::min(size.value(), kMaxHeaderBytes));
-  if (!bytes) return bytes.error();
-  const std::string& text = bytes.value();
+  auto reader = LineReader::open(path);
+  if (!reader) return reader.error();
+  LineReader& in = reader.value();
 
   PlyHeader h;
-  bool seenFormat = false, seenEnd = false;
-  std::optional<std::uint64_t> numCols, numRows;  // PCL's organized-cloud size, from obj_info lines
-  std::size_t pos = 0;
-  int lineNo = 0;
-  while (pos < text.size() && !seenEnd) {
-    std::size_t end = text.find('\n', pos);
-    const bool lastLine = end == std::string::npos;
-    if (lastLine) end = text.size();
-    const std::string_view line(text.data() + pos, end - pos);
-    pos = lastLine ? end : end + 1;
-    ++lineNo;
-    const std::string where = name + ": line " + std::to_string(lineNo) + ": ";
-    const auto tok = splitTokens(line);
+  bool seenFormat = false, seenEnd = false, seenObjInfoSize = false;
+  std::uint64_t headerBytes = 0, commentBytes = 0;
+  while (!seenEnd) {
+    auto more = in.next(kMaxHeaderBytes);
+    if (!more) return more.error();
+    if (!more.value()) break;
+    const std::string where = lineWhere(name, in);
+    auto tok = splitTokens(in.line());
 
-    if (lineNo == 1) {
+    if (in.number() == 1) {
       if (tok.size() != 1 || tok[0] != "ply") return core::makeError(name + ": not a PLY file (no 'ply' first line)");
       continue;
     }
-    if (tok.empty()) continue;
-    const std::string_view key = tok[0];
-    if (key == "comment") continue;
-    if (key == "obj_info") {
-      if (tok.size() >= 3 && (tok[1] == "num_cols" || tok[1] == "num_rows")) {
-        std::uint64_t n = 0;
-        const auto [p, ec] = std::from_chars(tok[2].data(), tok[2].data() + tok[2].size(), n);
-        if (ec != std::errc() || p != tok[2].data() + tok[2].size())
-          return core::makeError(where + "obj_info " + std::string(tok[1]) + " '" + std::string(tok[2]) +
-                                 "' is not a whole number");
-        (tok[1] == "num_cols" ? numCols : numRows) = n;
+    if (!tok.empty() && (tok[0] == "comment" || tok[0] == "obj_info")) {
+      // Skipped whole, as PCL's parser reads them, and counted apart from the header's own lines. Of a cut line
+      // only the words before the cut are whole.
+      if (in.cut() && tok.size() > 1) tok.pop_back();
+      // PCL splits an obj_info line at blanks and asserts (aborts) unless its first word is obj_info: one indented
+      // by a blank starts with an empty word (found by fuzzing).
+      if (tok[0] == "obj_info" && in.line().rfind("obj_info", 0) != 0)
+        return core::makeError(where +
+                               "an obj_info line that does not start at the line's first byte (PCL's reader "
+                               "aborts on it)");
+      if (tok[0] == "obj_info" && tok.size() >= 3 && (tok[1] == "num_cols" || tok[1] == "num_rows")) {
+        // PCL sets the cloud's side to atoi of it, an int.
+        const auto n = parseUnsigned(tok[2]);
+        if (!n || *n > std::uint64_t{std::numeric_limits<int>::max()})
+          return core::makeError(where + "obj_info " + std::string(tok[1]) + " " + core::quoted(tok[2]) +
+                                 " is not a whole number from 0 to 2^31 - 1");
+        (tok[1] == "num_cols" ? h.width : h.height) = *n;
+        seenObjInfoSize = true;
       }
+      if (auto s = skipComment(in, commentBytes, where); !s) return s.error();
       continue;
     }
+    if (auto s = countHeaderLine(in, headerBytes, where); !s) return s.error();
+    if (tok.empty()) continue;
+    const std::string_view key = tok[0];
     if (key == "format") {
       if (seenFormat) return core::makeError(where + "a second 'format' line");
       seenFormat = true;
@@ -96,14 +104,19 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
       else if (tok[1] == "binary_big_endian")
         h.format = PlyFormat::BinaryBigEndian;
       else
-        return core::makeError(where + "unknown format '" + std::string(tok[1]) + "'");
+        return core::makeError(where + "unknown format " + core::quoted(tok[1]));
     } else if (key == "element") {
       if (tok.size() != 3) return core::makeError(where + "expected 'element <name> <count>'");
       PlyElement e;
       e.name = std::string(tok[1]);
-      const auto [p, ec] = std::from_chars(tok[2].data(), tok[2].data() + tok[2].size(), e.count);
-      if (ec != std::errc() || p != tok[2].data() + tok[2].size())
-        return core::makeError(where + "element count '" + std::string(tok[2]) + "' is not a whole number >= 0");
+      const auto count = parseUnsigned(tok[2]);
+      if (!count)
+        return core::makeError(where + "element count " + core::quoted(tok[2]) + " is not a whole number >= 0");
+      e.count = *count;
+      if (e.name == "vertex" && (h.width == 0 || h.height == 0)) {  // as PCL's elementDefinitionCallback does
+        h.width = e.count;
+        h.height = 1;
+      }
       h.elements.push_back(std::move(e));
     } else if (key == "property") {
       if (h.elements.empty()) return core::makeError(where + "a property before any element");
@@ -116,20 +129,20 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
         prop.bytes = typeBytes(tok[3]);
         prop.name = std::string(tok[4]);
         if (prop.countBytes == 0 || isFloatType(tok[2]))
-          return core::makeError(where + "list count type '" + std::string(tok[2]) + "' is not an integer type");
+          return core::makeError(where + "list count type " + core::quoted(tok[2]) + " is not an integer type");
       } else {
         if (tok.size() != 3) return core::makeError(where + "expected 'property <type> <name>'");
         prop.type = std::string(tok[1]);
         prop.bytes = typeBytes(tok[1]);
         prop.name = std::string(tok[2]);
       }
-      if (prop.bytes == 0) return core::makeError(where + "unknown property type '" + prop.type + "'");
+      if (prop.bytes == 0) return core::makeError(where + "unknown property type " + core::quoted(prop.type));
       h.elements.back().properties.push_back(std::move(prop));
     } else if (key == "end_header") {
       seenEnd = true;
-      h.dataOffset = pos;
+      h.dataOffset = in.end();
     } else {
-      return core::makeError(where + "unknown header keyword '" + std::string(key) + "'");
+      return core::makeError(where + "unknown header keyword " + core::quoted(key));
     }
   }
   if (!seenFormat) return core::makeError(name + ": the PLY header has no 'format' line");
@@ -139,16 +152,17 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
   // over every item of it (found by fuzzing: 'element v 0000020000000000000' with no property line hung it).
   for (const auto& e : h.elements)
     if (e.count > 0 && e.properties.empty())
-      return core::makeError(name + ": element '" + e.name + "' has " + std::to_string(e.count) +
+      return core::makeError(name + ": element " + core::quoted(e.name) + " has " + std::to_string(e.count) +
                              " items but no properties");
 
   bool found = false;
-  for (std::size_t i = 0; i < h.elements.size(); ++i)
-    if (h.elements[i].name == "vertex") {
+  for (std::size_t i = 0; i < h.elements.size(); ++i) {
+    if (h.elements[i].name == "vertex" && !found) {
       h.vertexElement = i;
       found = true;
-      break;
     }
+    if (h.elements[i].name == "range_grid") h.rangeGrid = i;
+  }
   if (!found) return core::makeError(name + ": the PLY header has no 'element vertex'");
   const PlyElement& v = h.elements[h.vertexElement];
   for (const char* axis : {"x", "y", "z"}) {
@@ -157,35 +171,64 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
       if (q.name == axis) p = &q;
     if (!p) return core::makeError(name + ": element vertex has no property '" + axis + "' (x, y, z are needed)");
     if (p->isList || !isFloatType(p->type))
-      return core::makeError(name + ": vertex property '" + p->name + "' is '" + p->type +
-                             "', expected float or double");
+      return core::makeError(name + ": vertex property '" + p->name + "' is " + core::quoted(p->type) +
+                             ", expected float or double");
   }
   // PCL sizes a vertex list property by the first vertex's list and asserts (aborts) when a later one is longer
   // (found by fuzzing); a list per point is nothing arsurf reads, so such a file is refused rather than trusted.
   for (const auto& q : v.properties)
     if (q.isList)
-      return core::makeError(name + ": element vertex has a list property '" + q.name +
-                             "' (a list per point is not read: PCL's reader needs every list as long as the first)");
+      return core::makeError(name + ": element vertex has a list property " + core::quoted(q.name) +
+                             " (a list per point is not read: PCL's reader needs every list as long as the first)");
   if (v.count == 0) return core::makeError(name + ": no points (element vertex 0)");
-  // PCL makes a num_cols x num_rows cloud of the vertices (or of the range_grid cells, when there is one), filling
-  // any shortfall with zero points: the two must agree.
-  if (numCols && numRows && *numCols != 0 && *numRows != 0) {
-    std::uint64_t cells = v.count;
-    const char* what = "element vertex";
-    for (const auto& e : h.elements)
-      if (e.name == "range_grid") {
-        cells = e.count;
-        what = "element range_grid";
-      }
-    if (*numCols * *numRows != cells)
-      return core::makeError(name + ": obj_info num_cols " + std::to_string(*numCols) + " x num_rows " +
-                             std::to_string(*numRows) + " is " + std::to_string(*numCols * *numRows) + " but " + what +
-                             " is " + std::to_string(cells));
-  }
-  if (v.count > 0xFFFFFFFFull)
+  // PCL keeps the cloud's sides in 32 bits.
+  if (v.count > std::numeric_limits<std::uint32_t>::max())
     return core::makeError(name + ": element vertex " + std::to_string(v.count) + " is too large (at most 2^32 - 1)");
+
+  // PCL makes a width x height cloud of the vertices (or of the range_grid cells, when there is one), filling any
+  // shortfall with zero points and dropping any excess: the two must agree.
+  const bool grid = h.rangeGrid && h.elements[*h.rangeGrid].count > 0;
+  const std::uint64_t cells = grid ? h.elements[*h.rangeGrid].count : v.count;
+  const char* what = grid ? "element range_grid" : "element vertex";
+  if (h.points() != cells) {
+    if (seenObjInfoSize)
+      return core::makeError(name + ": obj_info num_cols " + std::to_string(h.width) + " x num_rows " +
+                             std::to_string(h.height) + " is " + std::to_string(h.points()) + " but " + what + " is " +
+                             std::to_string(cells));
+    return core::makeError(name + ": element range_grid has " + std::to_string(cells) + " cells but element vertex " +
+                           std::to_string(v.count) + " (a range grid needs obj_info num_cols and num_rows)");
+  }
+  // Each vertex is a cell's: more vertices than cells would be written past PCL's data (an assert there).
+  if (grid && v.count > cells)
+    return core::makeError(name + ": element vertex " + std::to_string(v.count) + " is more than the " +
+                           std::to_string(cells) + " cells of element range_grid");
   return h;
 }
+
+namespace {
+
+// What the elements of `h` need of the body at least: bytes (binary, every list empty) or values (ascii, every
+// list empty: its count alone), or nothing when that overflows 64 bits.
+std::optional<std::uint64_t> leastBody(const PlyHeader& h) {
+  std::optional<std::uint64_t> total = 0;
+  for (const auto& e : h.elements) {
+    const std::uint64_t unit = h.format == PlyFormat::Ascii ? e.properties.size() : e.minItemBytes();
+    const auto bytes = core::checkedMul(e.count, unit);
+    total = bytes ? core::checkedAdd(*total, *bytes) : std::nullopt;
+    if (!total) return std::nullopt;
+  }
+  return total;
+}
+
+std::string elementsOf(const PlyHeader& h) {
+  std::string out;
+  for (const auto& e : h.elements)
+    out +=
+        (out.empty() ? "" : ", ") + std::string("element ") + core::quoted(e.name, 32) + " " + std::to_string(e.count);
+  return out;
+}
+
+}  // namespace
 
 core::Status checkPlyBody(const std::filesystem::path& path, const PlyHeader& h) {
   const std::string name = displayName(path);
@@ -194,62 +237,64 @@ core::Status checkPlyBody(const std::filesystem::path& path, const PlyHeader& h)
   const std::uint64_t available = size.value() >= h.dataOffset ? size.value() - h.dataOffset : 0;
   const PlyElement& vertex = h.elements[h.vertexElement];
 
+  // Every element, the ones after the vertices too (PCL's reader sizes a range grid by its count): the least the
+  // body must hold, before any count is trusted.
+  const auto least = leastBody(h);
   if (h.format != PlyFormat::Ascii) {
-    std::uint64_t needed = 0;
     bool exact = true;
-    for (std::size_t i = 0; i <= h.vertexElement; ++i) {
-      needed += h.elements[i].count * h.elements[i].minItemBytes();
-      exact = exact && !h.elements[i].hasList();
-    }
-    if (available < needed)
-      return core::makeError(name + ": header says element vertex " + std::to_string(vertex.count) +
-                             " but the file holds only " + std::to_string(available) + " bytes of data (needs " +
-                             (exact ? "" : "at least ") + std::to_string(needed) + ")");
-    return {};
+    for (const auto& e : h.elements) exact = exact && !e.hasList();
+    if (!least || available < *least)
+      return core::makeError(name + ": header says " + elementsOf(h) + " but the file holds only " +
+                             std::to_string(available) + " bytes of data (needs " + (exact ? "" : "at least ") +
+                             (least ? std::to_string(*least) : std::string("more than 2^64")) + ")");
+  } else if (!least || *least > available / 2 + 1) {
+    // A value takes at least 2 bytes, a digit and a separator (the file's last value may end it without one).
+    return core::makeError(name + ": header says " + elementsOf(h) + ", " +
+                           (least ? std::to_string(*least) : std::string("more than 2^64")) + " values, but " +
+                           std::to_string(available) + " bytes of ascii data hold at most " +
+                           std::to_string(available / 2 + 1) + " (a value takes 2 bytes at least)");
   }
+  if (h.points() > core::limits::kMaxPoints)
+    return core::makeError(name + ": " + (h.rangeGrid ? "element range_grid " : "element vertex ") +
+                           std::to_string(h.points()) + " is more than the " +
+                           std::to_string(core::limits::kMaxPoints) + " points arsurf reads from one cloud");
+  if (h.format != PlyFormat::Ascii) return {};
 
   // ASCII: one line per element item. Lines of elements before the vertices are skipped.
-  auto body = readBytes(path, h.dataOffset, available);
-  if (!body) return body.error();
-  const std::string& text = body.value();
+  auto reader = LineReader::open(path, h.dataOffset);
+  if (!reader) return reader.error();
+  LineReader& in = reader.value();
   std::uint64_t skip = 0;
-  for (std::size_t i = 0; i < h.vertexElement; ++i) skip += h.elements[i].count;
+  for (std::size_t i = 0; i < h.vertexElement; ++i) skip += h.elements[i].count;  // bounded by the body above
   std::size_t xi = 0, yi = 0, zi = 0;
   for (std::size_t i = 0; i < vertex.properties.size(); ++i) {
     if (vertex.properties[i].name == "x") xi = i;
     if (vertex.properties[i].name == "y") yi = i;
     if (vertex.properties[i].name == "z") zi = i;
   }
-  // Token columns are only known when no list precedes x, y, z on the line; the lists' lengths vary.
-  bool columnsKnown = true;
-  for (std::size_t i = 0; i <= std::max({xi, yi, zi}); ++i) columnsKnown = columnsKnown && !vertex.properties[i].isList;
 
   std::uint64_t item = 0, done = 0;
-  std::size_t pos = 0;
-  while (done < vertex.count && pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    const std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    const auto tok = splitTokens(line);
+  while (done < vertex.count) {
+    // The items before the vertices are only counted: their first 1 MiB tell whether a line is blank.
+    auto more = in.next(item < skip ? kMaxHeaderBytes : maxDataLineBytes(vertex.properties.size()));
+    if (!more) return more.error();
+    if (!more.value()) break;
+    const auto tok = splitTokens(in.line());
     if (tok.empty()) continue;
     if (item++ < skip) continue;
-    if (!vertex.hasList() && tok.size() != vertex.properties.size())
-      return core::makeError(name + ": vertex " + std::to_string(done) + " has " + std::to_string(tok.size()) +
-                             " values but the header lists " + std::to_string(vertex.properties.size()) +
-                             " properties");
-    if (columnsKnown) {
-      if (tok.size() <= std::max({xi, yi, zi}))
-        return core::makeError(name + ": vertex " + std::to_string(done) + " has too few values for x, y, z");
-      for (std::size_t c : {xi, yi, zi}) {
-        const auto value = parseDouble(tok[c]);
-        if (!value)
-          return core::makeError(name + ": vertex " + std::to_string(done) + ": " + vertex.properties[c].name + " '" +
-                                 std::string(tok[c]) + "' is not a number");
-        if (std::isinf(*value))
-          return core::makeError(name + ": vertex " + std::to_string(done) + ": coordinate " +
-                                 vertex.properties[c].name + " = " + std::string(tok[c]) + " is not finite");
-      }
+    const std::string where = name + ": vertex " + std::to_string(done);
+    if (auto s = checkDataLine(in, vertex.properties.size(), where + ": "); !s) return s;
+    if (tok.size() != vertex.properties.size())
+      return core::makeError(where + " has " + std::to_string(tok.size()) + " values but the header lists " +
+                             std::to_string(vertex.properties.size()) + " properties");
+    for (std::size_t c : {xi, yi, zi}) {
+      const auto value = parseDouble(tok[c]);
+      if (!value)
+        return core::makeError(where + ": " + vertex.properties[c].name + " " + core::quoted(tok[c]) +
+                               " is not a number");
+      if (std::isinf(*value))
+        return core::makeError(where + ": coordinate " + vertex.properties[c].name + " = " + core::quoted(tok[c]) +
+                               " is not finite");
     }
     ++done;
   }
@@ -257,6 +302,17 @@ core::Status checkPlyBody(const std::filesystem::path& path, const PlyHeader& h)
     return core::makeError(name + ": header says element vertex " + std::to_string(vertex.count) +
                            " but the file holds only " + std::to_string(done) + " vertex lines");
   return {};
+}
+
+std::uint64_t pclPlyBytes(const PlyHeader& h) {
+  std::uint64_t step = 0;
+  for (const auto& p : h.elements[h.vertexElement].properties) step += std::max<std::uint64_t>(p.bytes, 4);
+  // All below 2^64: the cloud is at most kMaxPoints and every count was bounded by the body (checkPlyBody).
+  std::uint64_t bytes = step * h.points();
+  // A cell of PCL's range grid is a std::vector (24 bytes) and a heap block for its index (32 bytes with malloc's
+  // overhead; PCL's writer gives a cell one index or none); the data is then copied cell by cell.
+  if (h.rangeGrid) bytes += (24 + 32 + step) * h.elements[*h.rangeGrid].count;
+  return bytes;
 }
 
 }  // namespace arsurf::io::detail

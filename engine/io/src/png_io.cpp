@@ -7,22 +7,22 @@
 #include <memory>
 #include <ostream>
 
-#include "arsurf/io/cloud_io.h"
+#include "arsurf/io/outputs.h"
 #include "arsurf/io/png.h"
 #include "file_access.h"
 
 namespace arsurf::io {
 
-core::Status writePng(const std::filesystem::path& path, const core::Image& image) {
-  const std::string name = detail::displayName(path);
-  if (image.empty()) return core::makeError(name + ": cannot write an empty image (" + std::to_string(image.width) +
-                                            "x" + std::to_string(image.height) + ")");
-  if (image.rgba.size() != std::size_t(image.width) * image.height * 4)
-    return core::makeError(name + ": image buffer holds " + std::to_string(image.rgba.size()) +
-                           " bytes, not width*height*4");
-  if (image.width > std::numeric_limits<int>::max() / 4 || image.height > std::numeric_limits<int>::max())
-    return core::makeError(name + ": image too large for PNG writing");
-  return writeAtomically(path, [&](std::ostream& os) -> core::Status {
+Writer pngWriter(const core::Image& image) {
+  return [&image](std::ostream& os, const std::string& name) -> core::Status {
+    if (image.empty())
+      return core::makeError(name + ": cannot write an empty image (" + std::to_string(image.width) + "x" +
+                             std::to_string(image.height) + ")");
+    if (image.rgba.size() != std::size_t(image.width) * image.height * 4)
+      return core::makeError(name + ": image buffer holds " + std::to_string(image.rgba.size()) +
+                             " bytes, not width*height*4");
+    if (image.width > std::numeric_limits<int>::max() / 4 || image.height > std::numeric_limits<int>::max())
+      return core::makeError(name + ": image too large for PNG writing");
     auto sink = [](void* context, void* data, int size) {
       static_cast<std::ostream*>(context)->write(static_cast<const char*>(data), size);
     };
@@ -30,7 +30,11 @@ core::Status writePng(const std::filesystem::path& path, const core::Image& imag
     if (!stbi_write_png_to_func(sink, &os, w, h, 4, image.rgba.data(), w * 4))
       return core::makeError(name + ": PNG encoding failed");
     return {};
-  });
+  };
+}
+
+core::Status writePng(const std::filesystem::path& path, const core::Image& image) {
+  return writeAtomically(path, pngWriter(image));
 }
 
 core::Result<core::Image> readPng(const std::filesystem::path& path) {

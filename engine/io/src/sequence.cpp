@@ -10,6 +10,7 @@
 #include <locale>
 #include <sstream>
 
+#include "arsurf/core/parse.h"
 #include "file_access.h"
 #include "intrinsics_file.h"
 
@@ -20,6 +21,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kMaxFps = 1000.0;
+// An association file: 64 MB holds a million lines, some 15 hours of frames at 30 fps.
+constexpr std::uint64_t kMaxListBytes = std::uint64_t{64} << 20;
 
 // Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
 long long daysFromCivil(int y, unsigned m, unsigned d) {
@@ -87,25 +90,32 @@ std::optional<detail::IntrinsicsFile> folderIntrinsics(const fs::path& folder) {
          const std::string e = detail::lowerExtension(f);
          return e == ".json" || e == ".xml";
        })) {
-    auto k = detail::readIntrinsicsFile(p);
+    auto inside = detail::confinedPath(folder, p.filename().string(), detail::displayName(folder));
+    if (!inside) continue;
+    auto k = detail::readIntrinsicsFile(inside.value());
     if (k) return k.value();
   }
   return std::nullopt;
 }
 
-core::Result<core::Cloud> named(core::Result<core::Cloud> r, const std::string& sequence) {
-  if (r) return r;
-  return core::makeError(sequence + ": " + r.error().message);
+// A file of the folder by its name there, resolved inside it (no "..", no absolute path, no link out of it).
+core::Result<fs::path> inFolder(const fs::path& folder, const std::string& name, const std::string& sequence) {
+  auto p = detail::confinedPath(folder, name, sequence);
+  if (!p) return p.error();
+  return p.value();
 }
 
-// An association file's frames: (depth, colour) per line, resolved against the folder.
+// An association file's frames: (depth, colour) per line, each a file of the folder. The names are checked when
+// the list is read (an absolute path or a ".." is an error naming its line) and resolved when the frame is loaded
+// (a link out of the folder, or a file that is missing, makes that frame unreadable).
 core::Result<Sequence> associated(const fs::path& folder, const fs::path& file, const std::string& name,
                                   const RgbdOptions& rgbd, double fps) {
   const bool redwood = file.filename() == "rgbd.match";
-  std::ifstream in(file);
-  if (!in) return core::makeError(detail::displayName(file) + ": cannot be opened");
+  auto text = detail::readWholeFile(file, kMaxListBytes);
+  if (!text) return text.error();
+  std::istringstream in(text.value());
   struct Pair {
-    fs::path depth, color;
+    std::string depth, color;
   };
   std::vector<Pair> pairs;
   std::vector<Sequence::Frame> frames;
@@ -120,22 +130,25 @@ core::Result<Sequence> associated(const fs::path& folder, const fs::path& file, 
     std::vector<std::string> tok;
     for (std::string t; ls >> t;) tok.push_back(t);
     if (tok.empty()) continue;
-    const std::string where = detail::displayName(file) + ": line " + std::to_string(lineNo) + ": ";
+    const std::string where = detail::displayName(file) + ": line " + std::to_string(lineNo);
     Pair p;
     double t = double(frames.size()) / fps;
     if (redwood) {
-      if (tok.size() != 2) return core::makeError(where + "expected 'DEPTH COLOUR', got '" + line + "'");
-      p = {folder / tok[0], folder / tok[1]};
+      if (tok.size() != 2) return core::makeError(where + ": expected 'DEPTH COLOUR', got " + core::quoted(line));
+      p = {tok[0], tok[1]};
     } else {
-      if (tok.size() != 4) return core::makeError(where + "expected 'TIME COLOUR TIME DEPTH', got '" + line + "'");
+      if (tok.size() != 4)
+        return core::makeError(where + ": expected 'TIME COLOUR TIME DEPTH', got " + core::quoted(line));
       char* end = nullptr;
       t = std::strtod(tok[2].c_str(), &end);
       if (end == tok[2].c_str() || *end != '\0' || !std::isfinite(t))
-        return core::makeError(where + "the depth time '" + tok[2] + "' is not a number");
-      p = {folder / tok[3], folder / tok[1]};
+        return core::makeError(where + ": the depth time " + core::quoted(tok[2]) + " is not a number");
+      p = {tok[3], tok[1]};
     }
-    frames.push_back({fs::relative(p.depth, folder).generic_string(), t});
-    pairs.push_back(p);
+    for (const std::string& n : {p.depth, p.color})
+      if (auto st = detail::checkConfinedName(n, where); !st) return st.error();
+    frames.push_back({p.depth, t});
+    pairs.push_back(std::move(p));
   }
   if (frames.empty()) return core::makeError(detail::displayName(file) + ": lists no frames");
   if (timed) {
@@ -152,15 +165,30 @@ core::Result<Sequence> associated(const fs::path& folder, const fs::path& file, 
       if (!options.depthScale && k->depthScale) options.depthScale = k->depthScale;
     }
   }
-  auto load = [pairs, options, name](std::size_t k) -> core::Result<core::Cloud> {
+  auto load = [pairs, options, name, folder](std::size_t k) -> core::Result<core::Cloud> {
+    auto depth = inFolder(folder, pairs.at(k).depth, name);
+    if (!depth) return depth.error();
+    auto color = inFolder(folder, pairs.at(k).color, name);
+    if (!color) return color.error();
     RgbdOptions o = options;
-    o.color = pairs.at(k).color;
-    return named(readRgbd(pairs.at(k).depth, o), name);
+    o.color = color.value();
+    return readRgbd(depth.value(), o);  // the reader's message names the file, folder and all
   };
   return Sequence(name, std::move(frames), std::move(load), timed, fps);
 }
 
 }  // namespace
+
+core::Result<core::Cloud> Sequence::load(std::size_t k) const {
+  // A frame too large for this machine, or a library's exception, is that frame's error, never the stream's end.
+  try {
+    return load_(k);
+  } catch (const std::bad_alloc&) {
+    return core::makeError(name_ + ": " + frames_.at(k).name + ": out of memory while loading the frame");
+  } catch (const std::exception& e) {
+    return core::makeError(name_ + ": " + frames_.at(k).name + ": " + e.what());
+  }
+}
 
 Sequence::Sequence(std::string name, std::vector<Frame> frames, Loader load, bool timed, double nominalFps)
     : name_(std::move(name)), frames_(std::move(frames)), load_(std::move(load)), timed_(timed), nominalFps_(nominalFps) {
@@ -233,18 +261,26 @@ core::Result<Sequence> openSequence(const fs::path& folder, const RgbdOptions& r
   Sequence::Loader load;
   if (!clouds.empty()) {
     std::optional<core::Intrinsics> k;
-    if (fs::is_regular_file(folder / "intrinsics.json", ec)) {
-      auto file = detail::readIntrinsicsFile(folder / "intrinsics.json");
+    if (fs::exists(fs::symlink_status(folder / "intrinsics.json", ec))) {
+      auto path = detail::confinedPath(folder, "intrinsics.json", name);
+      if (!path) return path.error();
+      auto file = detail::readIntrinsicsFile(path.value());
       if (!file) return core::makeError(name + ": " + file.error().message);
       k = file->intrinsics;
     }
-    load = [files, k, name](std::size_t i) -> core::Result<core::Cloud> {
-      auto c = named(readCloud(files.at(i)), name);
+    load = [files, k, name, folder](std::size_t i) -> core::Result<core::Cloud> {
+      auto path = inFolder(folder, files.at(i).filename().string(), name);
+      if (!path) return path.error();
+      auto c = readCloud(path.value());
       if (c && k && c->organized() && !c->intrinsics) c->intrinsics = k;
       return c;
     };
   } else {
-    load = [files, rgbd, name](std::size_t i) { return named(readRgbd(files.at(i), rgbd), name); };
+    load = [files, rgbd, name, folder](std::size_t i) -> core::Result<core::Cloud> {
+      auto path = inFolder(folder, files.at(i).filename().string(), name);
+      if (!path) return path.error();
+      return readRgbd(path.value(), rgbd);
+    };
   }
   return Sequence(name, std::move(frames), std::move(load), timed, fps);
 }

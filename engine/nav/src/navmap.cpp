@@ -1,6 +1,7 @@
 #include "arsurf/nav/navmap.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -169,35 +170,53 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
 
   // Walkable: standable, with standable ground within a step under the agent's footprint (all of it but holes in
   // the data, up to 1 − supportRatio), and nothing in the footprint's columns between a step above the ground and
-  // the agent's height.
+  // the agent's height. The footprint is a disc of rows (row i spans columns −halfWidth[i]..halfWidth[i]); only its
+  // part over the grid's columns is visited, since a column off the grid holds neither support nor obstacle, and a
+  // voxel whose footprint lies too far off the grid to be supported is passed over at once. So a radius as large
+  // as the room (any allowed value) costs at most the grid's area per voxel, and a larger one almost nothing.
   const int reach = static_cast<int>(std::floor(params.agentRadiusM / cell + 1e-4f));
-  std::vector<Eigen::Vector2i> footprint;
-  for (int i = -reach; i <= reach; ++i)
-    for (int j = -reach; j <= reach; ++j)
-      if (float(i * i + j * j) * cell * cell <= params.agentRadiusM * params.agentRadiusM + 1e-9f)
-        footprint.emplace_back(i, j);
+  std::vector<int> halfWidth(std::size_t(2 * reach + 1), 0);
+  double footprintCells = 0.0;
+  for (int i = -reach; i <= reach; ++i) {
+    int w = 0;
+    while (w < reach && float(i * i + (w + 1) * (w + 1)) * cell * cell <= params.agentRadiusM * params.agentRadiusM + 1e-9f)
+      ++w;
+    halfWidth[std::size_t(i + reach)] = w;
+    footprintCells += double(2 * w + 1);
+  }
+  Eigen::Vector2i lo(std::numeric_limits<int>::max(), std::numeric_limits<int>::max()), hi = -lo;
+  for (const Eigen::Vector3i& c : g.coords) lo = lo.cwiseMin(c.head<2>()), hi = hi.cwiseMax(c.head<2>());
+  const double allowedUnsupported = (1.0 - double(params.supportRatio)) * footprintCells + 1e-4;
   const float maxRise = params.stepHeightM + 0.5f * cell;  // a step, plus the heights' quantization
   std::vector<std::int32_t> nodeOf(g.size(), -1);
   for (std::uint32_t v = 0; v < g.size(); ++v) {
     if (!standable[v]) continue;
     const Eigen::Vector3i c = g.coords[v];
     const float h = height[v];
-    std::size_t supported = 0;
-    bool blocked = false;
-    for (const Eigen::Vector2i& f : footprint) {
-      const Eigen::Vector3i col = c + Eigen::Vector3i(f.x(), f.y(), 0);
-      bool support = false;
-      for (int k = -step; k <= step && !support; ++k) {
-        const auto u = g.find(col + Eigen::Vector3i(0, 0, k));
-        support = u && standable[*u] && std::abs(height[*u] - h) <= maxRise;
-      }
-      supported += support ? 1 : 0;
-      if (obstructed(col, c.z() - step, c.z() + above, h + params.stepHeightM, h + params.agentHeightM)) {
-        blocked = true;
-        break;
+    // The footprint's rows and columns over the grid.
+    const int i0 = std::max(-reach, lo.x() - c.x()), i1 = std::min(reach, hi.x() - c.x());
+    double onGrid = 0.0;
+    for (int i = i0; i <= i1; ++i) {
+      const int w = halfWidth[std::size_t(i + reach)];
+      onGrid += double(std::max(0, std::min(w, hi.y() - c.y()) - std::max(-w, lo.y() - c.y()) + 1));
+    }
+    double unsupported = footprintCells - onGrid;
+    bool blocked = unsupported > allowedUnsupported;
+    for (int i = i0; i <= i1 && !blocked; ++i) {
+      const int w = halfWidth[std::size_t(i + reach)];
+      for (int j = std::max(-w, lo.y() - c.y()); j <= std::min(w, hi.y() - c.y()) && !blocked; ++j) {
+        const Eigen::Vector3i col = c + Eigen::Vector3i(i, j, 0);
+        bool support = false;
+        for (int k = -step; k <= step && !support; ++k) {
+          const auto u = g.find(col + Eigen::Vector3i(0, 0, k));
+          support = u && standable[*u] && std::abs(height[*u] - h) <= maxRise;
+        }
+        unsupported += support ? 0.0 : 1.0;
+        blocked = unsupported > allowedUnsupported ||
+                  obstructed(col, c.z() - step, c.z() + above, h + params.stepHeightM, h + params.agentHeightM);
       }
     }
-    if (blocked || float(supported) < params.supportRatio * float(footprint.size()) - 1e-4f) continue;
+    if (blocked) continue;
     nodeOf[v] = static_cast<std::int32_t>(map.nodeVoxel.size());
     map.nodeVoxel.push_back(v);
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "arsurf/core/limits.h"
+
 namespace arsurf::render {
 
 struct HeadlessContext::Impl {
@@ -15,9 +17,12 @@ struct HeadlessContext::Impl {
 };
 
 core::Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(int width, int height) {
-  if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+  using namespace core::limits;
+  if (width <= 0 || height <= 0 || width > kMaxPictureSide || height > kMaxPictureSide ||
+      std::uint64_t(width) * std::uint64_t(height) > kMaxPicturePixels)
     return core::makeError("off-screen size " + std::to_string(width) + "x" + std::to_string(height) +
-                           " is outside 1..16384 pixels");
+                           " is outside 1.." + std::to_string(kMaxPictureSide) + " pixels a side, " +
+                           std::to_string(kMaxPicturePixels) + " in all");
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
   std::unique_ptr<HeadlessContext> ctx(new HeadlessContext);

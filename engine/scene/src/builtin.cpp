@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "arsurf/core/limits.h"
 #include "ray_caster.h"
 #include "scene_spec.h"
 #include "scenes.h"
@@ -45,6 +46,11 @@ core::Result<SensorOptions> readSensor(const SceneSpec& spec, std::uint64_t& see
   auto k = spec.getInt("walk", 0, 0, kMaxWalk);
   if (!k) return k.error();
   walk = k.value();
+  // The same bound as a depth image's (core::limits::kMaxImagePixels): each side may reach 4096, not both.
+  if (std::uint64_t(width.value()) * std::uint64_t(height.value()) > core::limits::kMaxImagePixels)
+    return core::makeError("width x height is " + std::to_string(width.value()) + " x " +
+                           std::to_string(height.value()) + ", more than the " +
+                           std::to_string(core::limits::kMaxImagePixels) + " pixels a frame may have");
   SensorOptions o;
   o.width = width.value();
   o.height = height.value();

@@ -2,6 +2,7 @@
 #include "arsurf/segment/pipeline.h"
 
 #include <cmath>
+#include <new>
 
 #include <chrono>
 
@@ -26,7 +27,20 @@ void Pipeline::setCloud(std::shared_ptr<const core::Cloud> cloud) {
   ++cloudVersion_;
 }
 
+// Out of memory on a huge cloud, or an exception out of PCL, is an error like the stages' own: a stage's output is
+// kept only once it is complete, so the stages before the one that threw stay as they were.
 core::Status Pipeline::update(const core::Progress& progress) {
+  try {
+    return updateStages(progress);
+  } catch (const std::bad_alloc&) {
+    return core::makeError("out of memory while detecting surfaces in " + std::to_string(cloud_ ? cloud_->size() : 0) +
+                           " points (more than this machine can give)");
+  } catch (const std::exception& e) {
+    return core::makeError(std::string("detection failed: ") + e.what());
+  }
+}
+
+core::Status Pipeline::updateStages(const core::Progress& progress) {
   if (!cloud_) return core::makeError("no cloud to detect surfaces in");
   if (auto bad = core::validate(params_)) return core::makeError(*bad);
   const core::Cloud& cloud = *cloud_;

@@ -2,7 +2,12 @@
 #include <pcl/point_types.h>
 #include <pcl/segmentation/supervoxel_clustering.h>
 
+#include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
+
+#include "arsurf/core/limits.h"
 
 #include "arsurf/segment/supervoxels.h"
 
@@ -10,6 +15,36 @@ namespace arsurf::segment {
 namespace {
 
 constexpr float kMinCameraDepth = 0.001f;  // m
+
+// VCCS voxelizes in octrees whose keys PCL asserts (aborts) on when the cloud's extent over the voxel size does not
+// fit them: one point 9·10^7 m away, --voxel 1e-9, or a depth scale of 10^30 m. It builds them both in camera space
+// (x/z, y/z, ln z; when it uses the camera transform) and in the cloud's own metres (its search octree), so the
+// extent is bounded in both, by core::limits::kMaxGridCells voxels per axis.
+core::Status checkGridSize(const pcl::PointCloud<pcl::PointXYZRGBA>& points, bool camera, float voxel) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::Array3d lo = Eigen::Array3d::Constant(inf), hi = -lo, clo = lo, chi = -lo;
+  for (const auto& p : points) {
+    const Eigen::Array3d q(p.x, p.y, p.z);
+    lo = lo.min(q), hi = hi.max(q);
+    if (camera) {
+      const Eigen::Array3d c(double(p.x) / double(p.z), double(p.y) / double(p.z), std::log(double(p.z)));
+      clo = clo.min(c), chi = chi.max(c);
+    }
+  }
+  auto tooLarge = [&](const Eigen::Array3d& a, const Eigen::Array3d& b, const char* unit) -> core::Status {
+    const double cells = ((b - a) / double(voxel)).maxCoeff();
+    if (cells <= core::limits::kMaxGridCells) return {};
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "supervoxels: the cloud spans %.3g %s, which at a voxel resolution of %g is %.3g voxels across, "
+                  "more than the %.0f an octree here may hold (raise --voxel, or crop the cloud to the scene)",
+                  (b - a).maxCoeff(), unit, double(voxel), cells, core::limits::kMaxGridCells);
+    return core::makeError(buf);
+  };
+  if (auto s = tooLarge(lo, hi, "m"); !s) return s;
+  if (camera) return tooLarge(clo, chi, "in VCCS's camera space (x/z, y/z, ln z)");
+  return {};
+}
 
 class VccsBuilder final : public SupervoxelBuilder {
  public:
@@ -43,6 +78,7 @@ class VccsBuilder final : public SupervoxelBuilder {
       return core::makeError(camera ? "supervoxels: no valid point lies in front of the camera (z > 1 mm), which VCCS's "
                                       "camera transform needs (--camera-transform off treats the cloud as a model)"
                                     : "supervoxels: the cloud has no valid points");
+    if (auto s = checkGridSize(*input, camera, params.voxelResolution); !s) return s.error();
     if (progress.cancelled()) return core::makeError("cancelled");
     progress.report("supervoxels", 0.0f);
 

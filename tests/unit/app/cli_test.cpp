@@ -26,6 +26,7 @@
 #include "arsurf/scene/builtin.h"
 #include "arsurf/segment/pipeline.h"
 #include "arsurf_test/data.h"
+#include "cli_run.h"
 
 namespace fs = std::filesystem;
 
@@ -35,11 +36,7 @@ namespace {
 constexpr const char* kRoomSpec = "room?width=160&height=120";
 const std::string kRoomInput = std::string("builtin:") + kRoomSpec;
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using arsurf::test::CliRun;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -53,38 +50,12 @@ void writeFile(const fs::path& path, const std::string& bytes) {
   os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-// Single-quotes an argument for /bin/sh (the built-in specs hold '?' and '&').
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// Runs the arsurf executable with `args`; stdout and stderr go to files in `logDir`, which must not be a folder
-// whose contents a test inspects.
-// `asUser` (a command and its arguments, e.g. setpriv's) runs it as another user.
+// Runs the executable (cli_run.h); `asUser` (a command and its arguments, e.g. setpriv's) runs it as another user.
 CliRun runArsurf(const std::vector<std::string>& args, const fs::path& logDir,
                  const std::vector<std::string>& asUser = {}) {
-  static int counter = 0;
-  fs::create_directories(logDir);
-  const fs::path outFile = logDir / ("run" + std::to_string(counter) + ".out");
-  const fs::path errFile = logDir / ("run" + std::to_string(counter) + ".err");
-  ++counter;
-  // No display, whatever the caller's environment: these tests are of the command line, not of the window.
-  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY ";
-  for (const auto& a : asUser) cmd.append(shellQuote(a)).append(" ");
-  cmd.append(shellQuote(ARSURF_CLI_PATH));
-  // Appended piece by piece: `const char* + std::string&&` trips GCC 12's false -Wrestrict (GCC bug 105329).
-  for (const auto& a : args) cmd.append(" ").append(shellQuote(a));
-  cmd.append(" >").append(shellQuote(outFile.string()));
-  cmd.append(" 2>").append(shellQuote(errFile.string()));
-  cmd.append(" </dev/null");
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exitCode = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  r.out = readFile(outFile);
-  r.err = readFile(errFile);
-  return r;
+  arsurf::test::RunOptions o;
+  o.asUser = asUser;
+  return arsurf::test::runArsurf(args, logDir, o);
 }
 
 bool contains(const std::string& haystack, const std::string& needle) {
@@ -263,14 +234,17 @@ TEST_F(CliTest, MuOutOfRangeIsAUsageErrorNamingMuAndItsRange) {
 
 // The list of parameters out of range (μ outside [0, 1], zero or negative resolutions, NaN, infinity): each
 // a usage error whose message names the option, the parameter and its range (core::validate's), nothing written.
+// NaN and infinity are refused as what they are before any range is looked at (as for every number option).
 TEST_F(CliTest, ParametersOutOfRangeAreUsageErrorsNamingTheParameterAndItsRange) {
   const std::vector<std::array<std::string, 3>> cases = {
       {"--mu", "-0.1", "mu must be in [0, 1], got -0.1"},
-      {"--mu", "nan", "mu must be in [0, 1], got nan"},
-      {"--voxel", "0", "voxel resolution must be in (0, 10] m, got 0"},
-      {"--voxel", "-0.01", "voxel resolution must be in (0, 10] m, got -0.01"},
-      {"--seed-resolution", "nan", "seed resolution must be in (0, 100] m, got nan"},
-      {"--angle", "inf", "angle must be in [0, 90] degrees, got inf"},
+      {"--mu", "nan", "'nan' is not a finite number"},
+      {"--voxel", "0", "voxel resolution must be in [0.0001, 10] m, got 0"},
+      {"--voxel", "-0.01", "voxel resolution must be in [0.0001, 10] m, got -0.01"},
+      {"--seed-resolution", "nan", "'nan' is not a finite number"},
+      {"--seed-resolution", "0", "seed resolution must be in [0.0001, 100] m, got 0"},
+      {"--angle", "inf", "'inf' is not a finite number"},
+      {"--angle", "91", "angle must be in [0, 90] degrees, got 91"},
       {"--merge-distance", "-1", "merge distance must be in [0, 100] m, got -1"},
   };
   for (const auto& [option, value, says] : cases) {
@@ -509,6 +483,7 @@ TEST_F(CliTest, RejectsAFileItMayNotRead) {
     for (fs::path d = root_; !d.empty() && d != d.root_path(); d = d.parent_path())  // nobody must reach the file
       if ((fs::status(d).permissions() & fs::perms::others_exec) == fs::perms::none)
         GTEST_SKIP() << d << " is closed to other users, so nobody could not even reach the file";
+    fs::permissions(out_, fs::perms::all);  // and write the output (claimed before the input is read)
   }
   const CliRun r = runArsurf({"detect", f.string(), "-o", (out_ / "out.ply").string()}, log_, asUser);
   EXPECT_EQ(r.exitCode, 1) << r.err;
@@ -970,39 +945,4 @@ TEST_F(CliTest, DetectJsonNamesTheSupervoxelBuilderThatRan) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(readFile(json))["supervoxel_builder"], builder);
   }
-}
-
-// ---------------------------------------------------------------------------------------------------------------
-// The corpus of bad inputs (tests/corpus/, written by make_corpus.py): every file is refused with exit 1 and an
-// "arsurf: error:" naming it and saying what is wrong (the word after "--" in its name), and nothing is written.
-
-TEST_F(CliTest, EveryInputOfTheBadCorpusIsRefusedWithAMessageAndNothingWritten) {
-  const fs::path corpus = ARSURF_CORPUS_DIR;
-  std::map<std::string, int> cases;
-  for (const std::string kind : {"pcd", "ply", "depth", "gltf"}) {
-    ASSERT_TRUE(fs::is_directory(corpus / kind)) << corpus / kind;
-    for (const auto& e : fs::directory_iterator(corpus / kind)) {
-      const fs::path input = e.path();
-      const std::string stem = input.stem().string();
-      const std::string word = stem.substr(stem.rfind("--") + 2);
-      SCOPED_TRACE(input.string());
-      const fs::path outDir = out_ / ("corpus-" + kind + "-" + stem);
-      fs::create_directories(outDir);
-      const CliRun r = kind == "gltf"
-                           ? run({"place", kRoomInput, input.string(), "--out", (outDir / "scene.glb").string()})
-                           : run({"detect", input.string(), "-o", (outDir / "out.ply").string(), "--json",
-                                  (outDir / "out.json").string()});
-      EXPECT_EQ(r.exitCode, 1) << r.err;
-      EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
-      EXPECT_TRUE(contains(r.err, input.string())) << "the message names the file: " << r.err;
-      EXPECT_TRUE(contains(lower(r.err), lower(word))) << "the message says \"" << word << "\": " << r.err;
-      EXPECT_TRUE(listFolder(outDir).empty()) << "nothing written, no temporary file left";
-      ++cases[kind];
-    }
-  }
-  for (const auto& [kind, n] : cases) std::printf("corpus: %d %s inputs refused\n", n, kind.c_str());
-  EXPECT_GE(cases["pcd"], 20);  // as many as make_corpus.py writes: none lost on the way
-  EXPECT_GE(cases["ply"], 16);
-  EXPECT_GE(cases["depth"], 10);
-  EXPECT_GE(cases["gltf"], 15);
 }

@@ -1,7 +1,14 @@
 // Labelled PLY / PCD writers (read back through readCloud) and writeAtomically's all-or-nothing guarantee.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
 #include <stdexcept>
 
 #include "arsurf/io/cloud_io.h"
@@ -207,6 +214,135 @@ TEST(WriteAtomically, TargetIsADirectory) {
   ASSERT_FALSE(st.ok());
   EXPECT_EQ(test::readFile(dir / "out.ply" / "keep.txt"), "keep");
   EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"out.ply"});
+}
+
+// ---- OutputSet: the outputs of one command, all or nothing ---------------------------------------------------
+
+Writer text(const std::string& t) { return textWriter(t); }
+
+// A writer that fails, as a full disk or a bad value would.
+Writer failing() {
+  return [](std::ostream& os, const std::string& name) -> core::Status {
+    os << "half";
+    return core::makeError(name + ": made-up failure");
+  };
+}
+
+TEST(OutputSet, WritesEveryOutputOnlyWhenAllWereWritten) {
+  const auto dir = test::scratchDir("io_outputs_all");
+  test::writeFile(dir / "a.json", "old a");
+  {
+    OutputSet out;
+    ASSERT_TRUE(out.claim(dir / "a.json").ok());
+    ASSERT_TRUE(out.claim(dir / "b.ply").ok());
+    ASSERT_TRUE(out.write(dir / "a.json", text("new a")).ok());
+    EXPECT_FALSE(out.write(dir / "b.ply", failing()).ok());
+    // No commit: the run failed. The first output must not have been moved into place.
+  }
+  EXPECT_EQ(test::readFile(dir / "a.json"), "old a");
+  EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"a.json"}) << "no temporary file left, no b.ply";
+  OutputSet out;
+  ASSERT_TRUE(out.claim(dir / "a.json").ok());
+  ASSERT_TRUE(out.claim(dir / "b.ply").ok());
+  ASSERT_TRUE(out.write(dir / "a.json", text("new a")).ok());
+  ASSERT_TRUE(out.write(dir / "b.ply", text("b")).ok());
+  ASSERT_TRUE(out.commit().ok());
+  EXPECT_EQ(test::readFile(dir / "a.json"), "new a");
+  EXPECT_EQ(test::readFile(dir / "b.ply"), "b");
+  EXPECT_EQ(folderEntries(dir), (std::vector<std::string>{"a.json", "b.ply"}));
+}
+
+// Claiming checks each output before any work: a folder that does not exist, a directory, the same file twice.
+TEST(OutputSet, ClaimRefusesWhatCannotBeWrittenBeforeAnyWork) {
+  const auto dir = test::scratchDir("io_outputs_claim");
+  fs::create_directory(dir / "folder.json");
+  OutputSet out;
+  auto missing = out.claim(dir / "absent" / "x.ply");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("does not exist"), std::string::npos) << missing.error().message;
+  auto folder = out.claim(dir / "folder.json");
+  ASSERT_FALSE(folder.ok());
+  EXPECT_NE(folder.error().message.find("is a directory"), std::string::npos) << folder.error().message;
+  ASSERT_TRUE(out.claim(dir / "x.ply").ok());
+  auto twice = out.claim(dir / "." / "x.ply");
+  ASSERT_FALSE(twice.ok());
+  EXPECT_NE(twice.error().message.find("two outputs"), std::string::npos) << twice.error().message;
+  EXPECT_TRUE(out.claim("").ok()) << "an optional output not asked for";
+}
+
+// A name of 250 characters (NAME_MAX is 255): the temporary file's own name must fit too.
+TEST(OutputSet, ALongFileNameIsWritten) {
+  const auto dir = test::scratchDir("io_outputs_long");
+  const std::string name = std::string(245, 'n') + ".json";
+  ASSERT_TRUE(writeTextAtomically(dir / name, "{}").ok());
+  EXPECT_EQ(test::readFile(dir / name), "{}");
+  EXPECT_EQ(folderEntries(dir), std::vector<std::string>{name});
+}
+
+// A target that is not a regular file is written through, never renamed over: as root, renaming over /dev/null
+// would replace the system's /dev/null with a regular file.
+TEST(OutputSet, ACharacterDeviceIsWrittenThroughNotReplaced) {
+  const auto dir = test::scratchDir("io_outputs_dev");
+  fs::create_symlink("/dev/null", dir / "sink.json");
+  ASSERT_TRUE(writeTextAtomically(dir / "sink.json", "{}").ok());
+  EXPECT_TRUE(fs::is_symlink(dir / "sink.json")) << "the link stays a link";
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  ASSERT_TRUE(writeTextAtomically("/dev/null", "{}").ok());
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"sink.json"});
+}
+
+// A symbolic link to a regular file: the file it points to is replaced, the link stays.
+TEST(OutputSet, ALinkToAFileReplacesTheFileAndKeepsTheLink) {
+  const auto dir = test::scratchDir("io_outputs_link");
+  fs::create_directory(dir / "real");
+  test::writeFile(dir / "real" / "out.json", "old");
+  fs::create_symlink("real/out.json", dir / "out.json");
+  ASSERT_TRUE(writeTextAtomically(dir / "out.json", "new").ok());
+  EXPECT_TRUE(fs::is_symlink(dir / "out.json"));
+  EXPECT_EQ(test::readFile(dir / "real" / "out.json"), "new");
+  EXPECT_EQ(folderEntries(dir / "real"), std::vector<std::string>{"out.json"});
+}
+
+// A FIFO nothing reads is refused at once (opening it for writing would wait for a reader for ever); one with a
+// reader is written through.
+TEST(OutputSet, AFifoWithoutAReaderIsRefusedAtOnce) {
+  const auto dir = test::scratchDir("io_outputs_fifo");
+  const fs::path fifo = dir / "pipe.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto st = writeTextAtomically(fifo, "{}");
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("FIFO"), std::string::npos) << st.error().message;
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  ASSERT_TRUE(writeTextAtomically(fifo, "{\"a\":1}").ok());
+  char buf[16] = {};
+  EXPECT_EQ(::read(reader, buf, sizeof buf), 7);
+  EXPECT_EQ(std::string(buf), "{\"a\":1}");
+  ::close(reader);
+  EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+// A full disk (here: the file size limit, with SIGXFSZ ignored, fails the write as ENOSPC would): an error that
+// says so, the old file kept, no temporary left.
+TEST(OutputSet, AWriteThatFailsOnTheDiskLeavesTheOldFile) {
+  const auto dir = test::scratchDir("io_outputs_full");
+  test::writeFile(dir / "big.ply", "old");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit lim{4096, 4096};
+    ::setrlimit(RLIMIT_FSIZE, &lim);
+    auto st = writeTextAtomically(dir / "big.ply", std::string(1 << 20, 'x'));
+    std::_Exit(!st.ok() && st.error().message.find("big.ply: writing failed") != std::string::npos ? 0 : 3);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the failed write is an error naming the file";
+  EXPECT_EQ(test::readFile(dir / "big.ply"), "old");
+  EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"big.ply"});
 }
 
 }  // namespace

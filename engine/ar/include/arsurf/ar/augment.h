@@ -15,11 +15,16 @@ namespace arsurf::ar {
 struct ModelSamples {
   std::vector<Eigen::Vector3f> positions;  // m, cloud frame
   std::vector<core::Rgb> colors;           // base colour × texture at the sample, lit as the renderer does not
+  float spacingM = 0.0f;                   // the spacing used: the one asked for, or coarser (see sampleModel)
 };
+
+// At most this many samples: a model placed 100 m tall would otherwise ask for 10^9 points at 4 mm.
+inline constexpr std::size_t kMaxModelSamples = std::size_t{1} << 22;
 
 // Points on the model's triangles (after `pose` and each part's transform), about one per `spacingM`² of surface:
 // each triangle gets floor(area / spacing²) points plus one more with probability the remainder (seeded), at
-// uniform barycentric positions; colour from the material's base colour and texture (nearest texel).
+// uniform barycentric positions; colour from the material's base colour and texture (nearest texel). When that
+// would give more than kMaxModelSamples points, the spacing grows until it does not (ModelSamples::spacingM).
 ModelSamples sampleModel(const core::Model& model, const Eigen::Matrix4f& pose, float spacingM = 0.004f,
                          std::uint64_t seed = 1);
 

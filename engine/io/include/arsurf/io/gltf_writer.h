@@ -11,6 +11,7 @@
 #include "arsurf/core/mesh.h"
 #include "arsurf/core/result.h"
 #include "arsurf/core/segmentation.h"
+#include "arsurf/io/outputs.h"
 
 namespace arsurf::io {
 
@@ -25,10 +26,12 @@ struct GlbScene {
   std::vector<PlacedModel> models;
 };
 
-// Writes the scene as one .glb (buffers and textures embedded, textures as PNG), atomically: a failure leaves any
-// previous file intact. The cloud's points carry COLOR_0 (when it has colours) and _LABEL (a float per point, the
+// The scene as one .glb (buffers and textures embedded, textures as PNG), for an OutputSet (the scene and what it
+// points to must outlive the write). The cloud's points carry COLOR_0 (when it has colours) and _LABEL (a float per point, the
 // surface id, 0 = none: exact for ids below 2^24). Each model is a node with the pose as its matrix and its parts
 // as children with their own transforms, so a viewer (or readGltf) sees the models where they were placed.
+Writer glbWriter(const GlbScene& scene);
+// The same written on its own, atomically; `path` must end in .glb.
 core::Status writeGlb(const std::filesystem::path& path, const GlbScene& scene);
 
 }  // namespace arsurf::io

@@ -5,9 +5,12 @@
 
 #include "arsurf/core/image.h"
 #include "arsurf/core/result.h"
+#include "arsurf/io/outputs.h"
 
 namespace arsurf::io {
 
+// `image` as an 8-bit RGBA PNG, for an OutputSet (the image must outlive the write).
+Writer pngWriter(const core::Image& image);
 // Writes `image` as an 8-bit RGBA PNG, atomically: a failure leaves any previous file at `path` as it was.
 core::Status writePng(const std::filesystem::path& path, const core::Image& image);
 

@@ -35,8 +35,8 @@ class Sequence {
   // Frames per second over the whole recording (its nominal rate when untimed or of one frame).
   double frameRate() const;
 
-  // Loads frame k (k < size()). Errors name the frame.
-  core::Result<core::Cloud> load(std::size_t k) const { return load_(k); }
+  // Loads frame k (k < size()). Errors name the frame; an exception while loading (out of memory) is one too.
+  core::Result<core::Cloud> load(std::size_t k) const;
 
  private:
   std::string name_;
@@ -48,7 +48,9 @@ class Sequence {
 
 // Opens a folder as a sequence, by what it holds:
 //   - an association file: `rgbd.match` (Redwood: "depth/00000.png color/00000.jpg" per line, untimed) or
-//     `associations.txt` / `associate.txt` (TUM: "t_rgb rgb/….png t_depth depth/….png", timed by t_depth);
+//     `associations.txt` / `associate.txt` (TUM: "t_rgb rgb/….png t_depth depth/….png", timed by t_depth); every
+//     file it names must be in the folder (an absolute path or a ".." is an error naming the line; a symbolic link
+//     out of the folder makes its frame unreadable), as must every frame file and intrinsics file;
 //     intrinsics from `rgbd`, else from the folder's Open3D JSON or PCL XML intrinsics file;
 //   - else `*.pcd` / `*.ply` files, in file-name order;
 //   - else PCL grabber depth images `NAME_depth.{png,tif,tiff,pgm}` (with NAME_rgb and NAME_intrinsics.xml beside

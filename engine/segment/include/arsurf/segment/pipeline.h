@@ -55,6 +55,7 @@ class Pipeline {
   core::Segmentation takeResult();
 
  private:
+  core::Status updateStages(const core::Progress& progress);
   template <class P, class O>
   struct Stage {
     P params{};

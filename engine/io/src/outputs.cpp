@@ -1,0 +1,274 @@
+// OutputSet: claiming, writing and committing the outputs of one command; writeAtomically for a single one.
+#include "arsurf/io/outputs.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <cassert>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+#include <streambuf>
+
+#include "file_access.h"
+
+namespace arsurf::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A streambuf over a file descriptor: what the writers' std::ostream writes goes to the temporary file in 64 kB
+// blocks, without a second copy of the whole output in memory. The first failed write() is kept (errno) and fails
+// the stream.
+class FdStreambuf final : public std::streambuf {
+ public:
+  explicit FdStreambuf(int fd) : fd_(fd) { setp(buffer_.data(), buffer_.data() + buffer_.size()); }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!flush()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return flush() ? 0 : -1; }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    if (n >= static_cast<std::streamsize>(buffer_.size())) {  // large blocks go straight through
+      if (!flush() || !writeAll(s, static_cast<std::size_t>(n))) return 0;
+      return n;
+    }
+    return std::streambuf::xsputn(s, n);
+  }
+
+ private:
+  bool flush() {
+    const std::size_t n = static_cast<std::size_t>(pptr() - pbase());
+    const bool ok = writeAll(pbase(), n);
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    return ok;
+  }
+  bool writeAll(const char* p, std::size_t n) {
+    if (error_) return false;
+    while (n > 0) {
+      const ssize_t w = ::write(fd_, p, n);
+      if (w < 0) {
+        if (errno == EINTR) continue;
+        error_ = errno;
+        return false;
+      }
+      p += w;
+      n -= static_cast<std::size_t>(w);
+    }
+    return true;
+  }
+
+  int fd_;
+  int error_ = 0;
+  std::array<char, 1 << 16> buffer_{};
+};
+
+// Runs `writer` into `os`, turning exceptions into errors.
+core::Status runWriter(const Writer& writer, std::ostream& os, const std::string& name) {
+  try {
+    return writer(os, name);
+  } catch (const std::bad_alloc&) {
+    return core::makeError(name + ": writing failed: out of memory");
+  } catch (const std::exception& e) {
+    return core::makeError(name + ": writing failed: " + e.what());
+  } catch (...) {
+    return core::makeError(name + ": writing failed (unknown exception)");
+  }
+}
+
+mode_t currentUmask() {
+  // umask() can only be read by setting it; done once, before any thread of ours writes files.
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+  }();
+  return mask;
+}
+
+}  // namespace
+
+struct OutputSet::Slot {
+  fs::path path;           // as claimed
+  std::string name;        // as messages call it
+  bool stream = false;     // written through at commit (standard output, a device, a FIFO)
+  fs::path target, temp;   // files: the file replaced (links resolved) and its temporary
+  detail::UniqueFd fd;     // the temporary file, or the stream
+  std::string pending;     // a stream's content until commit
+  bool written = false;
+};
+
+OutputSet::OutputSet() = default;
+
+OutputSet::~OutputSet() {
+  for (const auto& s : slots_)
+    if (!s->stream && !s->temp.empty()) ::unlink(s->temp.c_str());
+}
+
+OutputSet::Slot* OutputSet::find(const fs::path& path) {
+  for (auto& s : slots_)
+    if (s->path == path) return s.get();
+  return nullptr;
+}
+
+int standardOutputForData() {
+  static const int fd = [] {
+    std::fflush(stdout);
+    const int data = ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
+    ::dup2(STDERR_FILENO, STDOUT_FILENO);
+    return data;
+  }();
+  return fd;
+}
+
+core::Status OutputSet::claim(const fs::path& path) {
+  if (path.empty()) return {};
+  const std::string name = detail::displayName(path);
+  auto slot = std::make_unique<Slot>();
+  slot->path = path;
+  slot->name = name;
+
+  if (path == "-") {
+    slot->stream = true;
+    const int fd = standardOutputForData();
+    if (fd < 0) return core::makeError("-: standard output is closed");
+    slot->fd = detail::UniqueFd(::fcntl(fd, F_DUPFD_CLOEXEC, 3));
+  } else {
+    if (!path.has_filename()) return core::makeError(name + ": is a folder, not a file name");
+    struct stat st{};
+    const bool exists = ::stat(path.c_str(), &st) == 0;
+    if (!exists && errno != ENOENT)
+      return core::makeError(name + ": cannot be examined: " + std::strerror(errno));
+    if (exists && S_ISDIR(st.st_mode)) return core::makeError(name + ": is a directory, not a file");
+    if (exists && !S_ISREG(st.st_mode)) {
+      // Written through, never replaced. O_NONBLOCK: opening a FIFO that nothing reads fails (ENXIO) instead of
+      // waiting for a reader forever.
+      if (!S_ISCHR(st.st_mode) && !S_ISFIFO(st.st_mode))
+        return core::makeError(name + ": is not a regular file, a device or a FIFO; arsurf does not write there");
+      detail::UniqueFd fd(::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
+      if (fd.get() < 0)
+        return core::makeError(name + (errno == ENXIO ? std::string(": is a FIFO that nothing reads")
+                                                      : ": cannot be opened for writing: " + std::string(std::strerror(errno))));
+      ::fcntl(fd.get(), F_SETFL, ::fcntl(fd.get(), F_GETFL) & ~O_NONBLOCK);
+      slot->stream = true;
+      slot->fd = std::move(fd);
+    } else {
+      // A regular file (through its links) or a new one. Links are resolved so that the rename replaces the file
+      // they point to, not the link.
+      std::error_code ec;
+      slot->target = exists ? fs::canonical(path, ec) : fs::weakly_canonical(fs::absolute(path, ec), ec);
+      if (ec) return core::makeError(name + ": cannot be resolved: " + ec.message());
+      const fs::path folder = slot->target.parent_path();
+      if (!fs::is_directory(folder, ec))
+        return core::makeError(name + ": cannot write: folder '" + path.parent_path().string() + "' does not exist");
+      std::string temp = (folder / ".arsurf-XXXXXX").string();
+      const int fd = ::mkostemp(temp.data(), O_CLOEXEC);
+      if (fd < 0)
+        return core::makeError(name + ": cannot create a file in '" + folder.string() + "': " + std::strerror(errno));
+      slot->fd = detail::UniqueFd(fd);
+      slot->temp = temp;
+      // mkstemp makes the file 0600; the output gets the mode a new file gets (or the replaced file's).
+      ::fchmod(fd, exists ? (st.st_mode & 07777) : (0666 & ~currentUmask()));
+    }
+  }
+  for (const auto& s : slots_) {
+    const bool same = slot->stream ? s->path == path : (!s->stream && s->target == slot->target);
+    if (same) {
+      if (!slot->temp.empty()) ::unlink(slot->temp.c_str());
+      return core::makeError(name + ": is named as two outputs of one run");
+    }
+  }
+  slots_.push_back(std::move(slot));
+  return {};
+}
+
+core::Status OutputSet::write(const fs::path& path, const Writer& writer) {
+  if (path.empty()) return {};
+  Slot* s = find(path);
+  assert(s && "OutputSet::write: claim the output first");
+  if (!s) return core::makeError(detail::displayName(path) + ": was not claimed as an output");
+  if (s->stream) {
+    std::ostringstream os;
+    if (auto st = runWriter(writer, os, s->name); !st) return st;
+    s->pending = std::move(os).str();
+  } else {
+    // Written from the start each time (a second write replaces the first).
+    if (::ftruncate(s->fd.get(), 0) != 0 || ::lseek(s->fd.get(), 0, SEEK_SET) != 0)
+      return core::makeError(s->name + ": cannot write its temporary file: " + std::strerror(errno));
+    FdStreambuf buf(s->fd.get());
+    std::ostream os(&buf);
+    if (auto st = runWriter(writer, os, s->name); !st) return st;
+    os.flush();
+    if (buf.error() != 0) return core::makeError(s->name + ": writing failed: " + std::strerror(buf.error()));
+    if (!os) return core::makeError(s->name + ": writing failed");
+  }
+  s->written = true;
+  return {};
+}
+
+core::Status OutputSet::commit() {
+  for (const auto& s : slots_)
+    if (!s->written) return core::makeError(s->name + ": nothing was written to it");
+  for (auto& s : slots_) {
+    if (!s->stream) continue;
+    const char* p = s->pending.data();
+    std::size_t n = s->pending.size();
+    while (n > 0) {
+      const ssize_t w = ::write(s->fd.get(), p, n);
+      if (w < 0 && errno == EINTR) continue;
+      if (w < 0) return core::makeError(s->name + ": writing failed: " + std::strerror(errno));
+      p += w;
+      n -= static_cast<std::size_t>(w);
+    }
+  }
+  // Closing a file can be where a full disk (or a network file system) reports the write failed.
+  for (auto& s : slots_) {
+    if (s->stream) continue;
+    if (::close(s->fd.release()) != 0) return core::makeError(s->name + ": writing failed: " + std::strerror(errno));
+  }
+  for (auto& s : slots_) {
+    if (s->stream) continue;
+    if (::rename(s->temp.c_str(), s->target.c_str()) != 0)
+      return core::makeError(s->name + ": cannot move the written file into place: " + std::strerror(errno));
+    s->temp.clear();
+  }
+  return {};
+}
+
+Writer textWriter(std::string text) {
+  return [text = std::move(text)](std::ostream& os, const std::string&) -> core::Status {
+    os << text;
+    return {};
+  };
+}
+
+core::Status writeAtomically(const fs::path& path, const Writer& writer) {
+  if (path.empty()) return core::makeError("no output file name given");
+  OutputSet out;
+  if (auto s = out.claim(path); !s) return s;
+  if (auto s = out.write(path, writer); !s) return s;
+  return out.commit();
+}
+
+core::Status writeAtomically(const fs::path& path, const std::function<core::Status(std::ostream&)>& write) {
+  if (!write) return core::makeError(detail::displayName(path) + ": nothing to write (no write function given)");
+  return writeAtomically(path, Writer([&](std::ostream& os, const std::string&) { return write(os); }));
+}
+
+core::Status writeTextAtomically(const fs::path& path, const std::string& text) {
+  return writeAtomically(path, textWriter(text));
+}
+
+}  // namespace arsurf::io

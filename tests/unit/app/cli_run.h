@@ -1,0 +1,99 @@
+// Running the built arsurf executable as a user runs it, for the command-line tests: its exit code, what it printed,
+// how long it took and its peak memory, with a time limit so that a hang fails the test instead of stopping it.
+#pragma once
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace arsurf::test {
+
+struct CliRun {
+  int exitCode = -1;       // -1: killed by a signal (see signal) or by the time limit
+  int signal = 0;          // the signal that ended it, if one did
+  bool timedOut = false;   // killed because it ran past RunOptions::timeoutSeconds
+  std::string out;         // stdout
+  std::string err;         // stderr
+  double seconds = 0.0;    // wall-clock time
+  double peakMb = 0.0;     // peak resident memory (the child's ru_maxrss)
+};
+
+struct RunOptions {
+  std::vector<std::string> asUser;  // a command and its arguments that run it as another user (setpriv's)
+  std::filesystem::path cwd;        // the working directory (default: the test's)
+  double timeoutSeconds = 300.0;
+  std::string stdinFile = "/dev/null";
+};
+
+inline std::string readAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs ARSURF_CLI_PATH with `args`, without a display whatever the caller's environment (these are tests of the
+// command line, not of the window). stdout and stderr go to files in `logDir`, which must not be a folder whose
+// contents a test inspects.
+inline CliRun runArsurf(const std::vector<std::string>& args, const std::filesystem::path& logDir,
+                        const RunOptions& options = {}) {
+  static int counter = 0;
+  std::filesystem::create_directories(logDir);
+  const std::filesystem::path outFile = logDir / ("run" + std::to_string(counter) + ".out");
+  const std::filesystem::path errFile = logDir / ("run" + std::to_string(counter) + ".err");
+  ++counter;
+  std::vector<std::string> argv = options.asUser;
+  argv.push_back(ARSURF_CLI_PATH);
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargs;
+  for (auto& a : argv) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!options.cwd.empty() && ::chdir(options.cwd.c_str()) != 0) ::_exit(126);
+    const int in = ::open(options.stdinFile.c_str(), O_RDONLY);
+    const int out = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in < 0 || out < 0 || err < 0) ::_exit(126);
+    ::dup2(in, 0), ::dup2(out, 1), ::dup2(err, 2);
+    ::unsetenv("DISPLAY");
+    ::unsetenv("WAYLAND_DISPLAY");
+    ::execvp(cargs[0], cargs.data());
+    ::_exit(127);
+  }
+  CliRun r;
+  if (pid < 0) return r;
+  int status = 0;
+  rusage usage{};
+  for (;;) {
+    const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
+    if (done == pid) break;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (r.seconds > options.timeoutSeconds && !r.timedOut) {
+      r.timedOut = true;
+      ::kill(pid, SIGKILL);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.peakMb = double(usage.ru_maxrss) / 1024.0;
+  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  r.out = readAll(outFile);
+  r.err = readAll(errFile);
+  return r;
+}
+
+}  // namespace arsurf::test
