@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
 #include <cassert>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -98,6 +100,47 @@ mode_t currentUmask() {
   return mask;
 }
 
+// The temporary files claimed and not yet renamed or removed, for a signal's handler to remove: Ctrl-C during a long
+// detection must not leave ".arsurf-XXXXXX" files in the user's folders. A fixed table of fixed-size names, since
+// a signal handler may only touch what needs no allocation or lock (unlink() is async-signal-safe).
+constexpr int kMaxPendingTemps = 16;
+char pendingTemps[kMaxPendingTemps][4096];
+std::atomic<bool> pendingUsed[kMaxPendingTemps];
+
+extern "C" void removeTempsAndDie(int sig) {
+  for (int i = 0; i < kMaxPendingTemps; ++i)
+    if (pendingUsed[i].load()) ::unlink(pendingTemps[i]);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+// Installs the handler for the signals that end a run from outside (Ctrl-C, a closing terminal, kill), unless the
+// program handles them itself (the viewer and live streams do, and then end through the OutputSet's destructor).
+void installTempCleanup() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old{};
+      if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) std::signal(sig, removeTempsAndDie);
+    }
+  });
+}
+
+int registerTemp(const std::string& path) {
+  if (path.size() >= sizeof pendingTemps[0]) return -1;
+  for (int i = 0; i < kMaxPendingTemps; ++i) {
+    if (pendingUsed[i].load()) continue;
+    std::memcpy(pendingTemps[i], path.c_str(), path.size() + 1);
+    bool expected = false;
+    if (pendingUsed[i].compare_exchange_strong(expected, true)) return i;
+  }
+  return -1;  // more at once than the table holds: the destructor still removes it, a signal may not
+}
+
+void unregisterTemp(int slot) {
+  if (slot >= 0) pendingUsed[slot].store(false);
+}
+
 }  // namespace
 
 struct OutputSet::Slot {
@@ -108,13 +151,16 @@ struct OutputSet::Slot {
   detail::UniqueFd fd;     // the temporary file, or the stream
   std::string pending;     // a stream's content until commit
   bool written = false;
+  int registered = -1;     // its entry in the table a signal handler cleans up
 };
 
 OutputSet::OutputSet() = default;
 
 OutputSet::~OutputSet() {
-  for (const auto& s : slots_)
+  for (const auto& s : slots_) {
     if (!s->stream && !s->temp.empty()) ::unlink(s->temp.c_str());
+    unregisterTemp(s->registered);
+  }
 }
 
 OutputSet::Slot* OutputSet::find(const fs::path& path) {
@@ -179,6 +225,8 @@ core::Status OutputSet::claim(const fs::path& path) {
         return core::makeError(name + ": cannot create a file in '" + folder.string() + "': " + std::strerror(errno));
       slot->fd = detail::UniqueFd(fd);
       slot->temp = temp;
+      installTempCleanup();
+      slot->registered = registerTemp(temp);
       // mkstemp makes the file 0600; the output gets the mode a new file gets (or the replaced file's).
       ::fchmod(fd, exists ? (st.st_mode & 07777) : (0666 & ~currentUmask()));
     }
@@ -187,6 +235,7 @@ core::Status OutputSet::claim(const fs::path& path) {
     const bool same = slot->stream ? s->path == path : (!s->stream && s->target == slot->target);
     if (same) {
       if (!slot->temp.empty()) ::unlink(slot->temp.c_str());
+      unregisterTemp(slot->registered);
       return core::makeError(name + ": is named as two outputs of one run");
     }
   }
@@ -243,6 +292,8 @@ core::Status OutputSet::commit() {
     if (::rename(s->temp.c_str(), s->target.c_str()) != 0)
       return core::makeError(s->name + ": cannot move the written file into place: " + std::strerror(errno));
     s->temp.clear();
+    unregisterTemp(s->registered);
+    s->registered = -1;
   }
   return {};
 }

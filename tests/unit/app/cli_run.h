@@ -42,15 +42,23 @@ inline std::string readAll(const std::filesystem::path& path) {
   return ss.str();
 }
 
-// Runs ARSURF_CLI_PATH with `args`, without a display whatever the caller's environment (these are tests of the
+// A started run: its process, and where its stdout and stderr go.
+struct Spawned {
+  pid_t pid = -1;
+  std::filesystem::path outFile, errFile;
+  std::chrono::steady_clock::time_point started;
+};
+
+// Starts ARSURF_CLI_PATH with `args`, without a display whatever the caller's environment (these are tests of the
 // command line, not of the window). stdout and stderr go to files in `logDir`, which must not be a folder whose
 // contents a test inspects.
-inline CliRun runArsurf(const std::vector<std::string>& args, const std::filesystem::path& logDir,
-                        const RunOptions& options = {}) {
+inline Spawned spawnArsurf(const std::vector<std::string>& args, const std::filesystem::path& logDir,
+                           const RunOptions& options = {}) {
   static int counter = 0;
   std::filesystem::create_directories(logDir);
-  const std::filesystem::path outFile = logDir / ("run" + std::to_string(counter) + ".out");
-  const std::filesystem::path errFile = logDir / ("run" + std::to_string(counter) + ".err");
+  Spawned s;
+  s.outFile = logDir / ("run" + std::to_string(counter) + ".out");
+  s.errFile = logDir / ("run" + std::to_string(counter) + ".err");
   ++counter;
   std::vector<std::string> argv = options.asUser;
   argv.push_back(ARSURF_CLI_PATH);
@@ -58,14 +66,13 @@ inline CliRun runArsurf(const std::vector<std::string>& args, const std::filesys
   std::vector<char*> cargs;
   for (auto& a : argv) cargs.push_back(a.data());
   cargs.push_back(nullptr);
-
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
+  s.started = std::chrono::steady_clock::now();
+  s.pid = ::fork();
+  if (s.pid == 0) {
     if (!options.cwd.empty() && ::chdir(options.cwd.c_str()) != 0) ::_exit(126);
     const int in = ::open(options.stdinFile.c_str(), O_RDONLY);
-    const int out = ::open(outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int out = ::open(s.outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = ::open(s.errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (in < 0 || out < 0 || err < 0) ::_exit(126);
     ::dup2(in, 0), ::dup2(out, 1), ::dup2(err, 2);
     ::unsetenv("DISPLAY");
@@ -73,27 +80,37 @@ inline CliRun runArsurf(const std::vector<std::string>& args, const std::filesys
     ::execvp(cargs[0], cargs.data());
     ::_exit(127);
   }
+  return s;
+}
+
+// Waits for a started run, killing it past `timeoutSeconds`.
+inline CliRun waitArsurf(const Spawned& s, double timeoutSeconds = 300.0) {
   CliRun r;
-  if (pid < 0) return r;
+  if (s.pid < 0) return r;
   int status = 0;
   rusage usage{};
   for (;;) {
-    const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
-    if (done == pid) break;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (r.seconds > options.timeoutSeconds && !r.timedOut) {
+    if (::wait4(s.pid, &status, WNOHANG, &usage) == s.pid) break;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.started).count();
+    if (r.seconds > timeoutSeconds && !r.timedOut) {
       r.timedOut = true;
-      ::kill(pid, SIGKILL);
+      ::kill(s.pid, SIGKILL);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.started).count();
   r.peakMb = double(usage.ru_maxrss) / 1024.0;
   if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  r.out = readAll(outFile);
-  r.err = readAll(errFile);
+  r.out = readAll(s.outFile);
+  r.err = readAll(s.errFile);
   return r;
+}
+
+// Runs ARSURF_CLI_PATH with `args` to its end (spawnArsurf, then waitArsurf).
+inline CliRun runArsurf(const std::vector<std::string>& args, const std::filesystem::path& logDir,
+                        const RunOptions& options = {}) {
+  return waitArsurf(spawnArsurf(args, logDir, options), options.timeoutSeconds);
 }
 
 }  // namespace arsurf::test

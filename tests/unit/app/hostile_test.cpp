@@ -7,6 +7,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "arsurf/io/sequence.h"
@@ -244,6 +247,25 @@ TEST_F(Hostile, OutputsAreWrittenAllOrNothing) {
   EXPECT_EQ(listFolder(out_), std::set<std::string>{"folder.json"}) << "no output, no temporary file, no recording";
 }
 
+// Ctrl-C (or SIGTERM, or a closing terminal) while a run works: its outputs were claimed, so their temporary files
+// exist, and they go with the run; no output appears and no ".arsurf-XXXXXX" is left in the user's folder.
+TEST_F(Hostile, ARunStoppedByASignalLeavesNoTemporaryFile) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig);
+    const auto s = arsurf::test::spawnArsurf({"detect", "builtin:room", "--supervoxels", "vccs", "-o",
+                                              (out_ / "out.ply").string(), "--json", (out_ / "out.json").string()},
+                                             log_);
+    const auto t0 = std::chrono::steady_clock::now();
+    while (listFolder(out_).size() < 2 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30))
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    ASSERT_EQ(listFolder(out_).size(), 2u) << "both outputs claimed (their temporaries made) at the start";
+    ASSERT_EQ(::kill(s.pid, sig), 0);
+    const CliRun r = arsurf::test::waitArsurf(s);
+    EXPECT_EQ(r.signal, sig) << "the run ends as the signal ends it: " << r.err;
+    EXPECT_TRUE(listFolder(out_).empty()) << "no output and no temporary left";
+  }
+}
+
 // A read-only folder for the JSON: refused before detection, and the PLY not written. Root writes anywhere, so as
 // root arsurf runs as the user nobody (setpriv), as the test of an unreadable input does.
 TEST_F(Hostile, AnOutputInAReadOnlyFolderWritesNothing) {
@@ -321,6 +343,12 @@ TEST_F(Hostile, AFrameListNeverReadsOutsideItsFolder) {
     expectRefused(r, 1, {says});
     EXPECT_FALSE(fs::exists(rec)) << "nothing recorded, no empty recording left";
   }
+  // A frame list that is a FIFO is not a list to read (reading one waits for a writer for ever): passed over, and
+  // the folder, with no frames besides, is refused at once.
+  const fs::path piped = in_ / "piped";
+  fs::create_directory(piped);
+  ASSERT_EQ(::mkfifo((piped / "rgbd.match").c_str(), 0600), 0);
+  expectRefused(run({"live", piped.string(), "--headless"}), 1, {"no frames"});
 }
 
 // A recording paused for 1,000 s between two frames, played in real time: the pause is shortened (and said so),
