@@ -73,10 +73,10 @@ int runPlace(const PlaceOptions& o) {
     // The paper's advice (METHOD.md §6): add points to sparse clouds, reproject RGB on dense (organized) ones.
     const bool combineMode = o.mode == "combine" || (o.mode == "auto" && !cloud->organized());
     const ar::ModelSamples samples = ar::sampleModel(*model, pose);
-    const std::string note = samples.spacingM > 0.0041f
-                                 ? "; the model's surface sampled every " + core::formatNumber(1000.0 * double(samples.spacingM)) +
-                                       " mm, not 4, to stay within " + std::to_string(ar::kMaxModelSamples) + " samples"
-                                 : std::string();
+    char note[160] = "";
+    if (samples.spacingM > 0.0041f)
+      std::snprintf(note, sizeof note, "; the model's surface sampled every %.1f mm, not 4, to stay within %zu samples",
+                    1000.0 * double(samples.spacingM), ar::kMaxModelSamples);
     if (combineMode) {
       const core::Cloud aug = ar::combine(*cloud, samples);
       core::Segmentation labels;  // the real points keep their surfaces; the model's samples are one more label

@@ -54,11 +54,17 @@ ModelSamples sampleModel(const core::Model& model, const Eigen::Matrix4f& pose, 
   core::Rng rng(seed);
   // The whole surface first, so that the number of samples is bounded before any is made.
   double area = 0.0;
+  std::size_t triangles = 0;
   forEachTriangle(model, pose, [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c) {
     area += 0.5 * double((b - a).cross(c - a).norm());
+    ++triangles;
   });
+  // A triangle gives its expected count rounded up at most, so the total stays within area / spacing² plus one a
+  // triangle: the spacing leaves room for that. (A model of more triangles than kMaxModelSamples gets at most one
+  // sample a triangle, most of them none.)
   double spacing = double(spacingM);
-  if (area / (spacing * spacing) > double(kMaxModelSamples)) spacing = std::sqrt(area / double(kMaxModelSamples));
+  const double room = double(kMaxModelSamples) - double(std::min(triangles, kMaxModelSamples / 2));
+  if (area / (spacing * spacing) + double(triangles) > double(kMaxModelSamples)) spacing = std::sqrt(area / room);
   out.spacingM = float(spacing);
   const double perArea = 1.0 / (spacing * spacing);
   for (const core::MeshPart& part : model.parts) {

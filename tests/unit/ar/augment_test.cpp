@@ -1,6 +1,8 @@
 // Sampling a model into points and painting the real cloud with it, on geometry whose answers are counted by hand.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "arsurf/ar/augment.h"
 
 namespace arsurf::ar {
@@ -31,6 +33,19 @@ TEST(Augment, SamplesFollowTheAreaAndTheMaterial) {
   Eigen::Matrix4f up = Eigen::Matrix4f::Identity();
   up(2, 3) = 1.0f;
   EXPECT_NEAR(sampleModel(m, up, 0.1f).positions[0].z(), 3.0f, 1e-6f) << "the pose moves the samples";
+}
+
+// A square of 100 m x 100 m (a model placed 100 m tall) sampled every 4 mm would be 10^4 / 16e-6 = 6.25·10^8
+// points: the spacing grows until the samples stay within kMaxModelSamples, whatever the random rounding of each
+// triangle's share; a 1 m square keeps its 4 mm (62,500 samples).
+TEST(Augment, AHugeModelIsSampledMoreCoarselyWithinTheLimit) {
+  const ModelSamples huge = sampleModel(square(0, 0, 100, 100, 2, {1, 1, 1, 1}), Eigen::Matrix4f::Identity(), 0.004f);
+  EXPECT_LE(huge.positions.size(), kMaxModelSamples);
+  EXPECT_GT(huge.positions.size(), kMaxModelSamples * 99 / 100) << "as many as the limit allows, no fewer";
+  EXPECT_NEAR(huge.spacingM, std::sqrt(1e4 / double(kMaxModelSamples - 2)), 1e-6);
+  const ModelSamples small = sampleModel(square(0, 0, 1, 1, 2, {1, 1, 1, 1}), Eigen::Matrix4f::Identity(), 0.004f);
+  EXPECT_FLOAT_EQ(small.spacingM, 0.004f);
+  EXPECT_EQ(small.positions.size(), 62500u);
 }
 
 TEST(Augment, TexturedSamplesTakeTheTexel) {
