@@ -95,6 +95,9 @@ int fail(const std::string& message);
 // The extension of `path` in lower case with its dot (".ply"), "" when there is none.
 std::string lowerExtension(const std::string& path);
 
+// Nothing when `path` (a labelled cloud to write) is empty or names a .ply or .pcd; else the message refusing it.
+std::optional<std::string> cloudOutputError(const std::string& path);
+
 // The camera a --camera option names for `cloud`: auto (the sensor's view for organized clouds, else fit), sensor,
 // fit, or an explicit "eye=…;target=…" camera.
 core::Result<render::Camera> chooseCamera(const std::string& spec, const core::Cloud& cloud);

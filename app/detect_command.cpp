@@ -26,6 +26,12 @@ std::string lowerExtension(const std::string& path) {
   return e;
 }
 
+std::optional<std::string> cloudOutputError(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  if (path.empty() || ext == ".ply" || ext == ".pcd") return std::nullopt;
+  return path + ": unknown output format '" + ext + "' (use .ply or .pcd)";
+}
+
 int fail(const std::string& message) {
   std::fprintf(stderr, "arsurf: error: %s\n", message.c_str());
   return 1;
@@ -35,8 +41,7 @@ int runDetect(const DetectOptions& o) {
   // Both outputs are claimed before any work: a run never spends its time and then fails to write, and never
   // leaves one output of the pair behind because the other could not be written.
   io::OutputSet outputs;
-  if (!o.out.empty() && lowerExtension(o.out) != ".ply" && lowerExtension(o.out) != ".pcd")
-    return fail(o.out + ": unknown output format '" + lowerExtension(o.out) + "' (use .ply or .pcd)");
+  if (auto bad = cloudOutputError(o.out)) return fail(*bad);
   for (const std::string& out : {o.out, o.json})
     if (auto s = outputs.claim(out); !s) return fail(s.error().message);
 

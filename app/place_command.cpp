@@ -19,8 +19,7 @@ int runPlace(const PlaceOptions& o) {
   // Every output claimed first: all are written, or (a failure anywhere) none.
   io::OutputSet outputs;
   if (!o.out.empty() && lowerExtension(o.out) != ".glb") return fail(o.out + ": the AR scene is written as .glb");
-  if (!o.cloudOut.empty() && lowerExtension(o.cloudOut) != ".ply" && lowerExtension(o.cloudOut) != ".pcd")
-    return fail(o.cloudOut + ": unknown output format '" + lowerExtension(o.cloudOut) + "' (use .ply or .pcd)");
+  if (auto bad = cloudOutputError(o.cloudOut)) return fail(*bad);
   for (const std::string& out : {o.out, o.cloudOut, o.screenshot})
     if (auto st = outputs.claim(out); !st) return fail(st.error().message);
   std::optional<Eigen::Vector3f> at;
@@ -100,14 +99,13 @@ int runPlace(const PlaceOptions& o) {
                       " points within 2 cm of the model took its colours" + note + ")");
     }
   }
-  std::optional<core::Image> picture;
   if (!o.screenshot.empty()) {
+    // The .glb and the cloud were written above (OutputSet::write runs its writer at once): the model moves on.
     auto overlays = std::make_shared<render::Overlays>();
-    overlays->models.push_back({std::make_shared<const core::Model>(model.value()), pose});
-    auto drawn = drawAugmented(detected, overlays, camera, o.width, o.height);
-    if (!drawn) return fail(drawn.error().message);
-    picture = std::move(drawn.value());
-    if (auto st = outputs.write(o.screenshot, io::pngWriter(*picture)); !st) return fail(st.error().message);
+    overlays->models.push_back({std::make_shared<const core::Model>(std::move(model.value())), pose});
+    auto picture = drawAugmented(detected, overlays, camera, o.width, o.height);
+    if (!picture) return fail(picture.error().message);
+    if (auto st = outputs.write(o.screenshot, io::pngWriter(picture.value())); !st) return fail(st.error().message);
     wrote.push_back(o.screenshot);
   }
   if (auto st = outputs.commit(); !st) return fail(st.error().message);

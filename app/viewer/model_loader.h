@@ -22,9 +22,9 @@ class ModelLoader {
   };
 
   // Starts loading `spec` (builtin:NAME or a .gltf/.glb file) unless it is loaded or loading; one that failed is
-  // tried again when `retryFailed` (the user picked it again, having perhaps fixed the file). Built-in models are made at once (milliseconds, no file);
-  // files load on a detached thread of their own that owns what it uses, so neither a request nor the viewer's
-  // closing ever waits for one.
+  // tried again when `retryFailed` (the user picked it again, having perhaps fixed the file). Built-in models are
+  // made at once (milliseconds, no file); files load on a detached thread of their own that owns what it uses, so
+  // neither a request nor the viewer's closing ever waits for one.
   void request(const std::string& spec, bool retryFailed = true);
   // What became of `spec`: nothing when it was never requested.
   std::optional<Entry> get(const std::string& spec) const;

@@ -36,13 +36,8 @@ UniqueFd::~UniqueFd() {
 }
 
 core::Status checkReadableFile(const fs::path& path) {
-  const std::string name = displayName(path);
   if (path.empty()) return core::makeError("no file name given");
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) return core::makeError(name + ": no such file");
-  if (fs::is_directory(st)) return core::makeError(name + ": is a directory, not a file");
-  auto fd = openRegularFile(path);
+  auto fd = openRegularFile(path);  // says which it is not: there, a file, readable
   if (!fd) return fd.error();
   return {};
 }

@@ -23,6 +23,7 @@
 #include "arsurf/core/parse.h"
 #include "arsurf/io/gltf.h"
 #include "file_access.h"
+#include "json_shape.h"
 
 namespace arsurf::io {
 namespace {
@@ -52,39 +53,17 @@ core::Status checkLarge(std::uint64_t bytes, const std::string& what) {
 // tinygltf's own copy (measured: 120 bytes a value for 5 million empty objects, 180 for a million nodes).
 constexpr std::uint64_t kParsedBytesPerJsonValue = 200;
 
-// One pass over the JSON text before tinygltf parses it. Refuses arrays and objects nested deeper than
-// kMaxJsonDepth: tinygltf copies `extras` and `extensions` recursively, one call per level, and 30,000 levels
-// overflow the stack. And counts the values, to check the memory their parse takes against what the machine can
-// give (a byte of JSON can cost 40 once parsed), and against kMaxJsonValues. Brackets and commas inside strings are text, and a string's
-// escapes are skipped with it; a closing bracket with no opening one is left to the parser to refuse.
+// The JSON text's shape before tinygltf parses it. Refuses arrays and objects nested deeper than kMaxJsonDepth:
+// tinygltf copies `extras` and `extensions` recursively, one call per level, and 30,000 levels overflow the stack.
+// And bounds the values, by kMaxJsonValues and by the memory their parse takes against what the machine can give
+// (a byte of JSON can cost 40 once parsed).
 core::Status checkJson(std::string_view json, const std::string& name) {
-  int depth = 0;
-  std::uint64_t values = 1;
-  for (std::size_t k = 0; k < json.size(); ++k) {
-    switch (json[k]) {
-      case '"':
-        for (++k; k < json.size() && json[k] != '"'; ++k)
-          if (json[k] == '\\') ++k;
-        break;
-      case '[':
-      case '{':
-        ++values;
-        if (++depth > core::limits::kMaxJsonDepth)
-          return core::makeError(name + ": its JSON nests arrays and objects more than " +
-                                 std::to_string(core::limits::kMaxJsonDepth) +
-                                 " levels deep (a glTF model needs about 6); arsurf does not read it");
-        break;
-      case ']':
-      case '}':
-        if (depth > 0) --depth;
-        break;
-      case ',':
-        ++values;
-        break;
-      default:
-        break;
-    }
-  }
+  const detail::JsonShape shape = detail::jsonShape(json);
+  if (shape.depth > core::limits::kMaxJsonDepth)
+    return core::makeError(name + ": its JSON nests arrays and objects more than " +
+                           std::to_string(core::limits::kMaxJsonDepth) +
+                           " levels deep (a glTF model needs about 6); arsurf does not read it");
+  const std::uint64_t values = shape.values;
   if (values > core::limits::kMaxJsonValues)
     return core::makeError(name + ": its JSON holds about " + std::to_string(values) + " values, more than the " +
                            std::to_string(core::limits::kMaxJsonValues) + " arsurf parses for a model");
@@ -224,7 +203,7 @@ class ModelFiles {
 };
 
 // tinygltf's image callback: keeps the encoded bytes of an image from a file or a data URI, decoding nothing. Only
-// the images that materials draw are decoded, later, each sized from its header first (decodeTexture). An image
+// the images that materials draw are decoded, later, each sized from its header first (drawnTextures). An image
 // in a buffer view is left where it is: its bytes are checked against their buffer before they are read (tinygltf
 // hands over a pointer it has not checked).
 bool keepImageBytes(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,

@@ -1,7 +1,6 @@
 // Intrinsics files: PCL grabber XML (a fixed, flat layout, so a few tag look-ups do, no XML library) and Open3D JSON.
 #include "intrinsics_file.h"
 
-#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "arsurf/core/parse.h"
 #include "arsurf/io/cloud_io.h"
 #include "file_access.h"
+#include "json_shape.h"
 
 namespace arsurf::io::detail {
 
@@ -84,32 +84,10 @@ core::Result<IntrinsicsFile> readXml(const std::filesystem::path& path, const st
   return out;
 }
 
-// The deepest nesting of arrays and objects in JSON `text`, brackets inside strings aside.
-int jsonDepth(std::string_view text) {
-  int depth = 0, deepest = 0;
-  bool inString = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (inString) {
-      if (c == '\\')
-        ++i;  // an escaped character, '"' too
-      else if (c == '"')
-        inString = false;
-    } else if (c == '"') {
-      inString = true;
-    } else if (c == '[' || c == '{') {
-      deepest = std::max(deepest, ++depth);
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return deepest;
-}
-
 core::Result<IntrinsicsFile> readJson(const std::filesystem::path& path, const std::string& text) {
   const std::string name = displayName(path);
   // Open3D's file is 2 levels deep; the parser would follow any depth (core::limits::kMaxJsonDepth).
-  if (const int depth = jsonDepth(text); depth > core::limits::kMaxJsonDepth)
+  if (const int depth = jsonShape(text).depth; depth > core::limits::kMaxJsonDepth)
     return core::makeError(name + ": JSON nested " + std::to_string(depth) + " levels deep, more than the " +
                            std::to_string(core::limits::kMaxJsonDepth) + " arsurf reads");
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);

@@ -24,6 +24,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Writes all `n` bytes at `p` to `fd` (write() may take fewer at a time): 0, or the errno of the failed write.
+int writeFully(int fd, const char* p, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return 0;
+}
+
 // A streambuf over a file descriptor: what the writers' std::ostream writes goes to the temporary file in 64 kB
 // blocks, without a second copy of the whole output in memory. The first failed write() is kept (errno) and fails
 // the stream.
@@ -58,18 +72,8 @@ class FdStreambuf final : public std::streambuf {
     return ok;
   }
   bool writeAll(const char* p, std::size_t n) {
-    if (error_) return false;
-    while (n > 0) {
-      const ssize_t w = ::write(fd_, p, n);
-      if (w < 0) {
-        if (errno == EINTR) continue;
-        error_ = errno;
-        return false;
-      }
-      p += w;
-      n -= static_cast<std::size_t>(w);
-    }
-    return true;
+    if (!error_) error_ = writeFully(fd_, p, n);
+    return error_ == 0;
   }
 
   int fd_;
@@ -272,15 +276,8 @@ core::Status OutputSet::commit() {
     if (!s->written) return core::makeError(s->name + ": nothing was written to it");
   for (auto& s : slots_) {
     if (!s->stream) continue;
-    const char* p = s->pending.data();
-    std::size_t n = s->pending.size();
-    while (n > 0) {
-      const ssize_t w = ::write(s->fd.get(), p, n);
-      if (w < 0 && errno == EINTR) continue;
-      if (w < 0) return core::makeError(s->name + ": writing failed: " + std::strerror(errno));
-      p += w;
-      n -= static_cast<std::size_t>(w);
-    }
+    if (const int e = writeFully(s->fd.get(), s->pending.data(), s->pending.size()))
+      return core::makeError(s->name + ": writing failed: " + std::strerror(e));
   }
   // Closing a file can be where a full disk (or a network file system) reports the write failed.
   for (auto& s : slots_) {

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <locale>
 #include <sstream>
 
@@ -98,13 +97,6 @@ std::optional<detail::IntrinsicsFile> folderIntrinsics(const fs::path& folder) {
   return std::nullopt;
 }
 
-// A file of the folder by its name there, resolved inside it (no "..", no absolute path, no link out of it).
-core::Result<fs::path> inFolder(const fs::path& folder, const std::string& name, const std::string& sequence) {
-  auto p = detail::confinedPath(folder, name, sequence);
-  if (!p) return p.error();
-  return p.value();
-}
-
 // An association file's frames: (depth, colour) per line, each a file of the folder. The names are checked when
 // the list is read (an absolute path or a ".." is an error naming its line) and resolved when the frame is loaded
 // (a link out of the folder, or a file that is missing, makes that frame unreadable).
@@ -166,9 +158,9 @@ core::Result<Sequence> associated(const fs::path& folder, const fs::path& file, 
     }
   }
   auto load = [pairs, options, name, folder](std::size_t k) -> core::Result<core::Cloud> {
-    auto depth = inFolder(folder, pairs.at(k).depth, name);
+    auto depth = detail::confinedPath(folder, pairs.at(k).depth, name);
     if (!depth) return depth.error();
-    auto color = inFolder(folder, pairs.at(k).color, name);
+    auto color = detail::confinedPath(folder, pairs.at(k).color, name);
     if (!color) return color.error();
     RgbdOptions o = options;
     o.color = color.value();
@@ -269,7 +261,7 @@ core::Result<Sequence> openSequence(const fs::path& folder, const RgbdOptions& r
       k = file->intrinsics;
     }
     load = [files, k, name, folder](std::size_t i) -> core::Result<core::Cloud> {
-      auto path = inFolder(folder, files.at(i).filename().string(), name);
+      auto path = detail::confinedPath(folder, files.at(i).filename().string(), name);
       if (!path) return path.error();
       auto c = readCloud(path.value());
       if (c && k && c->organized() && !c->intrinsics) c->intrinsics = k;
@@ -277,7 +269,7 @@ core::Result<Sequence> openSequence(const fs::path& folder, const RgbdOptions& r
     };
   } else {
     load = [files, rgbd, name, folder](std::size_t i) -> core::Result<core::Cloud> {
-      auto path = inFolder(folder, files.at(i).filename().string(), name);
+      auto path = detail::confinedPath(folder, files.at(i).filename().string(), name);
       if (!path) return path.error();
       return readRgbd(path.value(), rgbd);
     };

@@ -1,4 +1,4 @@
-// Running the built arsurf executable as a user runs it, for the command-line tests: its exit code, what it printed,
+// Running the built arsurf executable as a user runs it, for the command-line tests, and what they look at after: its exit code, what it printed,
 // how long it took and its peak memory, with a time limit so that a hang fails the test instead of stopping it.
 #pragma once
 
@@ -7,10 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -35,12 +37,37 @@ struct RunOptions {
   std::string stdinFile = "/dev/null";
 };
 
+// ---- what the command-line tests look at -------------------------------------------------------------------------
+
 inline std::string readAll(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
+
+inline void writeFile(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream os(path, std::ios::binary | std::ios::trunc);
+  os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+inline bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+inline std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Every entry of a folder, hidden ones included (a left-over temporary file is ".arsurf-XXXXXX").
+inline std::set<std::string> listFolder(const std::filesystem::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+// ---- running the executable ---------------------------------------------------------------------------------
 
 // A started run: its process, and where its stdout and stderr go.
 struct Spawned {

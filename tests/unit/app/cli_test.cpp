@@ -37,18 +37,11 @@ constexpr const char* kRoomSpec = "room?width=160&height=120";
 const std::string kRoomInput = std::string("builtin:") + kRoomSpec;
 
 using arsurf::test::CliRun;
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void writeFile(const fs::path& path, const std::string& bytes) {
-  std::ofstream os(path, std::ios::binary | std::ios::trunc);
-  os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
+using arsurf::test::contains;
+using arsurf::test::listFolder;
+using arsurf::test::lower;
+using arsurf::test::writeFile;
+using arsurf::test::readAll;
 
 // Runs the executable (cli_run.h); `asUser` (a command and its arguments, e.g. setpriv's) runs it as another user.
 CliRun runArsurf(const std::vector<std::string>& args, const fs::path& logDir,
@@ -56,22 +49,6 @@ CliRun runArsurf(const std::vector<std::string>& args, const fs::path& logDir,
   arsurf::test::RunOptions o;
   o.asUser = asUser;
   return arsurf::test::runArsurf(args, logDir, o);
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// Every entry of a folder, hidden ones included (a left-over temporary file is ".NAME.tmp-…").
-std::set<std::string> listFolder(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
 }
 
 // The header of a PLY or PCD file: its text up to and including the line that ends it.
@@ -288,7 +265,7 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
 
   // The PLY header: binary, one vertex per valid point, exactly the documented properties in order
   // (io/cloud_io.h: "x y z red green blue label curvature").
-  const std::string plyBytes = readFile(ply);
+  const std::string plyBytes = readAll(ply);
   const std::string header = headerText(plyBytes, "end_header\n");
   ASSERT_FALSE(header.empty()) << "no end_header in " << ply;
   std::vector<std::string> props;
@@ -334,7 +311,7 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
 
   // The JSON record (io/surfaces_json.h schema).
   nlohmann::json j;
-  ASSERT_NO_THROW(j = nlohmann::json::parse(readFile(json))) << readFile(json);
+  ASSERT_NO_THROW(j = nlohmann::json::parse(readAll(json))) << readAll(json);
   ASSERT_TRUE(j.contains("surfaces") && j["surfaces"].is_array());
   EXPECT_EQ(j["surfaces"].size(), seg->surfaces.size());
   int planes = 0, curved = 0;
@@ -375,7 +352,7 @@ TEST_F(CliTest, DetectPcdKeepsTheGridAndMissingPoints) {
   const CliRun r = run({"detect", kRoomInput, "-o", pcd.string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
 
-  const std::string header = headerText(readFile(pcd), "\nDATA ");
+  const std::string header = headerText(readAll(pcd), "\nDATA ");
   ASSERT_FALSE(header.empty());
   std::vector<std::string> fields;
   for (const auto& line : lines(header))
@@ -418,10 +395,10 @@ TEST_F(CliTest, SameSeedGivesByteIdenticalPly) {
   ASSERT_EQ(ra.exitCode, 0) << ra.err;
   const CliRun rb = run({"detect", kRoomInput, "--seed", "7", "-o", b.string()});
   ASSERT_EQ(rb.exitCode, 0) << rb.err;
-  const std::string bytesA = readFile(a), bytesB = readFile(b);
+  const std::string bytesA = readAll(a), bytesB = readAll(b);
   ASSERT_FALSE(bytesA.empty());
   EXPECT_TRUE(bytesA == bytesB) << "two runs with --seed 7 wrote different PLY files";
-  nlohmann::json j = nlohmann::json::parse(readFile(json), nullptr, false);
+  nlohmann::json j = nlohmann::json::parse(readAll(json), nullptr, false);
   ASSERT_FALSE(j.is_discarded());
   EXPECT_EQ(j.value("seed", std::uint64_t{0}), 7u);
 }
@@ -598,7 +575,7 @@ TEST_F(CliTest, AFailedRunLeavesAnExistingOutputUntouched) {
     SCOPED_TRACE("input " + input.string());
     const CliRun r = run({"detect", input.string(), "-o", ply.string(), "--json", (out_ / "out.json").string()});
     EXPECT_EQ(r.exitCode, 1) << r.err;
-    EXPECT_TRUE(readFile(ply) == previous) << "out.ply changed after a failed run";
+    EXPECT_TRUE(readAll(ply) == previous) << "out.ply changed after a failed run";
     EXPECT_EQ(listFolder(out_), (std::set<std::string>{"out.ply"}));
   }
 }
@@ -614,7 +591,7 @@ TEST_F(CliTest, AnExportCutShortByAFullDiskLeavesThePreviousFileIntact) {
                              {"sh", "-c", "trap '' XFSZ; ulimit -f 16; exec \"$0\" \"$@\""});
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_TRUE(contains(r.err, ply.string() + ": writing failed")) << r.err;
-  EXPECT_TRUE(readFile(ply) == previous) << "out.ply changed after a failed export";
+  EXPECT_TRUE(readAll(ply) == previous) << "out.ply changed after a failed export";
   EXPECT_EQ(listFolder(out_), (std::set<std::string>{"out.ply"}));
 }
 
@@ -741,7 +718,7 @@ TEST_F(CliTest, PathStaysOnTheFloorGoesAroundATowerAndSaysNoPath) {
   for (const auto& t : room->surfaces)
     if (t.name == "floor") floor = &t;
   ASSERT_NE(floor, nullptr);
-  auto readPath = [](const fs::path& p) { return nlohmann::json::parse(readFile(p)); };
+  auto readPath = [](const fs::path& p) { return nlohmann::json::parse(readAll(p)); };
   auto point = [](const nlohmann::json& v) {
     return Eigen::Vector3f(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
   };
@@ -870,7 +847,7 @@ TEST_F(CliTest, LiveHeadlessPlaysARecordingThroughWithEveryFramesSurfaceIds) {
   const CliRun r = run({"live", (in_ / "walk").string(), "--headless", "--rate", "max", "--json", json.string()});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "processed 6 frames")) << r.out;
-  const auto j = nlohmann::json::parse(readFile(json));
+  const auto j = nlohmann::json::parse(readAll(json));
   ASSERT_EQ(j["frames"].size(), 6u);
   std::set<std::uint32_t> floorIds;
   for (std::size_t k = 0; k < 6; ++k) {
@@ -898,7 +875,7 @@ TEST_F(CliTest, LiveWarnsOfABrokenFrameAndGoesOn) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "arsurf: warning:")) << r.err;
   EXPECT_TRUE(contains(r.err, frames[1].filename().string())) << "the warning names the frame: " << r.err;
-  const auto j = nlohmann::json::parse(readFile(json));
+  const auto j = nlohmann::json::parse(readAll(json));
   EXPECT_EQ(j["frames"].size(), 3u);
   EXPECT_EQ(j["stats"]["skipped"].get<int>(), 1);
 }
@@ -943,6 +920,6 @@ TEST_F(CliTest, DetectJsonNamesTheSupervoxelBuilderThatRan) {
     const fs::path json = out_ / (builder + ".json");
     const CliRun r = run({"detect", kRoomInput, "--supervoxels", builder, "--json", json.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_EQ(nlohmann::json::parse(readFile(json))["supervoxel_builder"], builder);
+    EXPECT_EQ(nlohmann::json::parse(readAll(json))["supervoxel_builder"], builder);
   }
 }

@@ -27,6 +27,10 @@
 
 namespace fs = std::filesystem;
 using arsurf::test::CliRun;
+using arsurf::test::contains;
+using arsurf::test::listFolder;
+using arsurf::test::lower;
+using arsurf::test::writeFile;
 
 namespace {
 
@@ -43,23 +47,6 @@ constexpr double kMaxPeakMb = 2048.0;
 
 // The product's default room, small enough to detect in well under a second.
 const std::string kRoom = "builtin:room?width=160&height=120";
-
-bool contains(const std::string& haystack, const std::string& needle) { return haystack.find(needle) != std::string::npos; }
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-void writeFile(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-std::set<std::string> listFolder(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
 
 // An ascii PCD of a 20 x 20 patch of the plane z = 1.5 m, 1 cm apart, plus the points in `extra` (one per line).
 std::string planePcd(const std::vector<std::string>& extra = {}) {
@@ -117,7 +104,9 @@ class Hostile : public ::testing::Test {
   }
   void expectBounded(const CliRun& r) {
     EXPECT_LT(r.seconds, kMaxSeconds) << r.err;
-    if (kCheckMemory) EXPECT_LT(r.peakMb, kMaxPeakMb) << r.err;
+    if (kCheckMemory) {
+      EXPECT_LT(r.peakMb, kMaxPeakMb) << r.err;
+    }
   }
 
   fs::path root_, in_, out_, log_;
