@@ -30,7 +30,7 @@ using arsurf::app::RenderOptions;
 
 // The detection options' text forms, turned into parameters by applyDetectArgs once parsing is done.
 struct DetectArgs {
-  std::string up, intrinsics, cameraTransform = "auto", supervoxels = "vccs";
+  std::string up, intrinsics, cameraTransform = "auto", supervoxels = "fast";
 };
 
 std::string builtinList() {
@@ -57,7 +57,7 @@ void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args,
   cmd.add_option("--spatial-weight", sv.spatialWeight, "VCCS spatial weight")->capture_default_str();
   cmd.add_option("--normal-weight", sv.normalWeight, "VCCS normal weight")->capture_default_str();
   cmd.add_option("--supervoxels", args.supervoxels,
-                 "supervoxel builder: vccs (PCL's VCCS, the paper's) or fast (image cells for depth frames, an octree for other clouds)")
+                 "supervoxel builder: fast (image cells for depth frames, an octree for other clouds; the default) or vccs (PCL's VCCS, the paper's reference)")
       ->check(CLI::IsMember({"vccs", "fast"}))
       ->capture_default_str();
   cmd.add_option("--camera-transform", cameraTransform,

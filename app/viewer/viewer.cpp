@@ -602,20 +602,20 @@ struct Viewer::State {
     ImGui::Separator();
     ImGui::TextDisabled("supervoxels (re-run when the slider is released)");
     {
-      // The builder: VCCS (the paper's) or the fast one (image-space cells for depth-camera frames, an octree of
-      // cells for other clouds; 10-20x faster). A builder that cannot take the cloud says so and the last result
-      // stays.
+      // The builder: the fast one (the default: image-space cells for depth-camera frames, an octree of cells for
+      // other clouds) or VCCS (the paper's, 10-30x slower). A builder that cannot take the cloud says so and the
+      // last result stays.
       using M = core::SupervoxelParams::Method;
-      int method = p.supervoxels.method == M::Fast ? 1 : 0;
-      const bool vccs = ImGui::RadioButton("VCCS", &method, 0);
+      int method = p.supervoxels.method == M::Vccs ? 1 : 0;
+      const bool fast = ImGui::RadioButton("fast", &method, 0);
       ImGui::SameLine();
-      const bool fast = ImGui::RadioButton("fast", &method, 1);
+      const bool vccs = ImGui::RadioButton("VCCS", &method, 1);
       if (vccs || fast) {
-        p.supervoxels.method = method == 1 ? M::Fast : M::Vccs;
+        p.supervoxels.method = method == 1 ? M::Vccs : M::Fast;
         heavy = true;
       }
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("instead of VCCS: image-space cells for depth-camera frames, an octree for other clouds; 10-20x faster");
+        ImGui::SetTooltip("the paper's supervoxels (PCL's VCCS): the reference, 10-30x slower than fast");
     }
     ImGui::SliderFloat("voxel (m)", &p.supervoxels.voxelResolution, 0.004f, 0.1f, "%.3f",
                        ImGuiSliderFlags_Logarithmic);

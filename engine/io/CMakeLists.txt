@@ -4,7 +4,7 @@ arsurf_module(io
   SOURCES src/cloud_io.cpp src/file_access.cpp src/pcd_header.cpp src/ply_header.cpp src/blob_to_cloud.cpp
           src/pcl_readers.cpp src/image_io.cpp src/intrinsics_file.cpp src/rgbd_reader.cpp
           src/outputs.cpp src/labelled_writers.cpp src/surfaces_json.cpp src/png_io.cpp src/gltf_reader.cpp
-          src/gltf_writer.cpp src/sequence.cpp src/openni2_device.cpp
+          src/gltf_writer.cpp src/sequence.cpp src/openni2_device.cpp src/image_grid.cpp
   PUBLIC arsurf::core
   PRIVATE PkgConfig::TIFF nlohmann_json::nlohmann_json PkgConfig::STB)
 arsurf_use_pcl(arsurf_io)

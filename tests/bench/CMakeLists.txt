@@ -40,3 +40,11 @@ add_executable(arsurf_live_bench live_bench.cpp)
 target_link_libraries(arsurf_live_bench PRIVATE arsurf_bench_methods arsurf_viewer CLI11::CLI11)
 target_compile_definitions(arsurf_live_bench PRIVATE ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}")
 arsurf_warnings(arsurf_live_bench)
+
+# arsurf_score: detection quality over whole sets with ground truth (mOSD learn and test, the built-in scenes), each
+# supervoxel builder at default parameters — the README's quality tables. Not a test.
+add_executable(arsurf_score score_main.cpp)
+target_link_libraries(arsurf_score PRIVATE arsurf::core arsurf::segment arsurf::io arsurf::scene arsurf::eval
+                                           CLI11::CLI11)
+target_compile_definitions(arsurf_score PRIVATE ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}")
+arsurf_warnings(arsurf_score)

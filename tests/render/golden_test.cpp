@@ -78,6 +78,23 @@ INSTANTIATE_TEST_SUITE_P(Views, RoomGolden,
                                            GoldenCase{"room_outlines_normals_frames", "labels,outlines,normals,frames"}),
                          [](const auto& test) { return std::string(test.param.name); });
 
+// builtin:clutter's labels from the sensor's view (issue "Detector v2"): the table one plane, each book's top, the
+// box's and the plate's their own planes, the bowl and the can their own curved surfaces.
+TEST(ClutterGolden, LabelsMatchGolden) {
+  auto built = scene::makeBuiltin("clutter");
+  ASSERT_TRUE(built.ok()) << built.error().message;
+  render::Scene s;
+  auto cloud = std::make_shared<const core::Cloud>(std::move(built->cloud));
+  segment::Pipeline pipeline;
+  pipeline.setCloud(cloud);
+  ASSERT_TRUE(pipeline.update().ok());
+  s.cloud = cloud;
+  s.supervoxels = pipeline.snapshot().supervoxels;
+  s.segmentation = pipeline.snapshot().result;
+  const core::Image image = renderOffscreen(s, render::Camera::sensorView(*cloud), views("labels", 1.0f));
+  EXPECT_TRUE(matchesGolden(image, "render", "clutter_labels"));
+}
+
 TEST(RoomGolden, OverlaysMatchGolden) {
   const core::Image image = renderOffscreen(overlayScene(), goldenCamera(), views("labels"));
   EXPECT_TRUE(matchesGolden(image, "render", "room_overlays"));

@@ -2,6 +2,7 @@
 // recordings, as Writers for an OutputSet and as single atomic writes.
 #include <bit>
 #include <cstring>
+#include <limits>
 #include <locale>
 #include <sstream>
 #include <string>
@@ -67,14 +68,23 @@ Writer labelledPly(const core::Cloud& cloud, const core::Segmentation& seg) {
   return [&cloud, &seg](std::ostream& os, const std::string& name) -> core::Status {
     if (auto s = checkSizes(name, cloud, seg); !s) return s;
     const std::size_t valid = cloud.validCount();
+    std::ostringstream header;
+    header.imbue(std::locale::classic());
+    header << "ply\nformat binary_little_endian 1.0\ncomment written by arsurf: label 0 = no surface\n";
+    // An organized cloud's grid, which the valid points alone no longer show: a comment that arsurf reads back
+    // (readCloud puts the points back on it) and other readers skip. Intrinsics to the last bit of their double.
+    if (cloud.organized() && cloud.intrinsics) {
+      const core::Intrinsics& k = *cloud.intrinsics;
+      header.precision(std::numeric_limits<double>::max_digits10);
+      header << "comment arsurf camera " << cloud.width << ' ' << cloud.height << ' ' << k.fx << ' ' << k.fy << ' '
+             << k.cx << ' ' << k.cy << "\n";
+    }
+    header << "element vertex " << valid
+           << "\nproperty float x\nproperty float y\nproperty float z\n"
+              "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+              "property uint label\nproperty float curvature\nend_header\n";
     Chunks out(os);
-    out.bytes =
-        "ply\nformat binary_little_endian 1.0\ncomment written by arsurf: label 0 = no surface\n"
-        "element vertex " +
-        std::to_string(valid) +
-        "\nproperty float x\nproperty float y\nproperty float z\n"
-        "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-        "property uint label\nproperty float curvature\nend_header\n";
+    out.bytes = header.str();
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       if (!cloud.isValid(i)) continue;
       const Eigen::Vector3f& p = cloud.positions[i];

@@ -67,20 +67,23 @@ core::Result<core::Cloud> readChecked(const std::filesystem::path& path, std::ui
 
 }  // namespace
 
-core::Result<core::Cloud> readPcdFile(const std::filesystem::path& path) {
+core::Result<FileCloud> readPcdFile(const std::filesystem::path& path) {
   auto header = readPcdHeader(path);
   if (!header) return header.error();
   if (auto s = checkPcdBody(path, header.value()); !s) return s.error();
   auto cloud = readChecked<pcl::PCDReader>(path, header->points, pclPcdBytes(header.value()), "PCD");
-  if (cloud && header->up) cloud->up = Eigen::Vector3f((*header->up)[0], (*header->up)[1], (*header->up)[2]).normalized();
-  return cloud;
+  if (!cloud) return cloud.error();
+  if (header->up) cloud->up = Eigen::Vector3f((*header->up)[0], (*header->up)[1], (*header->up)[2]).normalized();
+  return FileCloud{std::move(cloud).value(), std::nullopt};
 }
 
-core::Result<core::Cloud> readPlyFile(const std::filesystem::path& path) {
+core::Result<FileCloud> readPlyFile(const std::filesystem::path& path) {
   auto header = readPlyHeader(path);
   if (!header) return header.error();
   if (auto s = checkPlyBody(path, header.value()); !s) return s.error();
-  return readChecked<pcl::PLYReader>(path, header->points(), pclPlyBytes(header.value()), "PLY");
+  auto cloud = readChecked<pcl::PLYReader>(path, header->points(), pclPlyBytes(header.value()), "PLY");
+  if (!cloud) return cloud.error();
+  return FileCloud{std::move(cloud).value(), header->camera};
 }
 
 }  // namespace arsurf::io::detail

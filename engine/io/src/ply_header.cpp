@@ -30,6 +30,23 @@ bool isFloatType(std::string_view t) {
   return t == "float" || t == "float32" || t == "double" || t == "float64";
 }
 
+// "comment arsurf camera WIDTH HEIGHT fx fy cx cy": the grid when the sides are whole numbers below 2^32 and the
+// intrinsics finite numbers, else nothing.
+std::optional<CameraGrid> parseCamera(const std::vector<std::string_view>& tok) {
+  const auto width = parseUnsigned(tok[3]), height = parseUnsigned(tok[4]);
+  if (!width || !height || *width > std::numeric_limits<std::uint32_t>::max() ||
+      *height > std::numeric_limits<std::uint32_t>::max())
+    return std::nullopt;
+  double k[4];
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto v = parseDouble(tok[5 + i]);
+    if (!v || !std::isfinite(*v)) return std::nullopt;
+    k[i] = *v;
+  }
+  return CameraGrid{static_cast<std::uint32_t>(*width), static_cast<std::uint32_t>(*height),
+                    core::Intrinsics{k[0], k[1], k[2], k[3]}};
+}
+
 }  // namespace
 
 std::uint64_t PlyElement::minItemBytes() const {
@@ -77,6 +94,8 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
         return core::makeError(where +
                                "an obj_info line that does not start at the line's first byte (PCL's reader "
                                "aborts on it)");
+      if (!in.cut() && tok.size() == 9 && tok[0] == "comment" && tok[1] == "arsurf" && tok[2] == "camera")
+        h.camera = parseCamera(tok);
       if (tok[0] == "obj_info" && tok.size() >= 3 && (tok[1] == "num_cols" || tok[1] == "num_rows")) {
         // PCL sets the cloud's side to atoi of it, an int.
         const auto n = parseUnsigned(tok[2]);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "arsurf/core/result.h"
+#include "arsurf/io/cloud_io.h"
 
 namespace arsurf::io::detail {
 
@@ -40,6 +41,11 @@ struct PlyHeader {
   // obj_info num_cols and num_rows came first, each of which sets its side whenever it comes.
   std::uint64_t width = 0, height = 0;
   std::uint64_t points() const { return width * height; }  // each side below 2^32
+  // The image grid the points were measured on, from a comment "comment arsurf camera WIDTH HEIGHT fx fy cx cy"
+  // (arsurf's PLY writer records an organized cloud's so; other readers skip comments). Unset when absent or when
+  // its numbers do not parse (whole sides below 2^32, finite intrinsics); whether the points fit it is for
+  // onImageGrid to check.
+  std::optional<CameraGrid> camera;
 };
 
 // Parses and checks the header: "ply", a known format 1.0, known property types, an `element vertex N` with scalar

@@ -2,6 +2,7 @@
 #include "arsurf/scene/builtin.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -64,7 +65,9 @@ core::Result<SensorOptions> readSensor(const SceneSpec& spec, std::uint64_t& see
 std::vector<SceneInfo> builtinScenes() {
   return {
       {"room", "a room corner from eye height: floor, two walls, a table, a box, a cylinder and a ball (default)"},
+      {"clutter", "a cluttered table top from 1.1 m: books (one on another), a flat box, a plate, a bowl, a can"},
       {"occluded", "a back wall ('wall-split') cut into a left and a right part by a pillar in front of it; floor"},
+      {"twins", "two equal boxes and a cylinder on a floor, their tops separate surfaces in one plane"},
       {"sphere", "one sphere (radius key, default 0.25 m) 1.7 m away, in front of a wall"},
       {"cylinder", "one upright cylinder (radius key, default 0.15 m) 1.7 m away, in front of a wall"},
   };
@@ -76,12 +79,13 @@ core::Result<BuiltinScene> makeBuiltin(std::string_view specText) {
   const SceneSpec& spec = parsed.value();
   const std::string& name = spec.name();
 
-  const bool hasRadius = name == "sphere" || name == "cylinder";
-  if (name != "room" && name != "occluded" && !hasRadius) {
+  const std::vector<SceneInfo> scenes = builtinScenes();
+  if (std::none_of(scenes.begin(), scenes.end(), [&](const SceneInfo& s) { return s.name == name; })) {
     std::string list;
-    for (const auto& s : builtinScenes()) list += (list.empty() ? "" : ", ") + s.name;
+    for (const auto& s : scenes) list += (list.empty() ? "" : ", ") + s.name;
     return core::makeError(spec.where() + ": unknown scene '" + name + "' (scenes: " + list + ")");
   }
+  const bool hasRadius = name == "sphere" || name == "cylinder";
   const core::Status keys = hasRadius ? spec.checkKeys({"seed", "noise", "width", "height", "walk", "radius"})
                                       : spec.checkKeys({"seed", "noise", "width", "height", "walk"});
   if (!keys) return keys.error();
@@ -94,8 +98,12 @@ core::Result<BuiltinScene> makeBuiltin(std::string_view specText) {
   World world;
   if (name == "room") {
     world = makeRoomWorld(seed);
+  } else if (name == "clutter") {
+    world = makeClutterWorld(seed);
   } else if (name == "occluded") {
     world = makeOccludedWorld(seed);
+  } else if (name == "twins") {
+    world = makeTwinsWorld(seed);
   } else {
     auto radius = spec.getDouble("radius", name == "sphere" ? 0.25 : 0.15, kMinRadius, kMaxRadius);
     if (!radius) return radius.error();

@@ -1,31 +1,15 @@
-// The test-fixture scenes: "occluded" (a wall split by a pillar), "sphere" and "cylinder" (one curved object).
+// The test-fixture scenes: "occluded" (a wall split by a pillar), "twins" (separate tops in one plane), "sphere"
+// and "cylinder" (one curved object).
+#include <array>
+#include <cassert>
 #include <cmath>
-#include <numbers>
+#include <string>
 
 #include "arsurf/core/rng.h"
+#include "ray_caster.h"
 #include "scenes.h"
 
 namespace arsurf::scene {
-
-namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-// A wall in the plane y = 0, facing +y, spanning x in [-half, half] and z in [0, height]; one plane surface.
-void addBackWall(World& w, const char* name, double half, double height, int material) {
-  const int s = addQuad(w, {half, 0, 0}, {-2.0 * half, 0, 0}, {0, 0, height}, material);
-  w.shapes[static_cast<std::size_t>(s)].parts[0].surface = w.addPlaneSurface(name, {0, 1, 0}, {0, 0, 0});
-}
-
-// A camera on the line x = 0 at distance `distance` from the back wall, looking at it (toward -y).
-void placeFacingCamera(World& w, core::Rng& rng, double distance, double height, double pitchDeg) {
-  const auto jitter = [&rng](double a) { return rng.uniform(-a, a); };
-  w.cameraPosition = {jitter(0.03), distance + jitter(0.05), height + jitter(0.03)};
-  w.cameraRotation = cameraLookRotation(-0.5 * std::numbers::pi + jitter(2.0) * kDeg, (pitchDeg + jitter(2.0)) * kDeg,
-                                        jitter(0.5) * kDeg);
-}
-
-}  // namespace
 
 World makeOccludedWorld(std::uint64_t seed) {
   core::Rng rng(streamSeed(seed, 1));
@@ -50,6 +34,59 @@ World makeOccludedWorld(std::uint64_t seed) {
   return w;
 }
 
+World makeTwinsWorld(std::uint64_t seed) {
+  core::Rng rng(streamSeed(seed, 1));
+  const auto jitter = [&rng](double a) { return rng.uniform(-a, a); };
+  World w;
+  placeFacingCamera(w, rng, 3.6, 1.5, 24.0);
+  w.lightPosition = {0.4, 2.8, 2.6};
+
+  const int floorMat = w.addMaterial({Pattern::FloorTiles, {206, 199, 188}, 0.0f});
+  const int wallMat = w.addMaterial({Pattern::WallPaint, {221, 228, 218}, 0.0f});
+  const int boxMat = w.addMaterial({Pattern::Plain, {198, 54, 46}, 0.06f});
+  const int tubeMat = w.addMaterial({Pattern::Plain, {46, 100, 198}, 0.25f});
+
+  const int floor = addQuad(w, {-5, 0, 0}, {10, 0, 0}, {0, 7, 0}, floorMat);
+  w.shapes[static_cast<std::size_t>(floor)].parts[0].surface = w.addPlaneSurface("floor", {0, 0, 1}, {0, 0, 0});
+  addBackWall(w, "wall", 5.0, 2.8, wallMat);
+
+  // Two equal boxes side by side, 1 m apart (centre to centre), and behind the gap between them, about 1 m from
+  // each, a cylinder of the same height: three tops in the one plane z = height, each a surface of its own with
+  // floor between them. Planar recombination must keep them apart ("occluded" tests the opposite: one wall seen in
+  // two parts must be joined).
+  const double height = 0.5 + jitter(0.03);
+  const Eigen::Vector3d boxHalf(0.22, 0.22, 0.5 * height);
+  const double boxReach = boxHalf.head<2>().norm();
+  std::array<Eigen::Vector3d, 2> boxes;
+  for (int k = 0; k < 2; ++k) {
+    const double side = k == 0 ? -1.0 : 1.0;
+    boxes[static_cast<std::size_t>(k)] = {side * 0.5 + jitter(0.03), 1.6 + jitter(0.03), boxHalf.z()};
+    // Turned so that two of its sides face the camera at about 45°.
+    const Eigen::Vector3d toCamera = w.cameraPosition - boxes[static_cast<std::size_t>(k)];
+    const double yaw = std::atan2(toCamera.y(), toCamera.x()) + (45.0 + jitter(10.0)) * kDeg;
+    const int box = addBox(w, boxes[static_cast<std::size_t>(k)], yaw, boxHalf, boxMat);
+    const std::string name = "box" + std::to_string(k + 1);
+    addBoxFaceSurface(w, box, 4, name + "-top");
+    addVisibleBoxSides(w, box, (name + "-front").c_str(), (name + "-side").c_str());
+  }
+  const double tubeRadius = 0.15 + jitter(0.01);
+  const Eigen::Vector3d tube{jitter(0.03), 0.7 + jitter(0.03), 0.0};
+  const int s = addCylinder(w, tube, Eigen::Vector3d::UnitZ(), tubeRadius, height, tubeMat);
+  addCurvedSurface(w, s, "cylinder");
+  addCylinderCapSurface(w, s, 1, "cylinder-top");
+
+  // The margins the jitter ranges above keep: 0.3 m of floor and more between the tops, and everything in view.
+  assert(footprintGap(boxes[0], boxReach, boxes[1], boxReach) > 0.3 && "twins: the boxes are too close");
+  assert(footprintGap(boxes[0], boxReach, tube, tubeRadius) > 0.4 && "twins: a box is too close to the cylinder");
+  assert(footprintGap(boxes[1], boxReach, tube, tubeRadius) > 0.4 && "twins: a box is too close to the cylinder");
+  assert(ballInView(w, boxes[0], boxHalf.norm()) && ballInView(w, boxes[1], boxHalf.norm()) &&
+         "twins: a box out of view");
+  assert(ballInView(w, tube + Eigen::Vector3d(0, 0, 0.5 * height), std::hypot(tubeRadius, 0.5 * height)) &&
+         "twins: the cylinder out of view");
+  (void)boxReach;
+  return w;
+}
+
 // The set-up the single-object fixtures share: a camera 2.5 m before a painted back wall, lit from above left.
 static World singleObjectWorld(core::Rng& rng) {
   World w;
@@ -66,13 +103,8 @@ World makeSphereWorld(std::uint64_t seed, double radius) {
   World w = singleObjectWorld(rng);
   const int ballMat = w.addMaterial({Pattern::Plain, {246, 172, 38}, 0.35f});
   // 1.7 m from the camera, 0.8 m before the wall: radius up to 0.7 m leaves a gap of at least 7 cm.
-  SurfaceDef ball;
-  ball.name = "sphere";
-  ball.primitive = Primitive::Sphere;
-  ball.center = {jitter(0.03), 0.8 + jitter(0.02), 1.2 + jitter(0.03)};
-  ball.radius = radius;
-  const int s = addSphere(w, ball.center, radius, ballMat);
-  w.shapes[static_cast<std::size_t>(s)].parts[0].surface = w.addSurface(ball);
+  const Eigen::Vector3d center{jitter(0.03), 0.8 + jitter(0.02), 1.2 + jitter(0.03)};
+  addCurvedSurface(w, addSphere(w, center, radius, ballMat), "sphere");
   return w;
 }
 
@@ -82,14 +114,8 @@ World makeCylinderWorld(std::uint64_t seed, double radius) {
   World w = singleObjectWorld(rng);
   const int tubeMat = w.addMaterial({Pattern::Plain, {46, 100, 198}, 0.25f});
   // Upright, from below the image's bottom edge to above its top edge: only the side is seen.
-  SurfaceDef tube;
-  tube.name = "cylinder";
-  tube.primitive = Primitive::Cylinder;
-  tube.center = {jitter(0.03), 0.8 + jitter(0.02), -0.5};
-  tube.axis = Eigen::Vector3d::UnitZ();
-  tube.radius = radius;
-  const int s = addCylinder(w, tube.center, tube.axis, radius, 3.5, tubeMat);
-  w.shapes[static_cast<std::size_t>(s)].parts[0].surface = w.addSurface(tube);
+  const Eigen::Vector3d base{jitter(0.03), 0.8 + jitter(0.02), -0.5};
+  addCurvedSurface(w, addCylinder(w, base, Eigen::Vector3d::UnitZ(), radius, 3.5, tubeMat), "cylinder");
   return w;
 }
 

@@ -130,6 +130,45 @@ bool intersectSphere(const Shape& s, const Eigen::Vector3d& o, const Eigen::Vect
   return true;
 }
 
+// A solid dome: entered through its outer surface above the base plane, or through the base disc from below.
+bool intersectCap(const Shape& s, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMin, Hit& hit) {
+  const Eigen::Vector3d ol = s.frame.transpose() * (o - s.origin);
+  const Eigen::Vector3d dl = s.frame.transpose() * d;
+  const double r = s.size.x();
+  const Eigen::Vector3d centre(0.0, 0.0, s.size.z() - r);  // the sphere's, in the cap's frame
+  bool found = false;
+
+  const Eigen::Vector3d oc = ol - centre;
+  const double a = dl.squaredNorm();
+  const double b = oc.dot(dl);
+  const double disc = b * b - a * (oc.squaredNorm() - r * r);
+  if (disc >= 0.0) {
+    const double t = (-b - std::sqrt(disc)) / a;  // the nearer root: the outside of the sphere
+    const Eigen::Vector3d pl = ol + t * dl;
+    if (t > tMin && t < hit.t && pl.z() >= 0.0) {
+      hit.t = t;
+      hit.normal = s.frame * ((pl - centre) / r);
+      hit.uv = Eigen::Vector2d::Zero();  // domes are plain
+      hit.part = 0;
+      found = true;
+    }
+  }
+  if (dl.z() > kParallel) {  // the base faces -axis 2: only a ray going up through it enters there
+    const double t = -ol.z() / dl.z();
+    const double x = ol.x() + t * dl.x();
+    const double y = ol.y() + t * dl.y();
+    const double base = capBaseRadius(s);
+    if (t > tMin && t < hit.t && x * x + y * y <= base * base) {
+      hit.t = t;
+      hit.normal = -s.frame.col(2);
+      hit.uv = {x, y};
+      hit.part = 1;
+      found = true;
+    }
+  }
+  return found;
+}
+
 }  // namespace
 
 bool intersect(const Shape& shape, int index, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMin,
@@ -158,6 +197,9 @@ bool intersect(const Shape& shape, int index, const Eigen::Vector3d& o, const Ei
       break;
     case ShapeKind::Sphere:
       found = intersectSphere(shape, o, d, tMin, hit);
+      break;
+    case ShapeKind::Cap:
+      found = intersectCap(shape, o, d, tMin, hit);
       break;
   }
   if (found) hit.shape = index;

@@ -1,4 +1,5 @@
-// Ray–shape intersection for the built-in scenes' ray caster (quads, oriented boxes, finite cylinders, spheres).
+// Ray–shape intersection for the built-in scenes' ray caster (quads, oriented boxes, finite cylinders, spheres,
+// spherical caps).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,8 +15,8 @@ struct Hit {
   double t = std::numeric_limits<double>::infinity();
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, outward (quads: their +axis 2)
   Eigen::Vector2d uv = Eigen::Vector2d::Zero();      // metres in the part's own coordinates, for textures
-                                                     // (quads, boxes and caps; (0, height) on a cylinder side,
-                                                     // zero on a sphere)
+                                                     // (quads, boxes and flat caps; (0, height) on a cylinder
+                                                     // side, zero on a sphere or a dome)
   int shape = -1;
   int part = 0;
   bool found() const { return shape >= 0; }

@@ -105,8 +105,8 @@ BuiltinScene render(const World& world, const SensorOptions& sensor) {
   const Shader shader(shapes, world.materials, tc.point(world.lightPosition), world.lightRadius, up);
 
   core::Intrinsics in;
-  in.fx = 525.0 * sensor.width / 640.0;
-  in.fy = 525.0 * sensor.height / 480.0;
+  in.fx = kKinectFocal * sensor.width / kKinectWidth;
+  in.fy = kKinectFocal * sensor.height / kKinectHeight;
   in.cx = 0.5 * (sensor.width - 1);
   in.cy = 0.5 * (sensor.height - 1);
 
@@ -190,6 +190,15 @@ BuiltinScene render(const World& world, const SensorOptions& sensor) {
   }
   for (auto& l : cloud.labels) l = remap[l];
   return out;
+}
+
+bool ballInView(const World& world, const Eigen::Vector3d& center, double radius) {
+  const Eigen::Vector3d c = world.cameraRotation.transpose() * (center - world.cameraPosition);
+  // The four side planes of the viewing pyramid pass through the camera; their inward normals are
+  // (±1, 0, tan) / |.| with tan the half-width over the focal length (and likewise for y).
+  const double tanX = 0.5 * kKinectWidth / kKinectFocal, tanY = 0.5 * kKinectHeight / kKinectFocal;
+  const double nx = std::hypot(1.0, tanX), ny = std::hypot(1.0, tanY);
+  return (tanX * c.z() - std::abs(c.x())) / nx >= radius && (tanY * c.z() - std::abs(c.y())) / ny >= radius;
 }
 
 }  // namespace arsurf::scene

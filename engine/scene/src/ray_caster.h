@@ -10,6 +10,7 @@ namespace arsurf::scene {
 
 // The simulated sensor. Intrinsics are Kinect v1's (fx = fy = 525, cx = 319.5, cy = 239.5 at 640x480) scaled to
 // the image size, so any size sees the same field of view.
+constexpr double kKinectFocal = 525.0, kKinectWidth = 640.0, kKinectHeight = 480.0;
 struct SensorOptions {
   int width = 640;
   int height = 480;
@@ -23,5 +24,9 @@ struct SensorOptions {
 // Renders `world` (ownership stays with the caller). Points are in the camera frame; surfaces that no valid pixel
 // shows are dropped and the labels renumbered 1..N in World::surfaces order.
 BuiltinScene render(const World& world, const SensorOptions& sensor);
+
+// Whether a ball (world frame) lies wholly inside the sensor's field of view from the world's camera, at any image
+// size: for the scene builders' asserts that their objects are in the picture.
+bool ballInView(const World& world, const Eigen::Vector3d& center, double radius);
 
 }  // namespace arsurf::scene

@@ -8,15 +8,6 @@
 
 namespace arsurf::scene {
 
-namespace {
-
-// The horizontal gap between two footprints given as circles (centre, radius); negative when they overlap.
-[[maybe_unused]] double footprintGap(const Eigen::Vector3d& a, double ra, const Eigen::Vector3d& b, double rb) {
-  return (a - b).head<2>().norm() - ra - rb;
-}
-
-}  // namespace
-
 World makeRoomWorld(std::uint64_t seed) {
   core::Rng rng(streamSeed(seed, 1));
   const auto jitter = [&rng](double amplitude) { return rng.uniform(-amplitude, amplitude); };
@@ -50,24 +41,10 @@ World makeRoomWorld(std::uint64_t seed) {
   s = addQuad(w, {0, 0, 0}, {0, kRoom, 0}, {0, 0, kWallHeight}, rightMat);
   w.shapes[static_cast<std::size_t>(s)].parts[0].surface = w.addPlaneSurface("wall-right", {1, 0, 0}, {0, 0, 0});
 
-  // A table against the left wall: a slab top (its upper face is the surface) on four thin legs.
+  // A table against the left wall.
   const double tableLength = 1.2 + jitter(0.06), tableDepth = 0.7, tableHeight = 0.75 + jitter(0.02);
-  constexpr double kSlab = 0.035, kLeg = 0.025;
   const Eigen::Vector3d table(1.52 + jitter(0.05), 0.40 + jitter(0.02), 0.0);
-  s = addBox(w, table + Eigen::Vector3d(0, 0, tableHeight - 0.5 * kSlab), 0.0,
-             {0.5 * tableLength, 0.5 * tableDepth, 0.5 * kSlab}, woodMat);
-  addBoxFaceSurface(w, s, 4, "table-top");
-  constexpr int kTable = 0;
-  w.shapes[static_cast<std::size_t>(s)].object = kTable;
-  for (const double sx : {-1.0, 1.0}) {
-    for (const double sy : {-1.0, 1.0}) {
-      const double legHeight = tableHeight - kSlab;
-      const int leg = addBox(
-          w, table + Eigen::Vector3d(sx * (0.5 * tableLength - 0.06), sy * (0.5 * tableDepth - 0.06), 0.5 * legHeight),
-          0.0, {kLeg, kLeg, 0.5 * legHeight}, legMat);
-      w.shapes[static_cast<std::size_t>(leg)].object = kTable;
-    }
-  }
+  addTable(w, table, tableLength, tableDepth, tableHeight, woodMat, legMat);
 
   // A box on the floor near the right wall, turned so that two of its sides face the camera at about 45°.
   const Eigen::Vector3d boxHalf(0.30 + jitter(0.015), 0.27 + jitter(0.015), 0.25 + jitter(0.015));
@@ -84,26 +61,13 @@ World makeRoomWorld(std::uint64_t seed) {
   const double cylRadius = 0.15 + jitter(0.01), cylHeight = 0.64 + jitter(0.03);
   const Eigen::Vector3d cyl(1.61 + jitter(0.04), 1.19 + jitter(0.04), 0.0);
   s = addCylinder(w, cyl, Eigen::Vector3d::UnitZ(), cylRadius, cylHeight, blueMat);
-  SurfaceDef side;
-  side.name = "cylinder";
-  side.primitive = Primitive::Cylinder;
-  side.center = cyl;
-  side.axis = Eigen::Vector3d::UnitZ();
-  side.radius = cylRadius;
-  w.shapes[static_cast<std::size_t>(s)].parts[0].surface = w.addSurface(side);
-  w.shapes[static_cast<std::size_t>(s)].parts[1].surface =
-      w.addPlaneSurface("cylinder-top", {0, 0, 1}, cyl + Eigen::Vector3d(0, 0, cylHeight));
+  addCurvedSurface(w, s, "cylinder");
+  addCylinderCapSurface(w, s, 1, "cylinder-top");
 
   // A ball resting on the floor: its centre one radius above it.
   const double ballRadius = 0.21 + jitter(0.015);
   const Eigen::Vector3d ball(1.27 + jitter(0.04), 1.62 + jitter(0.04), ballRadius);
-  s = addSphere(w, ball, ballRadius, yellowMat);
-  SurfaceDef sphere;
-  sphere.name = "sphere";
-  sphere.primitive = Primitive::Sphere;
-  sphere.center = ball;
-  sphere.radius = ballRadius;
-  w.shapes[static_cast<std::size_t>(s)].parts[0].surface = w.addSurface(sphere);
+  addCurvedSurface(w, addSphere(w, ball, ballRadius, yellowMat), "sphere");
 
   // The jitter ranges above keep the objects apart; these are the margins they were chosen with.
   const double boxReach = boxHalf.head<2>().norm();

@@ -72,6 +72,10 @@ Shader::Shader(const std::vector<Shape>& shapes, const std::vector<Material>& ma
     if (s.kind == ShapeKind::Cylinder) {
       c.center = s.origin + 0.5 * s.size.z() * s.frame.col(2);
       c.size = {s.size.x(), s.size.x(), 0.5 * s.size.z()};
+    } else if (s.kind == ShapeKind::Cap) {
+      c.center = s.origin + 0.5 * s.size.z() * s.frame.col(2);
+      c.size = {capBaseRadius(s), capBaseRadius(s), 0.5 * s.size.z()};
+      c.sphereRadius = s.size.x();
     }
     c.grown = c.size.array() + lightRadius_;
     c.reach = c.size.norm();
@@ -159,6 +163,23 @@ bool Shader::blocks(const Caster& c, const Eigen::Vector3d& o, const Eigen::Vect
       if (disc < 0.0) return false;
       const double root = std::sqrt(disc);
       return (-b + root) > 0.0 && (-b - root) < a;  // the chord overlaps t in (0, 1)
+    }
+    case ShapeKind::Cap: {
+      // The sphere's chord, cut to the side of the base plane (z = -half height) where the dome is.
+      const Eigen::Vector3d oc = o - Eigen::Vector3d(0.0, 0.0, c.size.z() - c.sphereRadius);
+      const double a = d.squaredNorm(), b = oc.dot(d), cc = oc.squaredNorm() - c.sphereRadius * c.sphereRadius;
+      const double disc = b * b - a * cc;
+      if (disc < 0.0) return false;
+      const double root = std::sqrt(disc);
+      double lo = std::max(0.0, (-b - root) / a), hi = std::min(1.0, (-b + root) / a);
+      if (std::abs(d.z()) < 1e-12) return o.z() >= -c.size.z() && lo < hi;
+      const double tBase = (-c.size.z() - o.z()) / d.z();
+      if (d.z() > 0.0) {
+        lo = std::max(lo, tBase);
+      } else {
+        hi = std::min(hi, tBase);
+      }
+      return lo < hi;
     }
     case ShapeKind::Cylinder: {
       double lo = 0.0, hi = 1.0;

@@ -38,16 +38,18 @@ class Shader {
   Eigen::Vector3d up_;
   Eigen::Vector3d lampAxis0_, lampAxis1_;                    // the lamp disc's plane
   std::array<Eigen::Vector2d, kLightSamples> lightSamples_;  // offsets on the disc (m)
-  // A shape that can shadow (not the room's enclosing quads), in its own frame about `center` (a cylinder's centre
-  // is the middle of its axis). A shadow ray to any lamp sample can only meet the shape if the segment to the lamp's
-  // centre meets the shape's box grown by the lamp's radius (`grown`), and passes within a lamp radius of its
-  // bounding sphere (centre, `reach`).
+  // A shape that can shadow (not the room's enclosing quads), in its own frame about `center` (a cylinder's or a
+  // cap's centre is the middle of its axis). A shadow ray to any lamp sample can only meet the shape if the segment to
+  // the lamp's centre meets the shape's box grown by the lamp's radius (`grown`), and passes within a lamp radius of
+  // its bounding sphere (centre, `reach`).
   struct Caster {
     int shape = -1;  // index into the shapes
     ShapeKind kind = ShapeKind::Box;
     Eigen::Vector3d center;
     Eigen::Matrix3d frame;
-    Eigen::Vector3d size;  // box: half-extents; cylinder: (radius, radius, half height); sphere: (r, r, r)
+    Eigen::Vector3d size;       // box: half-extents; cylinder: (radius, radius, half height); sphere: (r, r, r);
+                                // cap: (base radius, base radius, half height), its centre half-way up the dome
+    double sphereRadius = 0.0;  // caps: the radius of their sphere
     Eigen::Vector3d grown;
     double reach = 0.0;
     Eigen::Vector3d lamp;       // the lamp's centre and disc axes in this frame, so that each shadow ray

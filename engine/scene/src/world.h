@@ -6,14 +6,16 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include "arsurf/core/rng.h"
 #include "arsurf/scene/builtin.h"
 
 namespace arsurf::scene {
 
-enum class ShapeKind { Quad, Box, Cylinder, Sphere };
+enum class ShapeKind { Quad, Box, Cylinder, Sphere, Cap };
 
 // How a part of a shape looks. Colours are sRGB 0..255 as a designer picks them; shading converts to linear.
 enum class Pattern { Plain, FloorTiles, WallPaint, Wood };
@@ -35,6 +37,9 @@ struct Part {
 //   Cylinder: `origin` the centre of the bottom cap, axis 2 the axis, size.x the radius, size.z the height;
 //             parts 0 = side, 1 = top cap (at +height), 2 = bottom cap.
 //   Sphere:   centre `origin`, radius size.x (one part).
+//   Cap:      the part of a sphere on one side of a plane, a solid dome: `origin` the centre of its base disc,
+//             axis 2 toward its pole, size.x the sphere's radius, size.z the dome's height (at most the radius);
+//             parts 0 = dome, 1 = base disc.
 struct Shape {
   ShapeKind kind = ShapeKind::Quad;
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
@@ -90,6 +95,8 @@ struct World {
   }
 };
 
+constexpr double kDeg = std::numbers::pi / 180.0;  // one degree in radians
+
 // Camera rotation for a camera looking along heading `yaw` (radians, from world +x toward +y), tilted down by
 // `pitch` and rolled about its viewing axis by `roll` (radians; positive turns its +x axis toward its +y axis).
 Eigen::Matrix3d cameraLookRotation(double yaw, double pitch, double roll);
@@ -101,9 +108,37 @@ int addBox(World& w, const Eigen::Vector3d& center, double yaw, const Eigen::Vec
 int addCylinder(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
                 int material);
 int addSphere(World& w, const Eigen::Vector3d& center, double radius, int material);
+int addCap(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
+           int material);
+
+// The centre of a cap's sphere (below its base when the dome is less than a hemisphere), and its base's radius.
+Eigen::Vector3d capSphereCenter(const Shape& cap);
+double capBaseRadius(const Shape& cap);
 
 // The plane of face `part` (0..5) of box `shape`, as a ground-truth surface named `name`, assigned to that face.
 int addBoxFaceSurface(World& w, int shape, int part, std::string name);
+
+// The curved surface of shape `shape` — a cylinder's side, a sphere, a cap's dome — as a ground-truth surface named
+// `name`, assigned to that part (0).
+int addCurvedSurface(World& w, int shape, std::string name);
+
+// The plane of cap `part` (1 = top, 2 = bottom) of cylinder `shape`, as a surface named `name`, assigned to it.
+int addCylinderCapSurface(World& w, int shape, int part, std::string name);
+
+// A table standing on the floor at `foot` (the centre of its footprint): a slab top, its upper face the surface
+// "table-top" at `height`, on four thin legs, all one object for the shader.
+void addTable(World& w, const Eigen::Vector3d& foot, double length, double depth, double height, int topMaterial,
+              int legMaterial);
+
+// The horizontal gap between two footprints given as circles (centre, radius); negative when they overlap.
+double footprintGap(const Eigen::Vector3d& a, double ra, const Eigen::Vector3d& b, double rb);
+
+// A wall in the plane y = 0, facing +y, spanning x in [-half, half] and z in [0, height]; one plane surface.
+void addBackWall(World& w, const char* name, double half, double height, int material);
+
+// A camera on the line x = 0 at distance `distance` from the back wall, looking at it (toward -y) from `height`,
+// pitched down by `pitchDeg`; its pose jittered by a few cm and degrees from `rng`.
+void placeFacingCamera(World& w, core::Rng& rng, double distance, double height, double pitchDeg);
 
 // Derives independent random streams (layout, noise) from a scene seed, so that noise=0 keeps the layout.
 std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream);

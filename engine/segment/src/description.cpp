@@ -290,8 +290,12 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
       area[l] += ranges[t].area[l];
     }
 
-  // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once).
-  std::vector<double> curvSum(m + 1, 0.0);
+  // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once), each
+  // edge weighted by the smaller of its two supervoxels' points. Every edge of a sphere reads 1/r, so the weights
+  // change nothing there; on a plane they keep the slivers at its borders (a few points, close centroids, noisy
+  // normals, so edges that read several 1/m) from outweighing its cells: on the built-in room's table, seen as
+  // fast supervoxels, the unweighted mean read 0.63 1/m.
+  std::vector<double> curvSum(m + 1, 0.0), curvWeight(m + 1, 0.0);
   std::vector<std::uint32_t> curvCount(m + 1, 0);
   for (std::size_t i = 0; i < graph.size(); ++i) {
     const std::uint32_t l = refined.labelOf[i];
@@ -300,7 +304,9 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
       if (j <= i || refined.labelOf[j] != l) continue;
       const double kij = edgeCurvature(graph, static_cast<std::uint32_t>(i), j);
       if (std::isnan(kij)) continue;
-      curvSum[l] += kij;
+      const double w = double(std::min(graph.pointCount(i), graph.pointCount(j)));
+      curvSum[l] += w * kij;
+      curvWeight[l] += w;
       ++curvCount[l];
     }
   }
@@ -328,7 +334,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     s.normal = core::orientToward(r.fit.normal, r.fit.centroid, facing);
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = r.fit.rms();
-    s.curvature = curvCount[k + 1] ? static_cast<float>(std::abs(curvSum[k + 1] / curvCount[k + 1]))
+    s.curvature = curvCount[k + 1] ? static_cast<float>(std::abs(curvSum[k + 1] / curvWeight[k + 1]))
                                    : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
     s.area = static_cast<float>(area[k + 1]);
     s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
@@ -365,7 +371,7 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     for (std::uint32_t p : graph.points(sv)) count[out.labels[p] <= m ? out.labels[p] : 0] = 0;
   }
 
-  std::vector<double> curvSum(m + 1, 0.0), area(m + 1, 0.0);
+  std::vector<double> curvSum(m + 1, 0.0), curvWeight(m + 1, 0.0), area(m + 1, 0.0);  // curvature as above
   std::vector<std::uint32_t> curvCount(m + 1, 0), svCount(m + 1, 0);
   for (std::size_t i = 0; i < graph.size(); ++i) {
     const std::uint32_t l = majority[i];
@@ -375,7 +381,9 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
       if (j <= i || majority[j] != l) continue;
       const double kij = edgeCurvature(graph, static_cast<std::uint32_t>(i), j);
       if (std::isnan(kij)) continue;
-      curvSum[l] += kij;
+      const double w = double(std::min(graph.pointCount(i), graph.pointCount(j)));
+      curvSum[l] += w * kij;
+      curvWeight[l] += w;
       ++curvCount[l];
     }
   }
@@ -419,7 +427,7 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = fits[l].rms();
     if (curvCount[l]) {
-      s.curvature = static_cast<float>(std::abs(curvSum[l] / curvCount[l]));
+      s.curvature = static_cast<float>(std::abs(curvSum[l] / curvWeight[l]));
     } else {  // a piece smaller than a supervoxel: the mean curvature of its points' supervoxels
       double sum = 0.0;
       std::size_t k = 0;

@@ -3,7 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <numeric>
+
+#include "arsurf/segment/noise.h"
 
 namespace arsurf::segment {
 namespace {
@@ -13,21 +18,6 @@ struct Group {
   std::vector<std::uint32_t> supervoxels;
   core::Moments moments;
   std::uint32_t points = 0;
-};
-
-// σ of a point's position along the plane normal: the sensor's depth noise at the point's range for clouds from a
-// sensor, a fixed σ for prebuilt models.
-class NoiseAt {
- public:
-  NoiseAt(const core::Cloud& cloud, const core::RefineParams& p) : p_(p), origin_(cloud.sensorOrigin()) {}
-  double operator()(const Eigen::Vector3f& x) const {
-    if (!origin_) return p_.noiseSigma;
-    return p_.noise.sigma((x - *origin_).norm());
-  }
-
- private:
-  const core::RefineParams& p_;
-  std::optional<Eigen::Vector3f> origin_;
 };
 
 // The point-weighted q-quantile of (value, points) pairs; sorts them. 0 when empty.
@@ -41,6 +31,23 @@ float weightedQuantile(std::vector<std::pair<float, std::uint32_t>>& v, std::uin
     if (acc * den >= total * num) return value;
   }
   return v.back().first;
+}
+
+// Whether supervoxel i's own normal is certain: fitted to N points spread by s in the plane with noise σ, a normal
+// is good to about σ / (s·√N) radians. Whether it means something: certain, and the patch a plate, at least 3 times
+// as wide as it is thick (far from the sensor, where the noise is as wide as the patch, its fitted normal turns
+// toward the view ray, so the plane test leaves it out; the split below still uses it: a far cylinder's patches
+// are thick with noise, but their normals still turn with the surface).
+bool normalIsCertain(const SupervoxelGraph& g, std::size_t i, double sigma) {
+  if (g.inPlaneVariance.empty()) return true;  // filled by finishSupervoxelGraph, with planeVariance
+  constexpr double kMaxNormalError = 0.1745;   // 10° in radians
+  const double spread2N = double(g.inPlaneVariance[i]) * g.pointCount(i);
+  return spread2N * kMaxNormalError * kMaxNormalError >= sigma * sigma;
+}
+bool normalIsMeaningful(const SupervoxelGraph& g, std::size_t i, double sigma) {
+  if (!normalIsCertain(g, i, sigma)) return false;
+  constexpr float kMinAspect = 3.0f;
+  return g.inPlaneVariance.empty() || g.inPlaneVariance[i] >= kMinAspect * kMinAspect * g.planeVariance[i];
 }
 
 void classify(const SupervoxelGraph& graph, const core::RefineParams& params, const NoiseAt& sigmaAt,
@@ -59,23 +66,13 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   s.normalizedRms = weightedQuantile(scratch, 1, 2);
 
   // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
-  // slivers at depth edges have few points and noisy normals, and must not make a wall "curved". Left out: a
-  // supervoxel whose normal is uncertain by more than 10° — fitted to N points spread by s in the plane (its
-  // smaller in-plane spread) with noise σ, a normal is good to about σ / (s·√N) radians — and one that is not a
-  // plate, its s under 3 times its thickness (far from the sensor, where the noise is as wide as the patch, the
-  // fitted normal turns toward the view ray). When those left hold less than half of the surface's points, they are
-  // too few to speak for its shape — on a wall 3 m away, seen as small quadtree cells, a single leftover patch of
+  // slivers at depth edges have few points and noisy normals, and must not make a wall "curved". Left out: the
+  // supervoxels whose normal means little (normalIsMeaningful). When those left hold less than half of the
+  // surface's points, they are too few to speak for its shape — on a wall 3 m away, seen as small quadtree cells, a single leftover patch of
   // the floor at its foot made the wall "curved" — and the spread is 0: the RMS test alone decides.
   scratch.clear();
-  constexpr double kMaxNormalError = 0.1745;  // 10° in radians
-  constexpr float kMinAspect = 3.0f;
   for (std::uint32_t sv : s.supervoxels) {
-    if (!graph.inPlaneVariance.empty()) {  // filled by finishSupervoxelGraph, with planeVariance
-      const double sigma = sigmaAt(graph.centroids[sv]);
-      const double spread2N = double(graph.inPlaneVariance[sv]) * graph.pointCount(sv);
-      if (spread2N * kMaxNormalError * kMaxNormalError < sigma * sigma) continue;
-      if (graph.inPlaneVariance[sv] < kMinAspect * kMinAspect * graph.planeVariance[sv]) continue;
-    }
+    if (!normalIsMeaningful(graph, sv, sigmaAt(graph.centroids[sv]))) continue;
     scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
                          graph.pointCount(sv));
   }
@@ -87,6 +84,193 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   const bool flat = s.normalizedRms <= params.planeRmsSigmas && s.normalSpreadDeg <= params.planeNormalSpreadDeg;
   s.type = flat ? core::SurfaceType::Plane : core::SurfaceType::Curved;
 }
+
+// The moments of the supervoxels among `svs` nearest to `at` (by centroid) that hold at least `points` points
+// (all of them when they hold fewer): the part of a plane group next to a piece that may join it.
+core::Moments nearestPart(const SupervoxelGraph& graph, const std::vector<std::uint32_t>& svs,
+                          const Eigen::Vector3f& at, std::size_t points,
+                          std::vector<std::pair<float, std::uint32_t>>& scratch) {
+  scratch.clear();
+  std::size_t total = 0;
+  for (std::uint32_t sv : svs) scratch.emplace_back((graph.centroids[sv] - at).squaredNorm(), sv), total += graph.pointCount(sv);
+  // Only the nearest few are sorted: twice as many supervoxels as `points` would fill at the group's mean size
+  // (all of them when that is not enough).
+  const std::size_t guess = std::min(scratch.size(), 2 * (points * scratch.size() / std::max<std::size_t>(total, 1) + 1));
+  for (std::size_t k = guess;; k = scratch.size()) {
+    std::partial_sort(scratch.begin(), scratch.begin() + std::ptrdiff_t(k), scratch.end());
+    core::Moments m;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < k; ++i) {
+      m.merge(graph.moments[scratch[i].second]);
+      n += graph.pointCount(scratch[i].second);
+      if (n >= points) return m;
+    }
+    if (k == scratch.size()) return m;
+  }
+}
+
+// The index of supervoxel sv's point nearest its centroid: where it is in the image of an organized cloud.
+std::uint32_t centralPoint(const core::Cloud& cloud, const SupervoxelGraph& graph, std::uint32_t sv) {
+  std::uint32_t best = graph.points(sv)[0];
+  float bestD2 = std::numeric_limits<float>::infinity();
+  for (std::uint32_t i : graph.points(sv)) {
+    const float d2 = (cloud.positions[i] - graph.centroids[sv]).squaredNorm();
+    if (d2 < bestD2) bestD2 = d2, best = i;
+  }
+  return best;
+}
+
+// The supervoxel among `svs` whose centroid is nearest to `at`.
+std::uint32_t nearestSupervoxel(const SupervoxelGraph& graph, const std::vector<std::uint32_t>& svs,
+                                const Eigen::Vector3f& at) {
+  std::uint32_t best = svs[0];
+  float bestD2 = std::numeric_limits<float>::infinity();
+  for (std::uint32_t sv : svs) {
+    const float d2 = (graph.centroids[sv] - at).squaredNorm();
+    if (d2 < bestD2) bestD2 = d2, best = sv;
+  }
+  return best;
+}
+
+// Planes that do not climb. Growing compares normals only, so a table grows over the books lying flat on it (their
+// tops are parallel to it) and up a bowl's side, through the supervoxels that straddle their borders; the surface
+// is then a plane holding a book, or "curved". Each surface is therefore split where it holds a plane and
+// something else: a plane grows inside it from its largest supervoxel whose points are within the noise of their
+// own plane, round by round, against its refitted least-squares plane. A neighbour joins when its points' RMS
+// distance to that plane is within kSigmas σ — σ along the plane's normal (NoiseAt::alongNormal), exact from the
+// moments; a book's top 1.5 cm above a table 1–1.5 m away is 4–6 σ off, and a patch tilted across the plane fails
+// too — and its normal, where it is certain, within kAngleDeg of the plane's. The supervoxels of the surface that
+// the growth did not reach but that lie on its final plane join it (parts of one table that the objects on it
+// cut apart). The plane is split off when it holds at least kMinFraction of the surface (a true curved surface, a
+// ball or a can, holds only strips within the noise of a plane, well under that; a stack of two books is a plane
+// and a smaller one) and kMinShare of all points (the smallest surface the scores count). The rest falls into
+// its connected pieces, each split again in turn (a book on a book). Each trial that fails
+// bars its supervoxels from seeding another, and a surface gets at most kMaxTrials: the cost is the surfaces'
+// supervoxels, not their points.
+class PlaneSplitter {
+ public:
+  PlaneSplitter(const SupervoxelGraph& g, const NoiseAt& n)
+      : graph_(g), sigmaAt_(n), owner_(g.size(), kOutside), trialOf_(g.size(), 0), noSeed_(g.size(), 0) {
+    minPoints_ = std::uint64_t(kMinShare * double(g.pointIndices.size()));
+  }
+
+  // {the plane, the connected pieces of the rest}, or nothing when `svs` holds no such plane or only the plane and
+  // its seams.
+  std::vector<std::vector<std::uint32_t>> split(const std::vector<std::uint32_t>& svs) {
+    std::uint64_t surfacePoints = 0;
+    for (std::uint32_t sv : svs) owner_[sv] = kRest, surfacePoints += graph_.pointCount(sv);
+    std::vector<std::uint32_t> bySize(svs);
+    std::stable_sort(bySize.begin(), bySize.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return graph_.pointCount(a) > graph_.pointCount(b); });
+    std::vector<std::vector<std::uint32_t>> pieces;
+    int trials = 0;
+    for (std::uint32_t seed : bySize) {
+      if (noSeed_[seed]) continue;
+      const double sigma = sigmaAt_(graph_.centroids[seed]);
+      if (double(graph_.planeVariance[seed]) > kSigmas * kSigmas * sigma * sigma ||
+          !normalIsMeaningful(graph_, seed, sigma))
+        continue;
+      if (++trials > kMaxTrials) break;
+      std::uint64_t points = 0;
+      growPlane(seed, svs, points);
+      if (points >= minPoints_ && double(points) >= kMinFraction * double(surfacePoints)) {
+        for (std::uint32_t a : members_) owner_[a] = 1;
+        pieces.push_back(members_);
+        break;
+      }
+      for (std::uint32_t a : members_) noSeed_[a] = 1;  // it may still join another trial
+    }
+    if (!pieces.empty()) {
+      for (std::uint32_t sv : svs) {
+        if (owner_[sv] != kRest) continue;
+        const auto id = static_cast<std::uint32_t>(pieces.size() + 1);
+        std::vector<std::uint32_t> piece{sv};
+        owner_[sv] = id;
+        for (std::size_t k = 0; k < piece.size(); ++k)
+          for (std::uint32_t a : graph_.neighbours(piece[k]))
+            if (owner_[a] == kRest) owner_[a] = id, piece.push_back(a);
+        // A piece lying all along the plane's border is the seam where it meets another surface (supervoxels
+        // straddling the crease between a floor and a wall): it stays with the plane, as it was grown. An object
+        // on the plane (a book's top, a bowl) has an inside that does not touch it.
+        std::uint64_t all = 0, border = 0;
+        for (std::uint32_t a : piece) {
+          all += graph_.pointCount(a);
+          for (std::uint32_t b : graph_.neighbours(a))
+            if (owner_[b] == 1) {
+              border += graph_.pointCount(a);
+              break;
+            }
+        }
+        if (double(border) >= kSeamShare * double(all))
+          pieces[0].insert(pieces[0].end(), piece.begin(), piece.end());
+        else
+          pieces.push_back(std::move(piece));
+      }
+      if (pieces.size() == 1) pieces.clear();
+    }
+    for (std::uint32_t sv : svs) owner_[sv] = kOutside, noSeed_[sv] = 0;
+    return pieces;
+  }
+
+ private:
+  static constexpr double kSigmas = 4.0, kAngleDeg = 15.0, kMinCos = 0.5, kMinFraction = 0.4, kMinShare = 0.005;
+  static constexpr double kSeamShare = 0.8;  // of a rest piece's points in supervoxels that touch the plane
+  static constexpr int kMaxTrials = 16;
+  static constexpr std::uint32_t kOutside = 0xFFFFFFFFu, kRest = 0;  // owner_: not in the surface; not yet taken
+
+  // Whether supervoxel a lies on `plane`: its points' RMS distance within kSigmas σ, its normal (where it means
+  // something) within kAngleDeg.
+  bool fits(std::uint32_t a, const core::Plane& plane) const {
+    const double tol = kSigmas * sigmaAt_.alongNormal(graph_.centroids[a], plane.normal, kMinCos);
+    if (graph_.moments[a].meanSquaredDistance(plane) > tol * tol) return false;
+    static const double cosAngle = std::cos(core::degToRad(kAngleDeg));
+    return !normalIsCertain(graph_, a, sigmaAt_(graph_.centroids[a])) ||
+           double(std::abs(graph_.normals[a].dot(plane.normal))) >= cosAngle;
+  }
+
+  // Grows the plane from `seed` over the not yet taken supervoxels of `svs` into members_, then adds those of them
+  // not reached that lie on its final plane too: parts of one table that the objects on it cut apart.
+  void growPlane(std::uint32_t seed, const std::vector<std::uint32_t>& svs, std::uint64_t& points) {
+    ++trial_;
+    core::Moments m = graph_.moments[seed];
+    points = graph_.pointCount(seed);
+    members_.assign(1, seed);
+    edge_.assign(1, seed);
+    trialOf_[seed] = trial_;
+    while (!edge_.empty()) {
+      const core::Plane plane = m.pca().plane();
+      next_.clear();
+      for (std::uint32_t e : edge_)
+        for (std::uint32_t a : graph_.neighbours(e)) {
+          if (owner_[a] != kRest || trialOf_[a] == trial_) continue;
+          trialOf_[a] = trial_;  // tested once per trial
+          if (fits(a, plane)) next_.push_back(a);
+        }
+      for (std::uint32_t a : next_) {
+        m.merge(graph_.moments[a]);
+        points += graph_.pointCount(a);
+        members_.push_back(a);
+      }
+      edge_.swap(next_);
+    }
+    const core::Plane plane = m.pca().plane();
+    const std::size_t grown = members_.size();
+    for (std::uint32_t a : svs)
+      if (owner_[a] == kRest && trialOf_[a] != trial_ && fits(a, plane)) members_.push_back(a);
+    for (std::size_t k = grown; k < members_.size(); ++k) {
+      trialOf_[members_[k]] = trial_;
+      points += graph_.pointCount(members_[k]);
+    }
+  }
+
+  const SupervoxelGraph& graph_;
+  const NoiseAt& sigmaAt_;
+  std::uint64_t minPoints_ = 0;
+  std::vector<std::uint32_t> owner_, trialOf_;  // per supervoxel: its piece (kOutside, kRest, or 1 + piece); trial
+  std::vector<std::uint8_t> noSeed_;            // per supervoxel: in a trial that was not kept
+  std::uint32_t trial_ = 0;
+  std::vector<std::uint32_t> members_, edge_, next_;
+};
 
 }  // namespace
 
@@ -125,18 +309,109 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   std::vector<std::pair<float, std::uint32_t>> scratch;
   for (RefinedSurface& s : surfaces) classify(graph, params, sigmaAt, s, scratch);
 
+  // 2b. Surfaces that hold a plane and something else: split (PlaneSplitter), the pieces appended and split in
+  // their turn. Rest pieces too small to be a surface (slivers at the plane's border) stay with the plane. Only
+  // where the noise is the sensor's, known: a prebuilt model's σ is a guess (noiseSigma), and on the built-in rooms
+  // taken as models, whose far walls are noisier than it, splitting cut surfaces apart (Hoover 32 of 38 instead of
+  // 34 in OctreeSupervoxels.OnBuiltinModelsFindAsManyRegionsAsVccs).
+  if (cloud.sensorOrigin()) {
+    PlaneSplitter splitter(graph, sigmaAt);
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      auto pieces = splitter.split(surfaces[i].supervoxels);
+      if (pieces.empty()) continue;
+      std::vector<std::vector<std::uint32_t>> kept{std::move(pieces[0])};
+      for (std::size_t k = 1; k < pieces.size(); ++k) {
+        double count = 0.0;
+        for (std::uint32_t sv : pieces[k]) count += graph.supervoxelCount(sv);
+        if (count < static_cast<double>(params.minSupervoxels) - 1e-9)
+          kept[0].insert(kept[0].end(), pieces[k].begin(), pieces[k].end());
+        else
+          kept.push_back(std::move(pieces[k]));
+      }
+      if (kept.size() == 1) continue;  // the plane and its border: the surface as it was
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        core::Moments pm;
+        for (std::uint32_t sv : kept[k]) pm.merge(graph.moments[sv]);
+        RefinedSurface ps;
+        ps.fit = pm.pca();
+        ps.supervoxels = std::move(kept[k]);
+        classify(graph, params, sigmaAt, ps, scratch);
+        if (k == 0) {
+          surfaces[i] = std::move(ps);
+          moments[i] = pm;
+        } else {
+          surfaces.push_back(std::move(ps));
+          moments.push_back(pm);
+        }
+      }
+    }
+  }
+
   // 3. Planar recombination, largest first: each plane joins the first (largest) plane group whose current
   // least-squares plane it matches — normals within mergeAngle, and each centroid within mergeDistance of the
-  // other's plane. Comparing against the group's refitted plane, not against any member, keeps a chain of
-  // slightly tilted planes from drifting into one.
+  // other's plane — and that passes two tests of the sensor's noise and of what the image shows:
+  //  - its centroid within kMergeSigmas σ of the plane of the group's part nearest to it (nearestPart: as many
+  //    points as the piece holds). Not the whole group's plane: a real table 1 m across is bent by a few σ from
+  //    one end to the other (the Kinect's depth distortion), while a book lying on it is off its nearby part by
+  //    its thickness (1.5 cm at 1.2 m away is 6 σ). mergeDistance stays the user's cap;
+  //  - the gap between them covered (gapIsCovered, below).
+  // Comparing against the group's refitted plane, not against any member, keeps a chain of slightly tilted planes
+  // from drifting into one.
+  constexpr double kMergeSigmas = 4.0;
   std::vector<std::size_t> order(surfaces.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return surfaces[a].fit.count > surfaces[b].fit.count; });
   const double maxAngle = core::degToRad(params.mergeAngleDeg);
+  std::vector<std::pair<float, std::uint32_t>> nearScratch;
   std::vector<std::size_t> planeGroups;  // indices into `merged`
   std::vector<RefinedSurface> merged;
   std::vector<core::Moments> mergedMoments;
+  // Which surface each supervoxel is in (kNoSurface: noise), and which merged group each surface went to.
+  constexpr std::uint32_t kNoSurface = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> surfaceOf(graph.size(), kNoSurface), groupOf(surfaces.size(), kNoSurface);
+  for (std::size_t k = 0; k < surfaces.size(); ++k)
+    for (std::uint32_t sv : surfaces[k].supervoxels) surfaceOf[sv] = static_cast<std::uint32_t>(k);
+  const auto inPair = [&](std::int32_t sv, std::size_t gi, std::size_t si) {
+    if (sv < 0 || surfaceOf[std::size_t(sv)] == kNoSurface) return false;
+    const std::uint32_t k = surfaceOf[std::size_t(sv)];
+    return k == si || groupOf[k] == gi;
+  };
+  // Occlusion-aware recombination (organized clouds): two coplanar pieces that do not touch are one plane cut
+  // in two only if what the image shows between them hides that plane — points in front of it (an occluder) or
+  // no data. Walked along the image line between their nearest supervoxels: when more than kSeenThrough of the
+  // pixels there show something behind the plane (the floor between two equal boxes' tops), they stay two.
+  // Pieces that touch in the graph were told apart by the growing and the split: for them the distance tests
+  // alone decide.
+  const auto gapIsCovered = [&](std::size_t gi, std::size_t si, core::Plane plane) {
+    if (!cloud.organized() || !cloud.sensorOrigin()) return true;
+    const RefinedSurface& g = merged[gi];
+    const RefinedSurface& s = surfaces[si];
+    for (std::uint32_t sv : s.supervoxels)
+      for (std::uint32_t nb : graph.neighbours(sv))
+        if (surfaceOf[nb] != kNoSurface && groupOf[surfaceOf[nb]] == gi) return true;  // they touch
+    const std::uint32_t a = nearestSupervoxel(graph, g.supervoxels, s.fit.centroid);
+    const std::uint32_t b = nearestSupervoxel(graph, s.supervoxels, graph.centroids[a]);
+    const std::uint32_t pa = centralPoint(cloud, graph, a), pb = centralPoint(cloud, graph, b);
+    const int w = int(cloud.width);
+    const int ua = int(pa % cloud.width), va = int(pa / cloud.width), ub = int(pb % cloud.width),
+              vb = int(pb / cloud.width);
+    const Eigen::Vector3f origin = *cloud.sensorOrigin();
+    if (plane.signedDistance(origin) < 0.0f) plane = {-plane.normal, -plane.d};  // + = the sensor's side
+    const int steps = std::max(std::abs(ub - ua), std::abs(vb - va));
+    int seen = 0, through = 0;
+    for (int k = 1; k < steps; ++k) {
+      const int u = ua + int(std::lround(double(ub - ua) * k / steps));
+      const int v = va + int(std::lround(double(vb - va) * k / steps));
+      const std::size_t idx = std::size_t(v) * std::size_t(w) + std::size_t(u);
+      if (!cloud.isValid(idx) || inPair(graph.pointToSupervoxel[idx], gi, si)) continue;
+      ++seen;
+      const Eigen::Vector3f& p = cloud.positions[idx];
+      if (double(plane.signedDistance(p)) < -3.0 * sigmaAt(p)) ++through;  // behind the plane: seen past it
+    }
+    constexpr double kSeenThrough = 0.1;
+    return through <= kSeenThrough * std::max(seen, 1);
+  };
   for (std::size_t i : order) {
     RefinedSurface& s = surfaces[i];
     if (s.type == core::SurfaceType::Plane) {
@@ -147,7 +422,12 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
         if (core::axisAngle(gp.normal, sp.normal) > maxAngle) continue;
         if (std::abs(gp.signedDistance(s.fit.centroid)) > params.mergeDistance) continue;
         if (std::abs(sp.signedDistance(g.fit.centroid)) > params.mergeDistance) continue;
+        const core::Moments local = nearestPart(graph, g.supervoxels, s.fit.centroid, s.fit.count, nearScratch);
+        const core::Plane lp = local.pca().plane();
+        if (double(std::abs(lp.signedDistance(s.fit.centroid))) > kMergeSigmas * sigmaAt(s.fit.centroid)) continue;
+        if (!gapIsCovered(gi, i, gp)) continue;
         g.supervoxels.insert(g.supervoxels.end(), s.supervoxels.begin(), s.supervoxels.end());
+        groupOf[i] = static_cast<std::uint32_t>(gi);
         mergedMoments[gi].merge(moments[i]);
         g.fit = mergedMoments[gi].pca();
         ++out.recombined;
@@ -157,6 +437,7 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
       if (joined) continue;
       planeGroups.push_back(merged.size());
     }
+    groupOf[i] = static_cast<std::uint32_t>(merged.size());
     merged.push_back(std::move(s));
     mergedMoments.push_back(moments[i]);
   }

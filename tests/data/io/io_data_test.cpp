@@ -2,7 +2,11 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -149,6 +153,72 @@ TEST(IoData, UnorganizedScansInEachEncoding) {
     EXPECT_FALSE(cloud->organized());
     EXPECT_EQ(cloud->validCount(), cloud->size());  // MANIFEST: all points valid
   }
+}
+
+// mOSD's test43 is a Kinect frame stored unorganized (WIDTH 170986 HEIGHT 1: its valid points, the NaNs removed).
+// readCloud puts it back on its camera's grid: organized, with a Kinect's focal length (525 px), every point kept at
+// a pixel of its own with its label and colour. The file's points as they are come from the same bytes with the
+// VIEWPOINT moved off the origin (a line of the same length), which readCloud leaves unorganized.
+TEST(IoData, MosdFrameStoredUnorganizedReadsBackOnItsGrid) {
+  ARSURF_REQUIRE_DATA(path, "organized/mosd/test43.pcd");
+  const auto seconds = [](const std::function<void()>& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  core::Result<core::Cloud> r = core::makeError("");
+  const double readTime = seconds([&] { r = readCloud(path); });
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_TRUE(r->organized());
+  ASSERT_TRUE(r->intrinsics.has_value());
+  const core::Intrinsics& k = *r->intrinsics;
+  EXPECT_NEAR(k.fx, 525.0, 5.0);
+  EXPECT_NEAR(k.fy, 525.0, 5.0);
+  EXPECT_EQ(r->validCount(), 170986u);
+  ASSERT_EQ(r->labels.size(), r->size());
+  ASSERT_EQ(r->colors.size(), r->size());
+
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  const std::string origin = "\nVIEWPOINT 0 0 0 1 0 0 0\n";
+  const std::size_t at = bytes.find(origin);
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, origin.size(), "\nVIEWPOINT 1 0 0 1 0 0 0\n");
+  const auto moved = test::scratchDir("io_data_test43") / "test43_elsewhere.pcd";
+  std::ofstream(moved, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  auto raw = readCloud(moved);
+  ASSERT_TRUE(raw.ok()) << raw.error().message;
+  ASSERT_FALSE(raw->organized()) << "a viewpoint off the origin is not the camera's frame";
+  ASSERT_EQ(raw->size(), 170986u);
+
+  // Each of the file's points is at its own pixel of the grid, with its label and colour (the file is in no
+  // order a test can rely on: mostly row by row, some objects' points after the rest). As many valid pixels as
+  // points, so no point is lost.
+  std::size_t wrong = 0, unlabelled = 0;
+  for (std::size_t j = 0; j < raw->size(); ++j) {
+    const Eigen::Vector3d p = raw->positions[j].cast<double>();
+    const double u = std::round(k.fx * p.x() / p.z() + k.cx), v = std::round(k.fy * p.y() / p.z() + k.cy);
+    ASSERT_TRUE(u >= 0 && v >= 0 && u < r->width && v < r->height) << "point " << j;
+    const std::size_t i = static_cast<std::size_t>(v) * r->width + static_cast<std::size_t>(u);
+    if (r->positions[i] != raw->positions[j] || r->labels[i] != raw->labels[j] || r->colors[i] != raw->colors[j])
+      ++wrong;
+    unlabelled += raw->labels[j] == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(unlabelled, 0u);  // as in every mOSD frame: label 0 marks the missing points only
+
+  core::Cloud points = std::move(raw).value();
+  points.viewpoint.reset();
+  core::Cloud grid;
+  const double gridTime = seconds([&] { grid = onImageGrid(std::move(points)); });
+  EXPECT_EQ(grid.width, r->width);
+  EXPECT_EQ(grid.intrinsics, r->intrinsics);
+  std::printf(
+      "test43: %ux%u grid, fx %.6f fy %.6f cx %.6f cy %.6f (of the crop); read in %.3f s, of which %.3f s "
+      "putting it on its grid\n",
+      r->width, r->height, k.fx, k.fy, k.cx, k.cy, readTime, gridTime);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <arsurf_test/data.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "arsurf/eval/metrics.h"
 #include "arsurf/io/cloud_io.h"
@@ -19,14 +21,18 @@ double tableIou(const eval::EvalReport& report) {
   return 0.0;
 }
 
-TEST(Mosd, TableIsOnePlaneOnNinetyPercentOfFrames) {
-  // Issue: the table (labels 1–9) is detected as one plane with IoU >= 0.9 on at least 90 % of the frames.
+TEST(Mosd, TableIsOnePlaneOnNinetyFivePercentOfFrames) {
+  // Issue "Detector v2": over the 45 learn frames and the 32 test frames here (the odd ones: mixed objects and
+  // complex scenes, tables cluttered with books and boxes), at default parameters the table (labels 1–9) is one
+  // plane with IoU >= 0.95 on at least 95 % of the frames, and its mean IoU is at least 0.97.
   ARSURF_REQUIRE_DATA(dir, "organized/mosd");
-  int frames = 0, good = 0;
-  double objectF1 = 0.0, objectCorrect = 0.0, objects = 0.0;
-  for (int k = 0; k < 45; ++k) {
-    const auto path = dir / ("learn" + std::to_string(k) + ".pcd");
-    auto cloud = io::readCloud(path);
+  std::vector<std::string> frames;
+  for (int k = 0; k < 45; ++k) frames.push_back("learn" + std::to_string(k));
+  for (int k = 1; k <= 63; k += 2) frames.push_back("test" + std::to_string(k));
+  int good = 0;
+  double iouSum = 0.0, overlapSum = 0.0, objectCorrect = 0.0, objects = 0.0;
+  for (const std::string& name : frames) {
+    auto cloud = io::readCloud(dir / (name + ".pcd"));
     ASSERT_TRUE(cloud.ok()) << cloud.error().message;
     auto seg = segment::detectSurfaces(cloud.value(), {});
     ASSERT_TRUE(seg.ok()) << seg.error().message;
@@ -36,26 +42,32 @@ TEST(Mosd, TableIsOnePlaneOnNinetyPercentOfFrames) {
     bool plane = false;
     for (const auto& r : report.regions)
       if (r.label == 1 && r.bestMachine > 0) plane = seg->surfaces[r.bestMachine - 1].type == core::SurfaceType::Plane;
-    ++frames;
-    good += (iou >= 0.9 && plane) ? 1 : 0;
-    if (!(iou >= 0.9 && plane)) std::printf("learn%d: table IoU %.3f, %s\n", k, iou, plane ? "plane" : "not a plane");
+    iouSum += iou;
+    good += (iou >= 0.95 && plane) ? 1 : 0;
+    if (!(iou >= 0.95 && plane)) std::printf("%s: table IoU %.3f, %s\n", name.c_str(), iou, plane ? "plane" : "not a plane");
 
-    // The paper's "object-like" mode (μ = 0.5): how many objects come out whole. Reported, not asserted: mOSD
-    // labels objects, and a surface detector splits a box into faces by design.
+    // The paper's "object-like" mode (μ = 0.5): how much of each object one surface covers (weighted overlap) and
+    // how many come out whole. mOSD labels objects, and a surface detector splits a box into faces by design.
     core::DetectParams objectLike;
     objectLike.growing.mu = 0.5f;
     auto obj = segment::detectSurfaces(cloud.value(), objectLike);
     ASSERT_TRUE(obj.ok());
     const eval::EvalReport o = eval::evaluate(truth, obj->labels);
-    objectF1 += o.match.f1;
+    overlapSum += o.weightedOverlap;
     objectCorrect += o.hoover.correct - (tableIou(o) >= 0.8 ? 1 : 0);
     objects += o.hoover.groundTruthRegions - 1;
   }
-  std::printf("mOSD learn set: table one plane with IoU >= 0.9 on %d of %d frames\n", good, frames);
-  std::printf("mOSD learn set at mu = 0.5: objects whole (Hoover correct, T = 0.8) %.0f of %.0f, mean IoU F1 %.3f\n",
-              objectCorrect, objects, objectF1 / frames);
-  EXPECT_EQ(frames, 45);
-  EXPECT_GE(good, 41) << "90 % of 45 frames is 40.5";
+  const double n = double(frames.size());
+  std::printf("mOSD (45 learn, 32 test frames): table one plane with IoU >= 0.95 on %d of %zu, mean table IoU %.3f\n",
+              good, frames.size(), iouSum / n);
+  std::printf("at mu = 0.5: weighted overlap %.3f, objects whole (Hoover correct, T = 0.8) %.0f of %.0f\n",
+              overlapSum / n, objectCorrect, objects);
+  ASSERT_EQ(frames.size(), 77u);
+  EXPECT_GE(good, 74) << "95 % of 77 frames is 73.2";
+  EXPECT_GE(iouSum / n, 0.97);
+  // No lower than before the issue: the detector then (VCCS by default, recombination by distance alone) reached
+  // 0.887 over these frames at μ = 0.5 (0.929 on the learn frames, 0.828 on the test frames; one run).
+  EXPECT_GE(overlapSum / n, 0.887);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 # End-to-end tests of the `arsurf` command line: the built executable run on built-in scenes and hand-made files.
-arsurf_test(cli_tests SOURCES cli_test.cpp LIBS arsurf::io arsurf::segment arsurf::scene nlohmann_json::nlohmann_json)
+arsurf_test(cli_tests SOURCES cli_test.cpp LIBS arsurf::io arsurf::segment arsurf::scene arsurf::eval
+                                             nlohmann_json::nlohmann_json)
 # The tests run the executable itself (ARSURF_CLI_PATH), so building them must build it too.
 add_dependencies(cli_tests arsurf)
 

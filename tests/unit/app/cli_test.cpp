@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "arsurf/eval/metrics.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
 #include "arsurf/io/gltf.h"
@@ -292,22 +293,25 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
   EXPECT_EQ(props, (std::vector<std::string>{"x", "y", "z", "red", "green", "blue", "label", "curvature"})) << header;
   EXPECT_EQ(vertexCount, cloud.validCount());
 
-  // Read back: the scene's valid points in their order, with the engine's labels.
+  // Read back: the scene's frame again (the PLY records its camera, so readCloud puts the points back on their
+  // pixels), every valid point where it was, with the engine's labels.
   auto back = arsurf::io::readCloud(ply);
   ASSERT_TRUE(back.ok()) << back.error().message;
-  ASSERT_EQ(back->size(), cloud.validCount());
+  ASSERT_EQ(back->width, cloud.width);
+  ASSERT_EQ(back->height, cloud.height);
+  ASSERT_EQ(back->validCount(), cloud.validCount());
   ASSERT_TRUE(back->hasLabels());
-  std::size_t k = 0, labelMismatches = 0, firstMismatch = 0;
+  std::size_t labelMismatches = 0, firstMismatch = 0;
   std::map<std::uint32_t, std::uint32_t> pointsPerLabel;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
+    ASSERT_EQ(back->isValid(i), cloud.isValid(i)) << "pixel " << i;
     if (!cloud.isValid(i)) continue;
-    ASSERT_LE((back->positions[k] - cloud.positions[i]).cwiseAbs().maxCoeff(), 1e-6f)
-        << "PLY point " << k << " is not scene point " << i;
-    if (back->labels[k] != seg->labels[i] && labelMismatches++ == 0) firstMismatch = k;
-    ++pointsPerLabel[back->labels[k]];
-    ++k;
+    ASSERT_LE((back->positions[i] - cloud.positions[i]).cwiseAbs().maxCoeff(), 1e-6f)
+        << "PLY point at pixel " << i << " is not the scene's";
+    if (back->labels[i] != seg->labels[i] && labelMismatches++ == 0) firstMismatch = i;
+    ++pointsPerLabel[back->labels[i]];
   }
-  EXPECT_EQ(labelMismatches, 0u) << "first at PLY point " << firstMismatch;
+  EXPECT_EQ(labelMismatches, 0u) << "first at pixel " << firstMismatch;
 
   // The JSON record (io/surfaces_json.h schema).
   nlohmann::json j;
@@ -471,8 +475,31 @@ TEST_F(CliTest, RejectsAFileItMayNotRead) {
   fs::permissions(f, fs::perms::owner_all);
 }
 
+// Issue "Detector v2": one viewpoint is one image. A frame exported as PLY (its valid points, and the camera it was
+// seen with) and detected again is the frame it was: the same surfaces, each with IoU >= 0.95 against the first
+// detection's (the frame's own surfaces; 39 surfaces, 29 curved, came back before, from an unorganized cloud).
+TEST_F(CliTest, AFrameExportedAsPlyIsDetectedAsTheFrameItWas) {
+  const fs::path first = out_ / "room.ply", again = out_ / "again.ply";
+  const CliRun a = run({"detect", "builtin:room", "-o", first.string()});
+  ASSERT_EQ(a.exitCode, 0) << a.err;
+  const CliRun b = run({"detect", first.string(), "-o", again.string()});
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+  std::smatch ma, mb;
+  const std::regex count(R"((\d+) surfaces: )");
+  ASSERT_TRUE(std::regex_search(a.out, ma, count)) << a.out;
+  ASSERT_TRUE(std::regex_search(b.out, mb, count)) << b.out;
+  EXPECT_EQ(ma[1], mb[1]) << a.out << "\n" << b.out;
+  auto one = arsurf::io::readCloud(first), two = arsurf::io::readCloud(again);
+  ASSERT_TRUE(one.ok() && two.ok());
+  ASSERT_TRUE(one->organized() && two->organized()) << "the PLY was not put back on its image grid";
+  ASSERT_EQ(one->size(), two->size());
+  const arsurf::eval::EvalReport r = arsurf::eval::evaluate(one->labels, two->labels);
+  EXPECT_EQ(r.regions.size(), std::size_t(std::stoi(ma[1])));
+  for (const auto& g : r.regions) EXPECT_GE(g.bestIou, 0.95) << "surface " << g.label << " (" << g.points << " points)";
+}
+
 // Ten million points (the issue's largest case), written here as a binary PCD of a floor and a wall: detected
-// with the default VCCS without running out of anything, both planes found, every point written back.
+// at default parameters without running out of anything, both planes found, every point written back.
 TEST_F(CliTest, TenMillionPointsAreDetected) {
   constexpr std::uint32_t kSide = 2236;  // two grids of 2236 x 2236: 9,999,392 points
   const std::uint32_t n = 2 * kSide * kSide;

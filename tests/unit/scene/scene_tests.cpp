@@ -81,9 +81,9 @@ std::vector<std::size_t> labelCounts(const BuiltinScene& s) {
   return counts;
 }
 
-const std::vector<std::string> kAllScenes = {"room", "occluded", "sphere", "cylinder"};
+const std::vector<std::string> kAllScenes = {"room", "clutter", "occluded", "twins", "sphere", "cylinder"};
 
-TEST(BuiltinScenes, ListsTheFourScenesWithDescriptions) {
+TEST(BuiltinScenes, ListsTheSixScenesWithDescriptions) {
   // The scene names are the product's documented ones (builtin.h, the brief of this module).
   std::set<std::string> names;
   for (const auto& s : builtinScenes()) {
@@ -95,7 +95,8 @@ TEST(BuiltinScenes, ListsTheFourScenesWithDescriptions) {
 
 TEST(BuiltinScenes, SameSpecGivesBitIdenticalClouds) {
   // Determinism is a definition: the same spec must reproduce every bit (NaNs included, so compare bytes).
-  for (const std::string spec : {"room", "room?seed=7", "occluded", "sphere?radius=0.3", "cylinder"}) {
+  for (const std::string spec : {"room", "room?seed=7", "clutter", "clutter?seed=7", "occluded", "twins?seed=3",
+                                 "sphere?radius=0.3", "cylinder"}) {
     const BuiltinScene a = make(spec), b = make(spec);
     ASSERT_EQ(a.cloud.size(), b.cloud.size()) << spec;
     EXPECT_EQ(0, std::memcmp(a.cloud.positions.data(), b.cloud.positions.data(),
@@ -159,7 +160,8 @@ TEST(BuiltinScenes, TheWalkSeesTheSameRoomFromACameraThatTurnsAndComesBack) {
   EXPECT_NEAR(get(still, "floor").d, get(lap, "floor").d, 1e-5);
   // With noise, every frame has its own.
   const BuiltinScene n0 = make("room?walk=0"), n120 = make("room?walk=120");
-  EXPECT_NE(0, std::memcmp(n0.cloud.positions.data(), n120.cloud.positions.data(), n0.cloud.size() * sizeof(Eigen::Vector3f)));
+  EXPECT_NE(0, std::memcmp(n0.cloud.positions.data(), n120.cloud.positions.data(),
+                           n0.cloud.size() * sizeof(Eigen::Vector3f)));
 }
 
 TEST(BuiltinScenes, CloudIsAnOrganizedKinectFrame) {
@@ -272,7 +274,8 @@ TEST(BuiltinScenes, GrazingSurfacesAreNotMeasured) {
 
 TEST(BuiltinScenes, UpIsUnitAndTheFloorIsLevel) {
   // The floor is horizontal by construction, so its normal toward the (higher) sensor is world up.
-  for (const std::string spec : {"room", "room?seed=2", "room?seed=9", "occluded", "occluded?seed=3"}) {
+  for (const std::string spec :
+       {"room", "room?seed=2", "room?seed=9", "occluded", "occluded?seed=3", "twins", "twins?seed=4"}) {
     const BuiltinScene s = make(spec);
     ASSERT_TRUE(s.cloud.up.has_value()) << spec;
     EXPECT_NEAR(s.cloud.up->norm(), 1.0f, 1e-6f) << spec;
@@ -285,8 +288,9 @@ TEST(BuiltinScenes, UpIsUnitAndTheFloorIsLevel) {
 TEST(BuiltinScenes, GroundTruthIsWellFormed) {
   // Definitions of GroundTruthSurface: labels 1..N in order, each used by some valid point; unit normals and axes;
   // plane normals toward the sensor (the origin on the positive side: d > 0).
-  for (const std::string spec : {"room", "room?seed=3", "occluded", "sphere", "cylinder", "room?width=16&height=16",
-                                 "occluded?width=24&height=18&noise=0"}) {
+  for (const std::string spec :
+       {"room", "room?seed=3", "clutter", "clutter?seed=5&walk=20", "occluded", "twins", "sphere", "cylinder",
+        "room?width=16&height=16", "occluded?width=24&height=18&noise=0", "clutter?width=16&height=16"}) {
     const BuiltinScene s = make(spec);
     ASSERT_FALSE(s.surfaces.empty()) << spec;
     const std::vector<std::size_t> counts = labelCounts(s);
@@ -472,6 +476,152 @@ TEST(BuiltinScenes, ColoursAreFilledAndVaried) {
   }
   EXPECT_GT(distinct.size(), 1000u);
   EXPECT_LT(black, s.cloud.size() / 100);
+}
+
+// The clutter scene's surfaces (builtin.h) and their primitives.
+const std::map<std::string, Primitive> kClutterSurfaces = {
+    {"floor", Primitive::Plane},     {"wall", Primitive::Plane},         {"table-top", Primitive::Plane},
+    {"book1-top", Primitive::Plane}, {"book1-front", Primitive::Plane},  {"book1-side", Primitive::Plane},
+    {"book2-top", Primitive::Plane}, {"book2-front", Primitive::Plane},  {"book2-side", Primitive::Plane},
+    {"book3-top", Primitive::Plane}, {"book3-front", Primitive::Plane},  {"book3-side", Primitive::Plane},
+    {"box1-top", Primitive::Plane},  {"box1-front", Primitive::Plane},   {"box1-side", Primitive::Plane},
+    {"plate-top", Primitive::Plane}, {"plate-rim", Primitive::Cylinder}, {"bowl", Primitive::Sphere},
+    {"can", Primitive::Cylinder},    {"can-end", Primitive::Plane}};
+// The tops of the books and the box: what a detector must tell from the table top.
+const std::vector<std::string> kClutterTops = {"book1-top", "book2-top", "book3-top", "box1-top"};
+
+TEST(BuiltinScenes, ClutterShowsTheTableAndEveryObjectOnSeedsOneToTen) {
+  // Every surface is a documented one with its primitive. The table and every object are seen on every seed with
+  // a plausible share of the 640x480 frame: the table top is most of the picture, more than all the objects
+  // together; a top of 15-30 cm at 1.1 m is a few thousand pixels. The sides of books and boxes, a few pixels tall,
+  // may be hidden (turned away or seen edge-on) and are not counted on.
+  const std::map<std::string, std::size_t> atLeast = {{"table-top", 100000}, {"wall", 10000},     {"book1-top", 1000},
+                                                      {"book2-top", 1000},   {"book3-top", 1000}, {"box1-top", 1000},
+                                                      {"plate-top", 1000},   {"plate-rim", 100},  {"bowl", 1000},
+                                                      {"can", 500},          {"can-end", 100}};
+  for (int seed = 1; seed <= 10; ++seed) {
+    const std::string spec = "clutter?seed=" + std::to_string(seed);
+    const BuiltinScene s = make(spec);
+    const std::vector<std::size_t> counts = labelCounts(s);
+    std::size_t objects = 0;
+    for (const auto& g : s.surfaces) {
+      const auto known = kClutterSurfaces.find(g.name);
+      ASSERT_NE(known, kClutterSurfaces.end()) << spec << ": " << g.name;
+      EXPECT_EQ(g.primitive, known->second) << spec << ": " << g.name;
+      if (g.name != "table-top" && g.name != "floor" && g.name != "wall") objects += counts[g.label];
+    }
+    for (const auto& [name, least] : atLeast) EXPECT_GE(counts[get(s, name).label], least) << spec << ": " << name;
+    const std::size_t table = counts[get(s, "table-top").label];
+    EXPECT_GT(table, objects) << spec;
+    for (const auto& g : s.surfaces) EXPECT_LE(counts[g.label], table) << spec << ": " << g.name;
+  }
+}
+
+TEST(BuiltinScenes, ClutterTopsAreLevelAndOneAndAHalfToFiveCentimetresAboveTheTable) {
+  // The point of the scene: each top is a plane of its own, parallel to the table top and 1.5-5 cm above it (the
+  // stack's upper book 1.5-5 cm above the lower one, and still at most 5 cm above the table). Both normals point
+  // toward the sensor, above them, so n·x + d is the height above a plane and d_table - d_top the top's height.
+  for (int seed = 1; seed <= 10; ++seed) {
+    const std::string spec = "clutter?noise=0&width=320&height=240&seed=" + std::to_string(seed);
+    const BuiltinScene s = make(spec);
+    const GroundTruthSurface& table = get(s, "table-top");
+    ASSERT_TRUE(s.cloud.up.has_value());
+    EXPECT_LT((table.normal - *s.cloud.up).norm(), 1e-5f) << spec << ": the table is level";
+    for (const auto& name : kClutterTops) {
+      const GroundTruthSurface& top = get(s, name);
+      EXPECT_LT((top.normal - table.normal).norm(), 1e-5f) << spec << ": " << name;
+      EXPECT_GE(table.d - top.d, 0.015f) << spec << ": " << name;
+      EXPECT_LE(table.d - top.d, 0.05f) << spec << ": " << name;
+    }
+    const float onBook = get(s, "book1-top").d - get(s, "book2-top").d;
+    EXPECT_GE(onBook, 0.015f) << spec;
+    EXPECT_LE(onBook, 0.05f) << spec;
+  }
+}
+
+TEST(BuiltinScenes, ClutterObjectsRestOnTheTable) {
+  // From the ground truth alone: the plate stands on the table (its rim's axis upright from a point on the table,
+  // its top 1.5-2 cm up); the bowl is a sphere cut by the table (centre below it, dome 4-7 cm high); the can lies
+  // on its side (axis level, one radius above the table) and its end is a plane across the axis.
+  for (int seed = 1; seed <= 10; ++seed) {
+    const std::string spec = "clutter?noise=0&width=320&height=240&seed=" + std::to_string(seed);
+    const BuiltinScene s = make(spec);
+    const GroundTruthSurface& table = get(s, "table-top");
+    const auto height = [&](const Eigen::Vector3f& p) { return table.normal.dot(p) + table.d; };
+
+    const GroundTruthSurface& rim = get(s, "plate-rim");
+    EXPECT_LT(rim.axis.cross(table.normal).norm(), 1e-5f) << spec;
+    EXPECT_NEAR(height(rim.center), 0.0f, 1e-5f) << spec;  // the axis point is the centre of the bottom cap
+    EXPECT_GE(rim.radius, 0.10f) << spec;
+    EXPECT_LE(rim.radius, 0.13f) << spec;
+    const GroundTruthSurface& plate = get(s, "plate-top");
+    EXPECT_LT((plate.normal - table.normal).norm(), 1e-5f) << spec;
+    EXPECT_GE(table.d - plate.d, 0.015f) << spec;
+    EXPECT_LE(table.d - plate.d, 0.02f) << spec;
+
+    const GroundTruthSurface& bowl = get(s, "bowl");
+    EXPECT_LT(height(bowl.center), 0.0f) << spec;
+    EXPECT_GE(bowl.radius + height(bowl.center), 0.04f) << spec;
+    EXPECT_LE(bowl.radius + height(bowl.center), 0.07f) << spec;
+
+    const GroundTruthSurface& can = get(s, "can");
+    EXPECT_LT(std::abs(can.axis.dot(table.normal)), 1e-5f) << spec;
+    EXPECT_NEAR(height(can.center), can.radius, 1e-5f) << spec;
+    EXPECT_GT(std::abs(get(s, "can-end").normal.dot(can.axis)), 1.0f - 1e-5f) << spec;
+  }
+}
+
+TEST(BuiltinScenes, ClutterPointsLieOnTheirSurfacesOnSeedsOneToTen) {
+  // The ground truth of every layout is exact: without noise every labelled point is on its primitive (1e-4 m,
+  // float rounding), the bowl's dome and the lying can included.
+  for (int seed = 1; seed <= 10; ++seed)
+    expectPointsOnTheirSurfaces("clutter?noise=0&seed=" + std::to_string(seed), false);
+}
+
+TEST(BuiltinScenes, ClutterAndTwinsDifferBetweenSeeds) {
+  // The seed moves the camera and the objects: most pixels change and so do the planes of the tops.
+  for (const std::string name : {"clutter", "twins"}) {
+    const BuiltinScene a = make(name + "?seed=1"), b = make(name + "?seed=2");
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.cloud.size(); ++i) {
+      differing += std::memcmp(&a.cloud.positions[i], &b.cloud.positions[i], sizeof(Eigen::Vector3f)) != 0 ? 1 : 0;
+    }
+    EXPECT_GT(differing, a.cloud.size() / 2) << name;
+    const std::string top = name == "clutter" ? "book1-top" : "box1-top";
+    EXPECT_NE(get(a, top).d, get(b, top).d) << name;
+    EXPECT_NE(get(a, "wall").normal, get(b, "wall").normal) << name;
+  }
+}
+
+TEST(BuiltinScenes, TwinsTopsLieInOnePlaneButAreSeparateSurfaces) {
+  // The two box tops and the cylinder's top are one plane (within float rounding), level, about 0.5 m above the
+  // floor, and three surfaces: their points are 0.3 m apart at the least (floor lies between them).
+  const std::vector<std::string> tops = {"box1-top", "box2-top", "cylinder-top"};
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::string spec = "twins?noise=0&width=320&height=240&seed=" + std::to_string(seed);
+    const BuiltinScene s = make(spec);
+    const GroundTruthSurface& floor = get(s, "floor");
+    std::vector<std::vector<Eigen::Vector3f>> points(tops.size());
+    for (std::size_t k = 0; k < tops.size(); ++k) {
+      const GroundTruthSurface& g = get(s, tops[k]);
+      EXPECT_LT((g.normal - floor.normal).norm(), 1e-5f) << spec << ": " << tops[k];
+      EXPECT_NEAR(g.d, get(s, tops[0]).d, 1e-5f) << spec << ": " << tops[k];
+      EXPECT_NEAR(floor.d - g.d, 0.5f, 0.03f + 1e-5f) << spec << ": " << tops[k];
+      for (std::size_t i = 0; i < s.cloud.size(); ++i) {
+        if (s.cloud.isValid(i) && s.cloud.labels[i] == g.label) points[k].push_back(s.cloud.positions[i]);
+      }
+      EXPECT_GT(points[k].size(), 100u) << spec << ": " << tops[k];
+    }
+    for (std::size_t a = 0; a < tops.size(); ++a) {
+      for (std::size_t b = a + 1; b < tops.size(); ++b) {
+        float nearest = 1e9f;
+        for (const auto& p : points[a]) {
+          for (const auto& q : points[b]) nearest = std::min(nearest, (p - q).norm());
+        }
+        EXPECT_GT(nearest, 0.3f) << spec << ": " << tops[a] << " and " << tops[b];
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ TEST(BuiltinSpec, AcceptsEveryDocumentedKey) {
   // The keys of builtin.h: seed, noise, width, height, walk for all; radius for the sphere and cylinder fixtures.
   for (const std::string spec :
        {"room?seed=2&noise=0&width=32&height=24&walk=7", "occluded?width=16&height=4096&noise=1",
-        "sphere?radius=0.1&width=20&height=20", "cylinder?radius=0.5&seed=18446744073709551615&width=40&height=30"}) {
+        "sphere?radius=0.1&width=20&height=20", "cylinder?radius=0.5&seed=18446744073709551615&width=40&height=30",
+        "clutter?seed=3&noise=0&width=32&height=24&walk=5", "twins?walk=60&width=40&height=30"}) {
     auto r = makeBuiltin(spec);
     EXPECT_TRUE(r.ok()) << spec << ": " << (r.ok() ? "" : r.error().message);
   }
@@ -42,6 +43,7 @@ TEST(BuiltinSpec, UnknownKeyIsNamedWithTheKeys) {
   // The brief's example message.
   EXPECT_EQ(errorOf("room?sed=3"), "builtin:room: unknown key 'sed' (keys: seed, noise, width, height, walk)");
   EXPECT_HAS(errorOf("room?radius=0.2"), "unknown key 'radius'");  // radius is only for sphere and cylinder
+  EXPECT_HAS(errorOf("clutter?radius=0.2"), "unknown key 'radius'");
   EXPECT_HAS(errorOf("sphere?depth=2"), "(keys: seed, noise, width, height, walk, radius)");
 }
 

@@ -1,6 +1,7 @@
 // The detector on the built-in scenes, whose ground truth is exact: what issue "surface detector" promises a user.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 
 #include "arsurf/eval/metrics.h"
@@ -129,6 +130,85 @@ TEST(DetectBuiltin, AtMuZeroTheSphereSplitsIntoPieces) {
     const Pieces p2 = piecesOf(detect(spec, curved), "sphere");
     EXPECT_GE(p0.count, 2) << spec;
     EXPECT_LT(p0.largest, p2.largest) << spec;
+  }
+}
+
+// Issue "Detector v2": the ball of builtin:room is one curved surface, and the box's faces and the cylinder's cap
+// each their own surface, on seeds 1–5 (at μ = 0.2 a ball is what the curved weighting is for).
+TEST(DetectBuiltin, TheBallIsOneCurvedSurfaceAndEachFaceItsOwn) {
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::string spec = "room?seed=" + std::to_string(seed);
+    const DetectRun r = detect(spec);
+    const Pieces ball = piecesOf(r, "sphere");
+    EXPECT_EQ(ball.count, 1) << spec;
+    EXPECT_GE(ball.largest, 0.8) << spec;
+    std::map<std::uint32_t, std::string> machineOf;
+    for (const char* name : {"box-top", "box-front", "box-side", "cylinder-top", "cylinder", "sphere"}) {
+      const auto* gt = find(r.scene, name);
+      if (!gt) continue;  // a face the camera does not see on this seed
+      const auto* g = regionOf(r.report, gt->label);
+      ASSERT_TRUE(g && g->bestMachine > 0) << spec << " " << name;
+      const auto [it, fresh] = machineOf.emplace(g->bestMachine, name);
+      EXPECT_TRUE(fresh) << spec << ": " << name << " and " << it->second << " are one surface";
+    }
+  }
+}
+
+// Issue "Detector v2": builtin:clutter, a table with books (one on another), a flat box, a plate, a bowl and a can
+// seen by the simulated Kinect. On seeds 1–10: at least 90 % of the true surfaces holding 0.5 % of the points or
+// more are Hoover correct detections (T = 0.8); the table is a plane every time; each book's top is a plane of its
+// own, not the table's and not another book's. Books 1.5–2.8 cm thick at 1–1.4 m are 5–10 σ of the sensor's noise
+// off the table.
+TEST(DetectBuiltin, OnAClutteredTableTheTableAndEachBookTopAreTheirOwnPlanes) {
+  int correct = 0, regions = 0;
+  for (int seed = 1; seed <= 10; ++seed) {
+    const std::string spec = "clutter?seed=" + std::to_string(seed);
+    auto s = scene::makeBuiltin(spec);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    auto seg = detectSurfaces(s->cloud, {});
+    ASSERT_TRUE(seg.ok()) << seg.error().message;
+    eval::EvalOptions opt;
+    opt.minRegionPoints = static_cast<std::uint32_t>(0.005 * double(s->cloud.validCount()));
+    const eval::EvalReport report = eval::evaluate(s->cloud.labels, seg->labels, opt);
+    correct += report.hoover.correct;
+    regions += report.hoover.groundTruthRegions;
+    std::map<std::uint32_t, std::string> planeOf;
+    for (const char* name : {"table-top", "book1-top", "book2-top", "book3-top"}) {
+      const scene::GroundTruthSurface* gt = nullptr;
+      for (const auto& g : s->surfaces)
+        if (g.name == name) gt = &g;
+      ASSERT_NE(gt, nullptr) << spec << " " << name;
+      const eval::EvalReport all = eval::evaluate(s->cloud.labels, seg->labels);
+      const auto* g = regionOf(all, gt->label);
+      ASSERT_TRUE(g && g->bestMachine > 0) << spec << " " << name;
+      EXPECT_EQ(seg->surfaces[g->bestMachine - 1].type, core::SurfaceType::Plane) << spec << " " << name;
+      EXPECT_GE(g->bestIou, std::string(name) == "table-top" ? 0.95 : 0.5) << spec << " " << name;
+      const auto [it, fresh] = planeOf.emplace(g->bestMachine, name);
+      EXPECT_TRUE(fresh) << spec << ": " << name << " is in one plane with " << it->second;
+    }
+  }
+  std::printf("builtin:clutter, seeds 1-10: %d of %d surfaces of 0.5 %% or more are Hoover correct\n", correct,
+              regions);
+  EXPECT_GE(correct, 0.9 * regions);
+}
+
+// Issue "Detector v2": planar recombination joins one plane cut in two by an occluder, not the tops of separate
+// objects that stand at one height. builtin:twins: two equal boxes a metre apart and a cylinder as tall; between
+// the tops the image shows the floor, behind their plane.
+TEST(DetectBuiltin, TopsOfSeparateObjectsAtOneHeightStaySeparate) {
+  for (int seed = 1; seed <= 3; ++seed) {
+    const std::string spec = "twins?seed=" + std::to_string(seed);
+    const DetectRun r = detect(spec);
+    std::map<std::uint32_t, std::string> machineOf;
+    for (const char* name : {"box1-top", "box2-top"}) {
+      const auto* gt = find(r.scene, name);
+      ASSERT_NE(gt, nullptr) << name;
+      const auto* g = regionOf(r.report, gt->label);
+      ASSERT_TRUE(g && g->bestMachine > 0) << spec << " " << name;
+      EXPECT_TRUE(g->correct) << spec << " " << name << ": best IoU " << g->bestIou;
+      const auto [it, fresh] = machineOf.emplace(g->bestMachine, name);
+      EXPECT_TRUE(fresh) << spec << ": " << name << " and " << it->second << " were recombined";
+    }
   }
 }
 

@@ -130,13 +130,15 @@ TEST(VccsCameraTransform, PointsAtOrBehindTheCameraGetNoSupervoxelAndDoNotAbort)
   for (std::size_t i = 0; i < c.size(); i += 7)
     if (c.isValid(i)) c.positions[i] = Eigen::Vector3f::Zero(), ++zeroed;
   ASSERT_GT(zeroed, 0u);
-  auto seg = detectSurfaces(c, core::DetectParams{});  // VCCS, camera transform on (organized)
+  core::DetectParams vccs;
+  vccs.supervoxels.method = core::SupervoxelParams::Method::Vccs;  // camera transform on (organized)
+  auto seg = detectSurfaces(c, vccs);
   ASSERT_TRUE(seg) << seg.error().message;
   EXPECT_FALSE(seg->surfaces.empty());
   for (std::size_t i = 0; i < c.size(); i += 7) EXPECT_EQ(seg->labels[i], 0u) << i;
   core::Cloud flat = c;
   for (auto& p : flat.positions) p = Eigen::Vector3f(p.x(), p.y(), 0.0f);
-  auto none = detectSurfaces(flat, core::DetectParams{});
+  auto none = detectSurfaces(flat, vccs);
   ASSERT_FALSE(none);
   EXPECT_NE(none.error().message.find("in front of the camera"), std::string::npos) << none.error().message;
 }

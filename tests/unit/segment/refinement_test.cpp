@@ -68,17 +68,21 @@ TEST(Refinement, AFewMeaningfulNormalsDoNotOutvoteTheRmsTest) {
 }
 
 // The same kind of surface where plates hold most of the points: eight flat plates and three crossing at 60°
-// (600 of 2,200 points, over the 10 % the 90th percentile allows), so the spread is the crossing plates' angle to
-// the fitted plane and the surface is curved, though its median RMS alone would pass.
-TEST(Refinement, MeaningfulNormalsStillDecideWhenTheyHoldMostPoints) {
+// (600 of 2,200 points). Its normals' spread is the crossing plates' angle, so as one surface it would be curved,
+// though its median RMS alone would pass; but it holds a plane — the eight flat plates, 73 % of it — and a surface
+// that holds a plane and something else is split (refinement's PlaneSplitter): a plane, and the crossing plates.
+// Seen by a sensor 1 m above (the split needs the sensor's noise; a model's σ is a guess).
+TEST(Refinement, ASurfaceHoldingMostlyOnePlaneIsSplitIntoThePlaneAndTheRest) {
   Patches p;
+  p.cloud.viewpoint = Eigen::Vector3f(0.5f, 0.0f, 1.0f);
   for (int k = 0; k < 8; ++k) p.addPlate(0.1f * float(k), 0.0f);
   for (int k = 0; k < 3; ++k) p.addPlate(0.8f + 0.1f * float(k), 60.0f);
   const RefinementResult r = p.refine();
-  ASSERT_EQ(r.surfaces.size(), 1u);
-  EXPECT_GT(r.surfaces[0].normalSpreadDeg, 35.0f);
-  EXPECT_LE(r.surfaces[0].normalizedRms, core::RefineParams{}.planeRmsSigmas);
-  EXPECT_EQ(r.surfaces[0].type, core::SurfaceType::Curved);
+  ASSERT_EQ(r.surfaces.size(), 2u);
+  EXPECT_EQ(r.surfaces[0].fit.count, 1600u);
+  EXPECT_EQ(r.surfaces[0].type, core::SurfaceType::Plane);
+  EXPECT_LT(r.surfaces[0].normalSpreadDeg, 1.0f);
+  EXPECT_EQ(r.surfaces[1].fit.count, 600u);
 }
 
 }  // namespace

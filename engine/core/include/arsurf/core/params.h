@@ -14,10 +14,11 @@ namespace arsurf::core {
 // Stage 1, supervoxels (VCCS, Papon et al. 2013; METHOD.md §1).
 struct SupervoxelParams {
   enum class CameraTransform { Auto, On, Off };
-  // Vccs: PCL's VCCS, the paper's supervoxels (the default). Fast: image-space cells split where not planar for
-  // organized clouds, an octree of hashed cells for the others; what live streams use.
+  // Fast (the default): image-space cells split where not planar for organized clouds, an octree of hashed cells
+  // for the others — 10–30 times faster than VCCS, and it scores at least as well on every set with ground truth
+  // (README, "What it measures"). Vccs: PCL's VCCS, the paper's supervoxels, kept as the reference.
   enum class Method { Vccs, Fast };
-  Method method = Method::Vccs;
+  Method method = Method::Fast;
   float voxelResolution = 0.015f;  // m, octree leaf size (in VCCS's camera space: ≈ 1.5 % of the depth)
   float seedResolution = 0.08f;    // m, spacing of the supervoxel seeds (camera space: ≈ 40 px apart)
   float colorWeight = 0.0f;       // the paper: 0, surfaces can be colourful

@@ -39,8 +39,16 @@ struct SceneInfo {
 // The scenes there are, for --help and the viewer's menu:
 //   room      floor, wall-left, wall-right, table-top, box-top, box-front, box-side, cylinder (side),
 //             cylinder-top, sphere — a room corner from eye height (1.5 m), camera pitched down ~27°.
+//   clutter   floor, wall, table-top and on the table book1 (under book2), book2, book3, box1 (each NAME-top,
+//             NAME-front, NAME-side), plate-top, plate-rim (cylinder), bowl (a sphere cut by the table), can
+//             (cylinder, lying on its side), can-end — a cluttered table as in the mOSD table-top dataset, from a
+//             camera 0.68 m above it and 1.1 m from its centre, pitched down ~40°. The books and the box are 1.5 to
+//             4.7 cm thick, the stack 4.4 to 4.8 cm high; the noise's sigma there is about 2 mm.
 //   occluded  floor, wall-split, pillar-front, pillar-side — "wall-split" is ONE plane that a pillar in front of it
 //             cuts into a left and a right part, disjoint in the image and in 3-D.
+//   twins     floor, wall, box1-top, box1-front, box1-side, box2-top, box2-front, box2-side, cylinder,
+//             cylinder-top — two equal boxes 1 m apart and a cylinder behind them, all 0.5 m tall, from eye height:
+//             three tops in ONE plane that are three surfaces, with floor between them.
 //   sphere    wall, sphere (radius key, default 0.25 m, 1.7 m ahead, 0.8 m before the wall).
 //   cylinder  wall, cylinder (radius key, default 0.15 m; upright, spanning the image's height; same layout).
 // Every frame has Kinect noise (Nguyen et al. 2012, core::DepthNoise, along each ray, truncated at 3 sigma) and

@@ -1,0 +1,40 @@
+// The noise the detector measures flatness against: σ of a point along a surface's normal.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "arsurf/core/cloud.h"
+#include "arsurf/core/params.h"
+
+namespace arsurf::segment {
+
+// The sensor's depth noise at the point's range for clouds from a sensor (σ(z), RefineParams::noise), a fixed σ for
+// prebuilt models (RefineParams::noiseSigma). A value: copies what it needs of the cloud and the params.
+class NoiseAt {
+ public:
+  NoiseAt(const core::Cloud& cloud, const core::RefineParams& p)
+      : noise_(p.noise), fixed_(p.noiseSigma), origin_(cloud.sensorOrigin()) {}
+  double operator()(const Eigen::Vector3f& x) const {
+    if (!origin_) return fixed_;
+    return noise_.sigma((x - *origin_).norm());
+  }
+  // σ along a surface normal n at x: depth noise is along the view ray, so a surface seen at a slant is noisy along
+  // its normal by σ·|cos| of the angle between them only.
+  double alongNormal(const Eigen::Vector3f& x, const Eigen::Vector3f& n, double minCos) const {
+    if (!origin_) return fixed_;
+    const Eigen::Vector3f ray = x - *origin_;
+    const float r = ray.norm();
+    const double c = r > 0.0f ? std::abs(double(ray.dot(n) / r)) : 1.0;
+    return noise_.sigma(r) * std::max(c, minCos);
+  }
+
+ private:
+  core::DepthNoise noise_;
+  double fixed_;
+  std::optional<Eigen::Vector3f> origin_;
+};
+
+}  // namespace arsurf::segment

@@ -1,0 +1,178 @@
+// arsurf_score: the detector's quality on whole sets of clouds with ground truth, default parameters, one row per
+// set and supervoxel builder — the README's quality tables. Not a test (the tests assert the targets; this prints
+// the figures they come from, and per-frame lines with --frames).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "arsurf/core/memory.h"
+#include "arsurf/core/params.h"
+#include "arsurf/eval/metrics.h"
+#include "arsurf/io/cloud_io.h"
+#include "arsurf/scene/builtin.h"
+#include "arsurf/segment/pipeline.h"
+
+namespace arsurf {
+namespace {
+
+using Method = core::SupervoxelParams::Method;
+
+// One cloud of a set: where it comes from and which ground-truth label is the table (0 = none).
+struct Item {
+  std::string name;
+  core::Cloud cloud;
+  std::vector<std::uint32_t> truth;
+  std::uint32_t table = 0;
+  std::vector<std::string> names;  // built-in scenes: the ground-truth surface of each label
+};
+
+struct Set {
+  std::string name;
+  bool mosd = false;  // mOSD's truth is whole objects: Hoover and F1 there are not surface scores
+  std::vector<std::string> sources;
+};
+
+core::Result<Item> load(const std::string& source, const std::filesystem::path& data) {
+  Item item;
+  item.name = source;
+  if (scene::isBuiltinSpec(source)) {
+    auto s = scene::makeBuiltin(source.substr(8));
+    if (!s) return s.error();
+    item.cloud = std::move(s->cloud);
+    item.truth = item.cloud.labels;
+    for (const auto& g : s->surfaces) {
+      if (g.name == "table-top") item.table = g.label;
+      if (item.names.size() <= g.label) item.names.resize(g.label + 1);
+      item.names[g.label] = g.name;
+    }
+    return item;
+  }
+  auto c = io::readCloud(data / source);
+  if (!c) return c.error();
+  item.cloud = std::move(c).value();
+  item.truth = eval::mergeMosdParts(item.cloud.labels);  // the table's parts become label 1
+  item.table = 1;
+  item.name = std::filesystem::path(source).stem().string();
+  return item;
+}
+
+std::vector<Set> sets(int seeds) {
+  std::vector<Set> out;
+  Set learn{"mOSD learn", true, {}}, test{"mOSD test", true, {}};
+  for (int k = 0; k < 45; ++k) learn.sources.push_back("organized/mosd/learn" + std::to_string(k) + ".pcd");
+  for (int k = 1; k <= 63; k += 2) test.sources.push_back("organized/mosd/test" + std::to_string(k) + ".pcd");
+  Set clutter{"builtin:clutter", false, {}}, others{"built-in others", false, {}};
+  for (int s = 1; s <= seeds; ++s) clutter.sources.push_back("builtin:clutter?seed=" + std::to_string(s));
+  for (int s = 1; s <= 5; ++s) others.sources.push_back("builtin:room?seed=" + std::to_string(s));
+  for (const char* n : {"builtin:occluded", "builtin:sphere", "builtin:cylinder", "builtin:twins"})
+    others.sources.push_back(n);
+  out.push_back(std::move(learn));
+  out.push_back(std::move(test));
+  out.push_back(std::move(clutter));
+  out.push_back(std::move(others));
+  return out;
+}
+
+struct Totals {
+  int clouds = 0, tables = 0, goodTables = 0, correct = 0, regions = 0;
+  double tableIou = 0, f1 = 0, overlap = 0;
+  std::vector<double> ms;
+};
+
+}  // namespace
+}  // namespace arsurf
+
+int main(int argc, char** argv) {
+  using namespace arsurf;
+  CLI::App app{"arsurf_score: detection quality on the sets with ground truth"};
+  std::string dataDir = ARSURF_DATA_DIR_DEFAULT, only;
+  std::vector<std::string> methods{"fast", "vccs"};
+  float mu = 0.2f;
+  bool frames = false;
+  int seeds = 10;
+  app.add_option("--data", dataDir, "the shared data folder");
+  app.add_option("--methods", methods, "supervoxel builders: fast, vccs")->delimiter(',');
+  app.add_option("--mu", mu, "curved weighting");
+  app.add_option("--only", only, "only the sets whose name contains this");
+  app.add_option("--seeds", seeds, "builtin:clutter seeds 1..N");
+  app.add_flag("--frames", frames, "a line per cloud");
+  CLI11_PARSE(app, argc, argv);
+  core::keepFreedMemory();
+
+  std::printf("| set | builder | clouds | table IoU mean | table a plane with IoU >= 0.95 | Hoover correct (T = 0.8) | "
+              "mean IoU F1 | weighted overlap | median ms |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const Set& set : sets(seeds)) {
+    if (!only.empty() && set.name.find(only) == std::string::npos) continue;
+    std::vector<Item> items;
+    for (const auto& src : set.sources) {
+      auto it = load(src, dataDir);
+      if (!it) {
+        std::fprintf(stderr, "%s: skipped: %s\n", src.c_str(), it.error().message.c_str());
+        continue;
+      }
+      items.push_back(std::move(it).value());
+    }
+    for (const auto& m : methods) {
+      Totals t;
+      for (const Item& item : items) {
+        core::DetectParams params;
+        params.supervoxels.method = m == "vccs" ? Method::Vccs : Method::Fast;
+        params.growing.mu = mu;
+        const auto t0 = std::chrono::steady_clock::now();
+        auto seg = segment::detectSurfaces(item.cloud, params);
+        t.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        if (!seg) {
+          std::fprintf(stderr, "%s: %s\n", item.name.c_str(), seg.error().message.c_str());
+          continue;
+        }
+        // Built-in truth is surfaces: regions under 0.5 % of the valid points are left out (the bar);
+        // mOSD's is whole objects, all kept.
+        eval::EvalOptions opt;
+        if (!set.mosd) opt.minRegionPoints = std::uint32_t(0.005 * double(item.cloud.validCount()));
+        const eval::EvalReport r = eval::evaluate(item.truth, seg->labels, opt);
+        ++t.clouds;
+        t.correct += r.hoover.correct;
+        t.regions += r.hoover.groundTruthRegions;
+        t.f1 += r.match.f1;
+        t.overlap += r.weightedOverlap;
+        double iou = -1;
+        bool plane = false;
+        if (item.table) {
+          for (const auto& g : r.regions)
+            if (g.label == item.table) {
+              iou = g.bestIou;
+              plane = g.bestMachine > 0 && seg->surfaces[g.bestMachine - 1].type == core::SurfaceType::Plane;
+            }
+          ++t.tables;
+          t.tableIou += std::max(iou, 0.0);
+          t.goodTables += (iou >= 0.95 && plane) ? 1 : 0;
+        }
+        if (frames)
+          std::fprintf(stderr, "%-10s %-26s surfaces %3zu  hoover %2d/%2d  F1 %.3f  table IoU %.3f %s  %.1f ms\n",
+                       m.c_str(), item.name.c_str(), seg->surfaces.size(), r.hoover.correct,
+                       r.hoover.groundTruthRegions, r.match.f1, iou, plane ? "plane" : "NOT PLANE", t.ms.back());
+        if (frames && !item.names.empty())
+          for (const auto& g : r.regions)
+            if (!g.correct)
+              std::fprintf(stderr, "    missed %s (%u points, best IoU %.2f)\n", item.names[g.label].c_str(), g.points,
+                           g.bestIou);
+      }
+      std::sort(t.ms.begin(), t.ms.end());
+      const double median = t.ms.empty() ? 0.0 : t.ms[t.ms.size() / 2];
+      std::printf("| %s | %s | %d | ", set.name.c_str(), m.c_str(), t.clouds);
+      if (t.tables)
+        std::printf("%.3f | %d of %d | ", t.tableIou / t.tables, t.goodTables, t.tables);
+      else
+        std::printf("— | — | ");
+      std::printf("%d of %d | %.3f | %.3f | %.1f |\n", t.correct, t.regions, t.f1 / std::max(t.clouds, 1),
+                  t.overlap / std::max(t.clouds, 1), median);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
