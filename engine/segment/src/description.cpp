@@ -295,8 +295,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   // change nothing there; on a plane they keep the slivers at its borders (a few points, close centroids, noisy
   // normals, so edges that read several 1/m) from outweighing its cells: on the built-in room's table, seen as
   // fast supervoxels, the unweighted mean read 0.63 1/m.
-  std::vector<double> curvSum(m + 1, 0.0), curvWeight(m + 1, 0.0);
-  std::vector<std::uint32_t> curvCount(m + 1, 0);
+  std::vector<double> curvSum(m + 1, 0.0), curvWeight(m + 1, 0.0);  // no weight: no edge inside the surface
   for (std::size_t i = 0; i < graph.size(); ++i) {
     const std::uint32_t l = refined.labelOf[i];
     if (l == 0) continue;
@@ -307,7 +306,6 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
       const double w = double(std::min(graph.pointCount(i), graph.pointCount(j)));
       curvSum[l] += w * kij;
       curvWeight[l] += w;
-      ++curvCount[l];
     }
   }
 
@@ -334,7 +332,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     s.normal = core::orientToward(r.fit.normal, r.fit.centroid, facing);
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = r.fit.rms();
-    s.curvature = curvCount[k + 1] ? static_cast<float>(std::abs(curvSum[k + 1] / curvWeight[k + 1]))
+    s.curvature = curvWeight[k + 1] > 0.0 ? static_cast<float>(std::abs(curvSum[k + 1] / curvWeight[k + 1]))
                                    : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
     s.area = static_cast<float>(area[k + 1]);
     s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
@@ -372,7 +370,7 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
   }
 
   std::vector<double> curvSum(m + 1, 0.0), curvWeight(m + 1, 0.0), area(m + 1, 0.0);  // curvature as above
-  std::vector<std::uint32_t> curvCount(m + 1, 0), svCount(m + 1, 0);
+  std::vector<std::uint32_t> svCount(m + 1, 0);
   for (std::size_t i = 0; i < graph.size(); ++i) {
     const std::uint32_t l = majority[i];
     if (l == 0) continue;
@@ -384,7 +382,6 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
       const double w = double(std::min(graph.pointCount(i), graph.pointCount(j)));
       curvSum[l] += w * kij;
       curvWeight[l] += w;
-      ++curvCount[l];
     }
   }
   if (cloud.organized()) {
@@ -426,7 +423,7 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     s.normal = core::orientToward(fits[l].normal, fits[l].centroid, facing);
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = fits[l].rms();
-    if (curvCount[l]) {
+    if (curvWeight[l] > 0.0) {
       s.curvature = static_cast<float>(std::abs(curvSum[l] / curvWeight[l]));
     } else {  // a piece smaller than a supervoxel: the mean curvature of its points' supervoxels
       double sum = 0.0;

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numeric>
 
@@ -68,8 +66,9 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
   // slivers at depth edges have few points and noisy normals, and must not make a wall "curved". Left out: the
   // supervoxels whose normal means little (normalIsMeaningful). When those left hold less than half of the
-  // surface's points, they are too few to speak for its shape — on a wall 3 m away, seen as small quadtree cells, a single leftover patch of
-  // the floor at its foot made the wall "curved" — and the spread is 0: the RMS test alone decides.
+  // surface's points, they are too few to speak for its shape — on a wall 3 m away, seen as small quadtree cells, a
+  // single leftover patch of the floor at its foot made the wall "curved" — and the spread is 0: the RMS test alone
+  // decides.
   scratch.clear();
   for (std::uint32_t sv : s.supervoxels) {
     if (!normalIsMeaningful(graph, sv, sigmaAt(graph.centroids[sv]))) continue;
@@ -92,10 +91,14 @@ core::Moments nearestPart(const SupervoxelGraph& graph, const std::vector<std::u
                           std::vector<std::pair<float, std::uint32_t>>& scratch) {
   scratch.clear();
   std::size_t total = 0;
-  for (std::uint32_t sv : svs) scratch.emplace_back((graph.centroids[sv] - at).squaredNorm(), sv), total += graph.pointCount(sv);
+  for (std::uint32_t sv : svs) {
+    scratch.emplace_back((graph.centroids[sv] - at).squaredNorm(), sv);
+    total += graph.pointCount(sv);
+  }
   // Only the nearest few are sorted: twice as many supervoxels as `points` would fill at the group's mean size
   // (all of them when that is not enough).
-  const std::size_t guess = std::min(scratch.size(), 2 * (points * scratch.size() / std::max<std::size_t>(total, 1) + 1));
+  const std::size_t guess =
+      std::min(scratch.size(), 2 * (points * scratch.size() / std::max<std::size_t>(total, 1) + 1));
   for (std::size_t k = guess;; k = scratch.size()) {
     std::partial_sort(scratch.begin(), scratch.begin() + std::ptrdiff_t(k), scratch.end());
     core::Moments m;
@@ -287,13 +290,16 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   }
 
   // 1. Noise: candidates with fewer than minSupervoxels supervoxels (counted at their nominal size, see
-  // SupervoxelGraph::supervoxelCount).
+  // SupervoxelGraph::supervoxelCount); the split below asks the same of its pieces.
   std::vector<RefinedSurface> surfaces;
   std::vector<core::Moments> moments;
-  for (Group& g : groups) {
+  const auto tooSmall = [&](const std::vector<std::uint32_t>& svs) {
     double count = 0.0;
-    for (std::uint32_t sv : g.supervoxels) count += graph.supervoxelCount(sv);
-    if (count < static_cast<double>(params.minSupervoxels) - 1e-9) {
+    for (std::uint32_t sv : svs) count += graph.supervoxelCount(sv);
+    return count < static_cast<double>(params.minSupervoxels) - 1e-9;
+  };
+  for (Group& g : groups) {
+    if (tooSmall(g.supervoxels)) {
       ++out.noiseCandidates;
       continue;
     }
@@ -321,9 +327,7 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
       if (pieces.empty()) continue;
       std::vector<std::vector<std::uint32_t>> kept{std::move(pieces[0])};
       for (std::size_t k = 1; k < pieces.size(); ++k) {
-        double count = 0.0;
-        for (std::uint32_t sv : pieces[k]) count += graph.supervoxelCount(sv);
-        if (count < static_cast<double>(params.minSupervoxels) - 1e-9)
+        if (tooSmall(pieces[k]))
           kept[0].insert(kept[0].end(), pieces[k].begin(), pieces[k].end());
         else
           kept.push_back(std::move(pieces[k]));
@@ -384,7 +388,7 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   // Pieces that touch in the graph were told apart by the growing and the split: for them the distance tests
   // alone decide.
   const auto gapIsCovered = [&](std::size_t gi, std::size_t si, core::Plane plane) {
-    if (!cloud.organized() || !cloud.sensorOrigin()) return true;
+    if (!cloud.organized()) return true;
     const RefinedSurface& g = merged[gi];
     const RefinedSurface& s = surfaces[si];
     for (std::uint32_t sv : s.supervoxels)

@@ -61,9 +61,7 @@ void score(const core::Cloud& cloud, const std::vector<std::uint32_t>& truth, bo
 TEST(FastSupervoxels, ScoreAtLeastAsWellAsVccsOnEverySet) {
   ARSURF_REQUIRE_DATA(dir, "organized/mosd");
   Totals mosd[2], builtin[2];  // [0] fast, [1] VCCS
-  std::vector<std::string> frames;
-  for (int k = 0; k < 45; ++k) frames.push_back("learn" + std::to_string(k));
-  for (int k = 1; k <= 63; k += 2) frames.push_back("test" + std::to_string(k));
+  const std::vector<std::string> frames = test::mosdFrames();
   for (const std::string& name : frames) {
     auto cloud = io::readCloud(dir / (name + ".pcd"));
     ASSERT_TRUE(cloud.ok()) << cloud.error().message;

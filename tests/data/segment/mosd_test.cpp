@@ -26,9 +26,7 @@ TEST(Mosd, TableIsOnePlaneOnNinetyFivePercentOfFrames) {
   // complex scenes, tables cluttered with books and boxes), at default parameters the table (labels 1–9) is one
   // plane with IoU >= 0.95 on at least 95 % of the frames, and its mean IoU is at least 0.97.
   ARSURF_REQUIRE_DATA(dir, "organized/mosd");
-  std::vector<std::string> frames;
-  for (int k = 0; k < 45; ++k) frames.push_back("learn" + std::to_string(k));
-  for (int k = 1; k <= 63; k += 2) frames.push_back("test" + std::to_string(k));
+  const std::vector<std::string> frames = test::mosdFrames();
   int good = 0;
   double iouSum = 0.0, overlapSum = 0.0, objectCorrect = 0.0, objects = 0.0;
   for (const std::string& name : frames) {
@@ -44,7 +42,8 @@ TEST(Mosd, TableIsOnePlaneOnNinetyFivePercentOfFrames) {
       if (r.label == 1 && r.bestMachine > 0) plane = seg->surfaces[r.bestMachine - 1].type == core::SurfaceType::Plane;
     iouSum += iou;
     good += (iou >= 0.95 && plane) ? 1 : 0;
-    if (!(iou >= 0.95 && plane)) std::printf("%s: table IoU %.3f, %s\n", name.c_str(), iou, plane ? "plane" : "not a plane");
+    if (!(iou >= 0.95 && plane))
+      std::printf("%s: table IoU %.3f, %s\n", name.c_str(), iou, plane ? "plane" : "not a plane");
 
     // The paper's "object-like" mode (μ = 0.5): how much of each object one surface covers (weighted overlap) and
     // how many come out whole. mOSD labels objects, and a surface detector splits a box into faces by design.

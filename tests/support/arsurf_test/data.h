@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace arsurf::test {
 
@@ -28,6 +29,15 @@ inline std::optional<std::filesystem::path> dataFile(const std::string& rel) {
   std::error_code ec;
   if (!std::filesystem::exists(p, ec)) return std::nullopt;
   return p;
+}
+
+// The mOSD frames in the data folder's organized/mosd/, as file stems: the 45 of the learn set, then the 32 odd
+// frames of the test set (its mixed-objects and complex-scene groups).
+inline std::vector<std::string> mosdFrames() {
+  std::vector<std::string> frames;
+  for (int k = 0; k < 45; ++k) frames.push_back("learn" + std::to_string(k));
+  for (int k = 1; k <= 63; k += 2) frames.push_back("test" + std::to_string(k));
+  return frames;
 }
 
 // A fresh, empty scratch folder under the build tree for one test.
