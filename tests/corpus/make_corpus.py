@@ -157,6 +157,20 @@ put("ply", "obj_info_sides_disagree--num_cols.ply",
     + three)
 put("ply", "obj_info_past_an_int--num_cols.ply",
     "ply\nformat ascii 1.0\nobj_info num_cols 2147483648\n" + ply(3)[len("ply\nformat ascii 1.0\n"):] + three)
+# Found by fuzzing: a range-grid cell naming vertex -1 (PCL multiplies it by the point's size in 32 bits, the bound
+# check wraps, and it read 4 GiB before its data); binary after a face list, and ascii past the last vertex.
+grid2x2 = "obj_info num_cols 2\nobj_info num_rows 2\n"
+face_and_grid = ("element face 1\nproperty list uchar int vertex_indices\n"
+                 "element range_grid 4\nproperty list uchar int vertex_indices\n")
+put("ply", "range_grid_cell_names_vertex_minus_one--names vertex -1.ply",
+    ("ply\nformat binary_little_endian 1.0\n" + grid2x2 + ply(3, extra=face_and_grid)[len("ply\nformat ascii 1.0\n"):])
+    .encode() + xyz(plane[:3]) + struct.pack("<B3i", 3, 0, 1, 2)
+    + struct.pack("<Bi", 1, 0) + struct.pack("<Bi", 1, -1) + b"\x00" + struct.pack("<Bi", 1, 2))
+put("ply", "ascii_range_grid_cell_past_the_vertices--names vertex 3.ply",
+    "ply\nformat ascii 1.0\n" + grid2x2 + ply(3, extra=face_and_grid)[len("ply\nformat ascii 1.0\n"):] + three
+    + "3 0 1 2\n1 0\n1 3\n0\n1 2\n")
+put("ply", "second_vertex_element--second element.ply",
+    ply(3, extra="element vertex 3\nproperty float x\nproperty float y\nproperty float z\n") + three + three)
 # Found by fuzzing: PCL asserts (aborts) on an obj_info line indented by a blank.
 put("ply", "obj_info_indented--obj_info.ply",
     "ply\nformat ascii 1.0\n\tobj_info scanner\n" + ply(3)[len("ply\nformat ascii 1.0\n"):] + three)
@@ -169,6 +183,14 @@ long_header = ("comment " + "scanner metadata " * 61681 + "\nobj_info " + "scann
 put_accepted("ply", "comment_and_obj_info_over_1_mib.ply",
              "ply\nformat ascii 1.0\n" + long_header + ply(400)[len("ply\nformat ascii 1.0\n"):] + lines)
 put_accepted("ply", "nan_vertices.ply", ply(403) + lines + "-nan -nan -nan\nnan NaN +nan\n-NaN -nan nan\n")
+# An organized cloud as PCL's writer stores one (pcl_pcd2ply): the valid points, then a range grid of 21 x 20 cells,
+# each naming its point or none (the last column is missing data).
+organized = b"".join(struct.pack("<Bi", 1, (c // 21) * 20 + c % 21) if c % 21 < 20 else b"\x00" for c in range(420))
+put_accepted("ply", "organized_range_grid.ply",
+             ("ply\nformat binary_little_endian 1.0\nobj_info num_cols 21\nobj_info num_rows 20\n"
+              + ply(400, extra="element face 0\nproperty list uchar int vertex_indices\nelement range_grid 420\n"
+                    "property list uchar int vertex_indices\n")[len("ply\nformat ascii 1.0\n"):]).encode()
+             + xyz(plane) + organized)
 print("accepted/ply", len(os.listdir(os.path.join(here, "accepted", "ply"))))
 
 

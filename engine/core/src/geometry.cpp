@@ -44,11 +44,4 @@ PcaFit Moments::pca() const {
   return fit;
 }
 
-double Moments::meanSquaredDistance(const Plane& plane) const {
-  if (n_ <= 0.0) return 0.0;
-  const Eigen::Vector3d n = plane.normal.cast<double>();
-  const double offset = n.dot(ref_ + s_ / n_) + static_cast<double>(plane.d);
-  return std::max(0.0, n.dot(covariance() * n)) + offset * offset;
-}
-
 }  // namespace arsurf::core

@@ -73,6 +73,16 @@ core::Result<std::uint64_t> fileSize(const fs::path& path) {
   return static_cast<std::uint64_t>(size);
 }
 
+core::Result<std::size_t> readSome(int fd, const std::string& name, std::uint64_t offset, char* into,
+                                   std::size_t count) {
+  ssize_t n = 0;
+  do n = ::pread(fd, into, count, static_cast<off_t>(offset));
+  while (n < 0 && errno == EINTR);
+  if (n < 0)
+    return core::makeError(name + ": read error at byte " + std::to_string(offset) + ": " + std::strerror(errno));
+  return static_cast<std::size_t>(n);
+}
+
 namespace {
 
 // Reads up to `count` bytes at `offset` from an open file; fewer when it ends first.
@@ -80,15 +90,11 @@ core::Result<std::string> readAt(int fd, const std::string& name, std::uint64_t 
   std::string bytes(count, '\0');
   std::uint64_t got = 0;
   while (got < count) {
-    const ssize_t n = ::pread(fd, bytes.data() + got, std::min<std::uint64_t>(count - got, 1u << 30),
-                              static_cast<off_t>(offset + got));
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return core::makeError(name + ": read error at byte " + std::to_string(offset + got) + ": " +
-                             std::strerror(errno));
-    }
-    if (n == 0) break;
-    got += static_cast<std::uint64_t>(n);
+    auto n = readSome(fd, name, offset + got, bytes.data() + got,
+                      static_cast<std::size_t>(std::min<std::uint64_t>(count - got, 1u << 30)));
+    if (!n) return n.error();
+    if (n.value() == 0) break;
+    got += n.value();
   }
   bytes.resize(got);
   return bytes;

@@ -48,6 +48,11 @@ core::Result<UniqueFd> openRegularFile(const std::filesystem::path& path);
 // The file's size in bytes, or an error naming the file.
 core::Result<std::uint64_t> fileSize(const std::filesystem::path& path);
 
+// One read of at most `count` bytes at `offset` from an open file into `into` (retried when a signal interrupts it):
+// the bytes read, 0 at the end of the file, or an error naming the file and the offset.
+core::Result<std::size_t> readSome(int fd, const std::string& name, std::uint64_t offset, char* into,
+                                   std::size_t count);
+
 // Reads `count` bytes from `offset` (fewer when the file ends first), or an error naming the file.
 core::Result<std::string> readBytes(const std::filesystem::path& path, std::uint64_t offset, std::uint64_t count);
 

@@ -2,10 +2,8 @@
 // the part of it that is kept), tokenizing and number parsing (locale-free, exact: from_chars).
 #pragma once
 
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -105,15 +103,12 @@ class LineReader {
   core::Result<bool> fill() {
     if (at_ < blockSize_) return true;
     if (block_.empty()) block_.resize(kBlock);
-    ssize_t n = 0;
-    do n = ::pread(fd_.get(), block_.data(), kBlock, static_cast<off_t>(blockEnd_));
-    while (n < 0 && errno == EINTR);
-    if (n < 0)
-      return core::makeError(name_ + ": read error at byte " + std::to_string(blockEnd_) + ": " + std::strerror(errno));
-    blockSize_ = static_cast<std::size_t>(n);
+    auto n = readSome(fd_.get(), name_, blockEnd_, block_.data(), kBlock);
+    if (!n) return n.error();
+    blockSize_ = n.value();
     blockEnd_ += blockSize_;
     at_ = 0;
-    return n > 0;
+    return blockSize_ > 0;
   }
 
   // Takes up to `max` bytes of the line from block_ (appended to `into` when given), and its '\n' when it comes

@@ -26,6 +26,10 @@ std::uint32_t typeBytes(std::string_view t) {
   return 0;
 }
 
+bool isSignedType(std::string_view t) {
+  return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
+}
+
 bool isFloatType(std::string_view t) {
   return t == "float" || t == "float32" || t == "double" || t == "float64";
 }
@@ -132,6 +136,11 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
       if (!count)
         return core::makeError(where + "element count " + core::quoted(tok[2]) + " is not a whole number >= 0");
       e.count = *count;
+      // PCL's reader starts its cloud anew at each vertex element and appends each range_grid's cells to one grid:
+      // a second of either is refused rather than guessed at.
+      for (const auto& seen : h.elements)
+        if (seen.name == e.name && (e.name == "vertex" || e.name == "range_grid"))
+          return core::makeError(where + "a second element " + core::quoted(e.name));
       if (e.name == "vertex" && (h.width == 0 || h.height == 0)) {  // as PCL's elementDefinitionCallback does
         h.width = e.count;
         h.height = 1;
@@ -144,6 +153,7 @@ core::Result<PlyHeader> readPlyHeader(const std::filesystem::path& path) {
         if (tok.size() != 5) return core::makeError(where + "expected 'property list <count type> <item type> <name>'");
         prop.isList = true;
         prop.countBytes = typeBytes(tok[2]);
+        prop.countType = std::string(tok[2]);
         prop.type = std::string(tok[3]);
         prop.bytes = typeBytes(tok[3]);
         prop.name = std::string(tok[4]);
@@ -239,6 +249,172 @@ std::optional<std::uint64_t> leastBody(const PlyHeader& h) {
   return total;
 }
 
+// The list properties PCL's reader takes as a range-grid cell's vertex indices.
+bool isCellIndices(const PlyElement& e, const PlyProperty& p) {
+  return e.name == "range_grid" && p.isList && (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
+// A binary body read forward in blocks: values of 1 to 8 bytes in the file's byte order, and runs skipped.
+class BinaryBody {
+ public:
+  BinaryBody(UniqueFd fd, std::string name, std::uint64_t offset, bool bigEndian)
+      : fd_(std::move(fd)), name_(std::move(name)), offset_(offset), bigEndian_(bigEndian) {}
+
+  // The next value of `bytes` bytes as a number (`isFloat`: float or double; else an integer, `isSigned` or
+  // not); an error at the end of the file.
+  core::Result<double> value(std::uint32_t bytes, bool isFloat, bool isSigned) {
+    unsigned char b[8] = {};
+    for (std::uint32_t i = 0; i < bytes; ++i) {
+      if (at_ == size_) {
+        if (auto s = fill(); !s) return s.error();
+      }
+      b[bigEndian_ ? bytes - 1 - i : i] = static_cast<unsigned char>(block_[at_++]);
+      ++offset_;
+    }
+    if (isFloat && bytes == 4) {
+      float f;
+      std::memcpy(&f, b, 4);
+      return double(f);
+    }
+    if (isFloat) {
+      double d;
+      std::memcpy(&d, b, 8);
+      return d;
+    }
+    std::uint64_t u = 0;
+    for (std::uint32_t i = 0; i < bytes; ++i) u |= std::uint64_t{b[i]} << (8 * i);
+    if (isSigned && bytes < 8 && (u >> (8 * bytes - 1)) != 0)
+      return double(std::int64_t(u) - (std::int64_t{1} << (8 * bytes)));
+    return isSigned ? double(std::int64_t(u)) : double(u);
+  }
+
+  void skip(std::uint64_t bytes) {
+    offset_ += bytes;
+    if (offset_ < blockStart_ + size_)
+      at_ = static_cast<std::size_t>(offset_ - blockStart_);
+    else
+      at_ = size_ = 0;  // past the block: the next value reads a block from there
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 1u << 16;
+
+  core::Status fill() {
+    if (block_.empty()) block_.resize(kBlock);
+    auto n = readSome(fd_.get(), name_, offset_, block_.data(), kBlock);
+    if (!n) return n.error();
+    if (n.value() == 0)
+      return core::makeError(name_ + ": the file ends inside its data (at byte " + std::to_string(offset_) + ")");
+    blockStart_ = offset_;
+    size_ = n.value();
+    at_ = 0;
+    return {};
+  }
+
+  UniqueFd fd_;
+  std::string name_;
+  std::uint64_t offset_ = 0, blockStart_ = 0;
+  bool bigEndian_ = false;
+  std::string block_;
+  std::size_t size_ = 0, at_ = 0;
+};
+
+// PCL's reader copies each range-grid cell's point from the vertex its first index names, multiplying the index by
+// the point's size in 32 bits with no check below 0: an index of -1 wraps the bound and reads 4 GiB before the data
+// (found by fuzzing). So every index of a cell must name a vertex: a whole number from 0 to the vertex count - 1.
+// The body is walked up to and through the range grid (lists of other elements skipped by their counts).
+core::Status checkRangeGridIndices(const std::filesystem::path& path, const PlyHeader& h) {
+  const std::string name = displayName(path);
+  const std::uint64_t vertices = h.elements[h.vertexElement].count;
+  const std::size_t grid = *h.rangeGrid;
+  auto badIndex = [&](std::uint64_t cell, double index) {
+    char text[32];
+    const auto end = std::to_chars(text, text + sizeof text, index).ptr;  // shortest exact: -1, 4294967295, 0.5
+    return core::makeError(name + ": range_grid cell " + std::to_string(cell) + " names vertex " +
+                           std::string(text, end) + ", but the vertices are 0 to " + std::to_string(vertices - 1) +
+                           " (PCL's reader would read outside its data)");
+  };
+  auto isVertex = [&](double index) {
+    return index >= 0 && index < double(vertices) && index == std::floor(index);
+  };
+
+  if (h.format == PlyFormat::Ascii) {
+    auto reader = LineReader::open(path, h.dataOffset);
+    if (!reader) return reader.error();
+    LineReader& in = reader.value();
+    std::uint64_t skip = 0;
+    for (std::size_t i = 0; i < grid; ++i) skip += h.elements[i].count;  // bounded by the body (checkPlyBody)
+    const PlyElement& e = h.elements[grid];
+    std::uint64_t item = 0, cell = 0;
+    while (cell < e.count) {
+      auto more = in.next(item < skip ? kMaxHeaderBytes : maxDataLineBytes(e.properties.size() + 256));
+      if (!more) return more.error();
+      if (!more.value()) break;
+      const auto tok = splitTokens(in.line());
+      if (tok.empty()) continue;
+      if (item++ < skip) continue;
+      const std::string where = name + ": range_grid cell " + std::to_string(cell) + ": ";
+      if (auto s = checkDataLine(in, e.properties.size() + 256, where); !s) return s;
+      std::size_t t = 0;
+      for (const auto& p : e.properties) {
+        if (t >= tok.size()) return core::makeError(where + "the line ends before property " + core::quoted(p.name));
+        if (!p.isList) {
+          ++t;
+          continue;
+        }
+        const auto n = parseUnsigned(tok[t++]);
+        if (!n || *n > tok.size() - t)
+          return core::makeError(where + "list " + core::quoted(p.name) + " has a count " + core::quoted(tok[t - 1]) +
+                                 " that is not the number of values after it");
+        for (std::uint64_t k = 0; k < *n; ++k, ++t) {
+          if (!isCellIndices(e, p)) continue;
+          const auto v = parseDouble(tok[t]);
+          if (!v || !isVertex(*v)) return badIndex(cell, v.value_or(-1.0));
+        }
+      }
+      ++cell;
+    }
+    if (cell < e.count)
+      return core::makeError(name + ": header says element range_grid " + std::to_string(e.count) +
+                             " but the file holds only " + std::to_string(cell) + " range_grid lines");
+    return {};
+  }
+
+  auto fd = openRegularFile(path);
+  if (!fd) return fd.error();
+  BinaryBody body(std::move(fd.value()), name, h.dataOffset, h.format == PlyFormat::BinaryBigEndian);
+  for (std::size_t i = 0; i <= grid; ++i) {
+    const PlyElement& e = h.elements[i];
+    if (!e.hasList()) {
+      body.skip(e.count * e.minItemBytes());  // bounded by the body (checkPlyBody)
+      continue;
+    }
+    for (std::uint64_t item = 0; item < e.count; ++item)
+      for (const auto& p : e.properties) {
+        if (!p.isList) {
+          body.skip(p.bytes);
+          continue;
+        }
+        const auto n = body.value(p.countBytes, false, isSignedType(p.countType));
+        if (!n) return n.error();
+        if (n.value() < 0)
+          return core::makeError(name + ": element " + core::quoted(e.name) + " item " + std::to_string(item) +
+                                 ": list " + core::quoted(p.name) + " has a negative count");
+        const auto count = static_cast<std::uint64_t>(n.value());
+        if (!isCellIndices(e, p)) {
+          body.skip(count * p.bytes);  // a count below 2^32 times at most 8 bytes
+          continue;
+        }
+        for (std::uint64_t k = 0; k < count; ++k) {
+          const auto v = body.value(p.bytes, isFloatType(p.type), isSignedType(p.type));
+          if (!v) return v.error();
+          if (!isVertex(v.value())) return badIndex(item, v.value());
+        }
+      }
+  }
+  return {};
+}
+
 std::string elementsOf(const PlyHeader& h) {
   std::string out;
   for (const auto& e : h.elements)
@@ -277,6 +453,8 @@ core::Status checkPlyBody(const std::filesystem::path& path, const PlyHeader& h)
     return core::makeError(name + ": " + (h.rangeGrid ? "element range_grid " : "element vertex ") +
                            std::to_string(h.points()) + " is more than the " +
                            std::to_string(core::limits::kMaxPoints) + " points arsurf reads from one cloud");
+  if (h.rangeGrid && h.elements[*h.rangeGrid].count > 0)
+    if (auto s = checkRangeGridIndices(path, h); !s) return s;
   if (h.format != PlyFormat::Ascii) return {};
 
   // ASCII: one line per element item. Lines of elements before the vertices are skipped.

@@ -18,6 +18,7 @@ struct PlyProperty {
   std::uint32_t bytes = 0;  // bytes of the scalar, or of one list item
   bool isList = false;
   std::uint32_t countBytes = 0;  // lists: bytes of the item count
+  std::string countType;         // lists: the count's type
 };
 
 struct PlyElement {

@@ -2,9 +2,11 @@
 #include "arsurf/segment/refinement.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "arsurf/segment/noise.h"
 
@@ -18,17 +20,30 @@ struct Group {
   std::uint32_t points = 0;
 };
 
-// The point-weighted q-quantile of (value, points) pairs; sorts them. 0 when empty.
+// The point-weighted q-quantile of (value, points) pairs (the smallest value whose pairs up to it hold q of the
+// points); reorders them. 0 when empty. By selection, not sorting (linear: nth_element on a shrinking range), as
+// it runs for every surface and piece.
 float weightedQuantile(std::vector<std::pair<float, std::uint32_t>>& v, std::uint64_t num, std::uint64_t den) {
   if (v.empty()) return 0.0f;
-  std::sort(v.begin(), v.end());
-  std::uint64_t total = 0, acc = 0;
-  for (const auto& [value, points] : v) total += points;
-  for (const auto& [value, points] : v) {
-    acc += points;
-    if (acc * den >= total * num) return value;
+  std::uint64_t total = 0;
+  for (const auto& e : v) total += e.second;
+  const std::uint64_t target = total * num;  // the answer is where acc * den first reaches it
+  auto lo = v.begin(), hi = v.end();
+  std::uint64_t before = 0;  // the points of the pairs below lo
+  for (;;) {
+    const auto mid = lo + (hi - lo) / 2;
+    std::nth_element(lo, mid, hi);
+    std::uint64_t left = before;
+    for (auto it = lo; it != mid; ++it) left += it->second;
+    if (left * den >= target && mid != lo) {
+      hi = mid;  // reached below mid
+    } else if ((left + mid->second) * den >= target || mid + 1 == hi) {
+      return mid->first;
+    } else {
+      before = left + mid->second;
+      lo = mid + 1;
+    }
   }
-  return v.back().first;
 }
 
 // Whether supervoxel i's own normal is certain: fitted to N points spread by s in the plane with noise σ, a normal
@@ -48,7 +63,59 @@ bool normalIsMeaningful(const SupervoxelGraph& g, std::size_t i, double sigma) {
   return g.inPlaneVariance.empty() || g.inPlaneVariance[i] >= kMinAspect * kMinAspect * g.planeVariance[i];
 }
 
-void classify(const SupervoxelGraph& graph, const core::RefineParams& params, const NoiseAt& sigmaAt,
+// What refinement asks of each supervoxel many times over (every surface, split trial and recombination test),
+// computed once per run: σ at its centroid, the unit view ray to it, whether its normal is certain and whether it
+// means something (the same numbers NoiseAt gives), and its points' mean and covariance, for their mean squared
+// distance to a plane (Moments::meanSquaredDistance, in float about the mean: a split tests thousands).
+class SupervoxelNoise {
+ public:
+  SupervoxelNoise(const SupervoxelGraph& g, const NoiseAt& noise, const std::optional<Eigen::Vector3f>& origin)
+      : sigma_(g.size()), flags_(g.size(), 0), mean_(g.size()), cov_(g.size()) {
+    if (origin) ray_.resize(g.size());
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      mean_[i] = g.moments[i].mean();
+      const Eigen::Matrix3d c = g.moments[i].covariance();
+      cov_[i] = {float(c(0, 0)), float(c(1, 1)), float(c(2, 2)), float(c(0, 1)), float(c(0, 2)), float(c(1, 2))};
+      sigma_[i] = noise(g.centroids[i]);
+      if (origin) {
+        const Eigen::Vector3f r = g.centroids[i] - *origin;
+        const float n = r.norm();
+        ray_[i] = n > 0.0f ? Eigen::Vector3f(r / n) : Eigen::Vector3f::Zero();
+      }
+      flags_[i] = std::uint8_t((normalIsCertain(g, i, sigma_[i]) ? kCertain : 0) |
+                               (normalIsMeaningful(g, i, sigma_[i]) ? kMeaningful : 0));
+    }
+  }
+  double sigma(std::size_t i) const { return sigma_[i]; }
+  // NoiseAt::alongNormal at the supervoxel's centroid.
+  double alongNormal(std::size_t i, const Eigen::Vector3f& n, double minCos) const {
+    if (ray_.empty()) return sigma_[i];
+    const Eigen::Vector3f& r = ray_[i];
+    const double c = r.isZero(0.0f) ? 1.0 : std::abs(double(r.dot(n)));
+    return sigma_[i] * std::max(c, minCos);
+  }
+  bool certain(std::size_t i) const { return flags_[i] & kCertain; }
+  bool meaningful(std::size_t i) const { return flags_[i] & kMeaningful; }
+  // The mean squared distance of supervoxel i's points to the plane: nᵀΣn + (n·mean + d)².
+  float meanSquaredDistance(std::size_t i, const core::Plane& plane) const {
+    const Eigen::Vector3f& n = plane.normal;
+    const auto& c = cov_[i];
+    const float spread = c[0] * n.x() * n.x() + c[1] * n.y() * n.y() + c[2] * n.z() * n.z() +
+                         2.0f * (c[3] * n.x() * n.y() + c[4] * n.x() * n.z() + c[5] * n.y() * n.z());
+    const float offset = n.dot(mean_[i]) + plane.d;
+    return std::max(0.0f, spread) + offset * offset;
+  }
+
+ private:
+  static constexpr std::uint8_t kCertain = 1, kMeaningful = 2;
+  std::vector<double> sigma_;
+  std::vector<Eigen::Vector3f> ray_;  // empty without a sensor
+  std::vector<std::uint8_t> flags_;
+  std::vector<Eigen::Vector3f> mean_;
+  std::vector<std::array<float, 6>> cov_;  // xx yy zz xy xz yz
+};
+
+void classify(const SupervoxelGraph& graph, const core::RefineParams& params, const SupervoxelNoise& noise,
               RefinedSurface& s, std::vector<std::pair<float, std::uint32_t>>& scratch) {
   const core::Plane plane = s.fit.plane();
   // The spread of the points about their least-squares plane, in units of the sensor's σ: the point-weighted
@@ -58,8 +125,8 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   // supervoxels, not points, so that it costs the surface's supervoxels, not its points.
   scratch.clear();
   for (std::uint32_t sv : s.supervoxels) {
-    const double rms = std::sqrt(graph.moments[sv].meanSquaredDistance(plane));
-    scratch.emplace_back(static_cast<float>(rms / sigmaAt(graph.centroids[sv])), graph.pointCount(sv));
+    const double rms = std::sqrt(double(noise.meanSquaredDistance(sv, plane)));
+    scratch.emplace_back(static_cast<float>(rms / noise.sigma(sv)), graph.pointCount(sv));
   }
   s.normalizedRms = weightedQuantile(scratch, 1, 2);
 
@@ -69,16 +136,19 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   // surface's points, they are too few to speak for its shape — on a wall 3 m away, seen as small quadtree cells, a
   // single leftover patch of the floor at its foot made the wall "curved" — and the spread is 0: the RMS test alone
   // decides.
+  // Ranked by tan² of the angle (|n × p|² / (n·p)², the same order as the angle, without an atan2 each).
   scratch.clear();
   for (std::uint32_t sv : s.supervoxels) {
-    if (!normalIsMeaningful(graph, sv, sigmaAt(graph.centroids[sv]))) continue;
-    scratch.emplace_back(static_cast<float>(core::radToDeg(core::axisAngle(graph.normals[sv], plane.normal))),
-                         graph.pointCount(sv));
+    if (!noise.meaningful(sv)) continue;
+    const Eigen::Vector3f& n = graph.normals[sv];
+    const float c = n.dot(plane.normal);
+    scratch.emplace_back(n.cross(plane.normal).squaredNorm() / (c * c), graph.pointCount(sv));  // +inf at 90°
   }
   std::uint64_t known = 0;
   for (const auto& e : scratch) known += e.second;
   if (2 * known < s.fit.count) scratch.clear();
-  s.normalSpreadDeg = weightedQuantile(scratch, 9, 10);
+  s.normalSpreadDeg =
+      scratch.empty() ? 0.0f : float(core::radToDeg(std::atan(std::sqrt(double(weightedQuantile(scratch, 9, 10))))));
 
   const bool flat = s.normalizedRms <= params.planeRmsSigmas && s.normalSpreadDeg <= params.planeNormalSpreadDeg;
   s.type = flat ? core::SurfaceType::Plane : core::SurfaceType::Curved;
@@ -100,7 +170,9 @@ core::Moments nearestPart(const SupervoxelGraph& graph, const std::vector<std::u
   const std::size_t guess =
       std::min(scratch.size(), 2 * (points * scratch.size() / std::max<std::size_t>(total, 1) + 1));
   for (std::size_t k = guess;; k = scratch.size()) {
-    std::partial_sort(scratch.begin(), scratch.begin() + std::ptrdiff_t(k), scratch.end());
+    const auto end = scratch.begin() + std::ptrdiff_t(k);
+    if (end != scratch.end()) std::nth_element(scratch.begin(), end, scratch.end());
+    std::sort(scratch.begin(), end);
     core::Moments m;
     std::size_t n = 0;
     for (std::size_t i = 0; i < k; ++i) {
@@ -152,8 +224,8 @@ std::uint32_t nearestSupervoxel(const SupervoxelGraph& graph, const std::vector<
 // supervoxels, not their points.
 class PlaneSplitter {
  public:
-  PlaneSplitter(const SupervoxelGraph& g, const NoiseAt& n)
-      : graph_(g), sigmaAt_(n), owner_(g.size(), kOutside), trialOf_(g.size(), 0), noSeed_(g.size(), 0) {
+  PlaneSplitter(const SupervoxelGraph& g, const SupervoxelNoise& n)
+      : graph_(g), noise_(n), owner_(g.size(), kOutside), trialOf_(g.size(), 0), noSeed_(g.size(), 0) {
     minPoints_ = std::uint64_t(kMinShare * double(g.pointIndices.size()));
   }
 
@@ -161,18 +233,24 @@ class PlaneSplitter {
   // its seams.
   std::vector<std::vector<std::uint32_t>> split(const std::vector<std::uint32_t>& svs) {
     std::uint64_t surfacePoints = 0;
-    for (std::uint32_t sv : svs) owner_[sv] = kRest, surfacePoints += graph_.pointCount(sv);
-    std::vector<std::uint32_t> bySize(svs);
-    std::stable_sort(bySize.begin(), bySize.end(),
-                     [&](std::uint32_t a, std::uint32_t b) { return graph_.pointCount(a) > graph_.pointCount(b); });
+    for (std::uint32_t sv : svs) surfacePoints += graph_.pointCount(sv);
+    if (surfacePoints < minPoints_) return {};  // no plane in it could be kept
+    for (std::uint32_t sv : svs) owner_[sv] = kRest;
+    // The seeds, largest first (ties in their order in `svs`): plates within the noise of their own plane. Sorted
+    // as one integer each: the point count's complement (ascending = largest first), then the position.
+    bySize_.clear();
+    for (std::size_t k = 0; k < svs.size(); ++k) {
+      const std::uint32_t sv = svs[k];
+      const double sigma = noise_.sigma(sv);
+      if (double(graph_.planeVariance[sv]) <= kSigmas * kSigmas * sigma * sigma && noise_.meaningful(sv))
+        bySize_.push_back(std::uint64_t(~graph_.pointCount(sv)) << 32 | k);
+    }
+    std::sort(bySize_.begin(), bySize_.end());
     std::vector<std::vector<std::uint32_t>> pieces;
     int trials = 0;
-    for (std::uint32_t seed : bySize) {
+    for (const std::uint64_t key : bySize_) {
+      const std::uint32_t seed = svs[key & 0xFFFFFFFFu];
       if (noSeed_[seed]) continue;
-      const double sigma = sigmaAt_(graph_.centroids[seed]);
-      if (double(graph_.planeVariance[seed]) > kSigmas * kSigmas * sigma * sigma ||
-          !normalIsMeaningful(graph_, seed, sigma))
-        continue;
       if (++trials > kMaxTrials) break;
       std::uint64_t points = 0;
       growPlane(seed, svs, points);
@@ -224,11 +302,10 @@ class PlaneSplitter {
   // Whether supervoxel a lies on `plane`: its points' RMS distance within kSigmas σ, its normal (where it means
   // something) within kAngleDeg.
   bool fits(std::uint32_t a, const core::Plane& plane) const {
-    const double tol = kSigmas * sigmaAt_.alongNormal(graph_.centroids[a], plane.normal, kMinCos);
-    if (graph_.moments[a].meanSquaredDistance(plane) > tol * tol) return false;
+    const double tol = kSigmas * noise_.alongNormal(a, plane.normal, kMinCos);
+    if (double(noise_.meanSquaredDistance(a, plane)) > tol * tol) return false;
     static const double cosAngle = std::cos(core::degToRad(kAngleDeg));
-    return !normalIsCertain(graph_, a, sigmaAt_(graph_.centroids[a])) ||
-           double(std::abs(graph_.normals[a].dot(plane.normal))) >= cosAngle;
+    return !noise_.certain(a) || double(std::abs(graph_.normals[a].dot(plane.normal))) >= cosAngle;
   }
 
   // Grows the plane from `seed` over the not yet taken supervoxels of `svs` into members_, then adds those of them
@@ -240,8 +317,9 @@ class PlaneSplitter {
     members_.assign(1, seed);
     edge_.assign(1, seed);
     trialOf_[seed] = trial_;
+    core::Plane plane;
     while (!edge_.empty()) {
-      const core::Plane plane = m.pca().plane();
+      plane = m.pca().plane();
       next_.clear();
       for (std::uint32_t e : edge_)
         for (std::uint32_t a : graph_.neighbours(e)) {
@@ -256,7 +334,7 @@ class PlaneSplitter {
       }
       edge_.swap(next_);
     }
-    const core::Plane plane = m.pca().plane();
+    // `plane` is the final one: the last round added nothing.
     const std::size_t grown = members_.size();
     for (std::uint32_t a : svs)
       if (owner_[a] == kRest && trialOf_[a] != trial_ && fits(a, plane)) members_.push_back(a);
@@ -267,12 +345,13 @@ class PlaneSplitter {
   }
 
   const SupervoxelGraph& graph_;
-  const NoiseAt& sigmaAt_;
+  const SupervoxelNoise& noise_;
   std::uint64_t minPoints_ = 0;
   std::vector<std::uint32_t> owner_, trialOf_;  // per supervoxel: its piece (kOutside, kRest, or 1 + piece); trial
   std::vector<std::uint8_t> noSeed_;            // per supervoxel: in a trial that was not kept
   std::uint32_t trial_ = 0;
   std::vector<std::uint32_t> members_, edge_, next_;
+  std::vector<std::uint64_t> bySize_;  // seed keys, see split
 };
 
 }  // namespace
@@ -310,18 +389,17 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
     moments.push_back(g.moments);
   }
 
-  // 2. Plane or curved.
   const NoiseAt sigmaAt(cloud, params);
+  const SupervoxelNoise noise(graph, sigmaAt, cloud.sensorOrigin());
   std::vector<std::pair<float, std::uint32_t>> scratch;
-  for (RefinedSurface& s : surfaces) classify(graph, params, sigmaAt, s, scratch);
 
-  // 2b. Surfaces that hold a plane and something else: split (PlaneSplitter), the pieces appended and split in
+  // 2. Surfaces that hold a plane and something else: split (PlaneSplitter), the pieces appended and split in
   // their turn. Rest pieces too small to be a surface (slivers at the plane's border) stay with the plane. Only
   // where the noise is the sensor's, known: a prebuilt model's σ is a guess (noiseSigma), and on the built-in rooms
   // taken as models, whose far walls are noisier than it, splitting cut surfaces apart (Hoover 32 of 38 instead of
   // 34 in OctreeSupervoxels.OnBuiltinModelsFindAsManyRegionsAsVccs).
   if (cloud.sensorOrigin()) {
-    PlaneSplitter splitter(graph, sigmaAt);
+    PlaneSplitter splitter(graph, noise);
     for (std::size_t i = 0; i < surfaces.size(); ++i) {
       auto pieces = splitter.split(surfaces[i].supervoxels);
       if (pieces.empty()) continue;
@@ -339,7 +417,6 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
         RefinedSurface ps;
         ps.fit = pm.pca();
         ps.supervoxels = std::move(kept[k]);
-        classify(graph, params, sigmaAt, ps, scratch);
         if (k == 0) {
           surfaces[i] = std::move(ps);
           moments[i] = pm;
@@ -351,7 +428,10 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
     }
   }
 
-  // 3. Planar recombination, largest first: each plane joins the first (largest) plane group whose current
+  // 3. Plane or curved (after the split, which does not ask: each final surface is measured once).
+  for (RefinedSurface& s : surfaces) classify(graph, params, noise, s, scratch);
+
+  // 4. Planar recombination, largest first: each plane joins the first (largest) plane group whose current
   // least-squares plane it matches — normals within mergeAngle, and each centroid within mergeDistance of the
   // other's plane — and that passes two tests of the sensor's noise and of what the image shows:
   //  - its centroid within kMergeSigmas σ of the plane of the group's part nearest to it (nearestPart: as many
@@ -371,6 +451,7 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   std::vector<std::size_t> planeGroups;  // indices into `merged`
   std::vector<RefinedSurface> merged;
   std::vector<core::Moments> mergedMoments;
+  std::vector<std::size_t> firstSize;  // per group: the supervoxels of the surface that opened it
   // Which surface each supervoxel is in (kNoSurface: noise), and which merged group each surface went to.
   constexpr std::uint32_t kNoSurface = 0xFFFFFFFFu;
   std::vector<std::uint32_t> surfaceOf(graph.size(), kNoSurface), groupOf(surfaces.size(), kNoSurface);
@@ -442,12 +523,15 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
       planeGroups.push_back(merged.size());
     }
     groupOf[i] = static_cast<std::uint32_t>(merged.size());
+    firstSize.push_back(s.supervoxels.size());
     merged.push_back(std::move(s));
     mergedMoments.push_back(moments[i]);
   }
-  // Recombined planes: measure again (the type stays plane: only planes were joined, on their planes' terms).
+  // Recombined planes: measure again (the type stays plane: only planes were joined, on their planes' terms). A
+  // group that took no other plane is the surface it was, measured.
   for (std::size_t gi : planeGroups) {
-    classify(graph, params, sigmaAt, merged[gi], scratch);
+    if (merged[gi].supervoxels.size() == firstSize[gi]) continue;
+    classify(graph, params, noise, merged[gi], scratch);
     merged[gi].type = core::SurfaceType::Plane;
   }
 

@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -110,12 +109,6 @@ Box validBox(const core::Cloud& frame) {
     u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
   }
   return {u0, v0, u1 - u0 + 1, v1 - v0 + 1};
-}
-
-double secondsOf(const std::function<void()>& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // The room's valid points written as an unorganized PCD read back on the room's grid (cropped to the box of its
@@ -380,35 +373,29 @@ TEST(ImageGrid, AHugeSpreadIsNoGridAndAllocatesNothing) {
   EXPECT_EQ(r->height, 2u);
 }
 
-// Timing (printed, not asserted): a 4 M-point frame's valid points (the room at 2560 x 1600 as the benchmark's
-// prebuilt model of it holds them: the camera's frame, one row) put back on their grid, and the same points moved
-// by a pose (a model in a world frame) refused; next to reading the same clouds from binary PCD files.
-TEST(ImageGrid, TimingOnFourMillionPoints) {
+// At the size of the benchmark's prebuilt model (the room at 2560 x 1600, 4 M valid points in one row, the camera's
+// frame): put back on its grid, in memory and read from a binary PCD; the same points moved by a pose (a model in a
+// world frame) stay unorganized both ways. (Its cost is the model benchmark's business, not a test's.)
+TEST(ImageGrid, FourMillionPoints) {
   auto s = scene::makeBuiltin("room?width=2560&height=1600");
   ASSERT_TRUE(s.ok()) << s.error().message;
   const core::Cloud flat = validPoints(s->cloud);
   const core::Cloud posed = moved(flat, 5.0, {0.1f, 0.0f, 0.2f});
-  core::Cloud grid = flat, refused = posed;  // copied before the clock starts, as readCloud moves its cloud in
-  const double accept = secondsOf([&] { grid = onImageGrid(std::move(grid)); });
-  const double reject = secondsOf([&] { refused = onImageGrid(std::move(refused)); });
+  const core::Cloud grid = onImageGrid(core::Cloud(flat));
   EXPECT_TRUE(grid.organized());
+  EXPECT_EQ(grid.width, validBox(s->cloud).width);  // the box of the valid pixels
   EXPECT_EQ(grid.validCount(), flat.size());
-  EXPECT_FALSE(refused.organized());
+  EXPECT_FALSE(onImageGrid(core::Cloud(posed)).organized());
 
-  const auto dir = test::scratchDir("io_grid_timing");
+  const auto dir = test::scratchDir("io_grid_four_million");
   ASSERT_TRUE(writeLabelledPcd(dir / "frame.pcd", flat, labelsOf(flat)).ok());
   ASSERT_TRUE(writeLabelledPcd(dir / "model.pcd", posed, labelsOf(posed)).ok());
-  core::Result<core::Cloud> frameRead = core::makeError(""), modelRead = core::makeError("");
-  const double readFrame = secondsOf([&] { frameRead = readCloud(dir / "frame.pcd"); });
-  const double readModel = secondsOf([&] { modelRead = readCloud(dir / "model.pcd"); });
+  const auto frameRead = readCloud(dir / "frame.pcd");
+  const auto modelRead = readCloud(dir / "model.pcd");
+  fs::remove_all(dir);  // 200 MB
   ASSERT_TRUE(frameRead.ok() && modelRead.ok());
   EXPECT_TRUE(frameRead->organized());
   EXPECT_FALSE(modelRead->organized());
-  fs::remove_all(dir);  // 200 MB
-  std::printf(
-      "%zu points: put on a %ux%u grid in %.3f s, moved by a pose refused in %.3f s; read from a binary "
-      "PCD: the frame (put on its grid) in %.3f s, the moved one (refused) in %.3f s\n",
-      flat.size(), grid.width, grid.height, accept, reject, readFrame, readModel);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <optional>
 
 #include "arsurf/core/limits.h"
 #include "arsurf/io/cloud_io.h"
@@ -275,6 +276,79 @@ TEST(PlyReaderLimits, AllocationIsAskedFirst) {
   });
   EXPECT_NE(msg.find("big.ply: reading 1000000 points needs 41 MB, more than the 1"), std::string::npos) << msg;
   EXPECT_NE(msg.find("this machine can give now"), std::string::npos) << msg;
+}
+
+// --- Range grids: every cell names a vertex. ---
+
+// `v` big-endian.
+template <class T>
+void appendBigEndian(std::string& out, T v) {
+  std::string b;
+  append(b, v);
+  out.append(b.rbegin(), b.rend());
+}
+
+// A 2 x 2 grid of 3 vertices, after a face list PCL does not read: cell 2 is empty (missing data), the others name
+// vertices 0, 1, 2 (`third` for cell 3), big-endian with uint counts and indices in the grid (one of the list types
+// PCL's reader takes; it ignores the others) and uchar counts in the faces, so the walk over the body reads each
+// width in the file's byte order.
+std::string bigEndianGrid(std::uint32_t third) {
+  std::string out =
+      "ply\nformat binary_big_endian 1.0\nobj_info num_cols 2\nobj_info num_rows 2\nelement vertex 3\n" + kXyz +
+      "element face 1\nproperty list uchar int vertex_indices\nelement range_grid 4\n"
+      "property list uint uint vertex_indices\nend_header\n";
+  for (float v : {0.0f, 0.0f, 1.0f, 1.0f, 0.0f, 1.0f, 0.0f, 1.0f, 1.0f}) appendBigEndian(out, v);
+  appendBigEndian(out, std::uint8_t{3});
+  for (std::int32_t i : {0, 1, 2}) appendBigEndian(out, i);
+  const std::optional<std::uint32_t> cells[] = {0u, 1u, std::nullopt, third};
+  for (const auto& cell : cells) {
+    appendBigEndian(out, cell ? 1u : 0u);
+    if (cell) appendBigEndian(out, *cell);
+  }
+  return out;
+}
+
+TEST(PlyReader, RangeGridIsReadAsPclReadsIt) {
+  const core::Cloud c = readAsPcl("grid_big_endian", bigEndianGrid(2));
+  EXPECT_EQ(c.width, 2u);
+  EXPECT_EQ(c.height, 2u);
+  EXPECT_EQ(c.positions.at(3), Eigen::Vector3f(0, 1, 1));  // cell 3 names vertex 2
+  EXPECT_FALSE(c.positions.at(2).allFinite());             // the empty cell
+}
+
+// Found by fuzzing: PCL multiplies a cell's index by the point's size in 32 bits and checks the product plus the
+// size against its data, which wraps for -1 (4294967295 x 12 + 12 = 0 in 32 bits) and read 4 GiB before the data.
+TEST(PlyReaderErrors, RangeGridCellOutsideTheVertices) {
+  const std::string uintMinusOne = readError("grid_uint_max", bigEndianGrid(~0u));
+  EXPECT_NE(uintMinusOne.find("t.ply: range_grid cell 3 names vertex 4294967295, but the vertices are 0 to 2"),
+            std::string::npos)
+      << uintMinusOne;
+  std::string body = planeVertices(2);
+  for (std::int32_t cell : {0, -1}) {
+    body += '\x01';
+    append(body, cell);
+  }
+  const std::string minusOne =
+      readError("grid_minus_one", "ply\nformat binary_little_endian 1.0\nobj_info num_cols 2\nobj_info num_rows 1\n"
+                                  "element vertex 2\n" + kXyz +
+                                      "element range_grid 2\nproperty list uchar int vertex_indices\nend_header\n" +
+                                      body);
+  EXPECT_NE(minusOne.find("t.ply: range_grid cell 1 names vertex -1, but the vertices are 0 to 1"), std::string::npos)
+      << minusOne;
+  const std::string ascii =
+      readError("grid_ascii_index", "ply\nformat ascii 1.0\nobj_info num_cols 2\nobj_info num_rows 1\n"
+                                    "element vertex 2\n" + kXyz +
+                                        "element range_grid 2\nproperty list uchar int vertex_index\nend_header\n"
+                                        "0 0 1\n1 0 1\n1 0\n1 0.5\n");
+  EXPECT_NE(ascii.find("t.ply: range_grid cell 1 names vertex 0.5, but the vertices are 0 to 1"), std::string::npos)
+      << ascii;
+}
+
+// PCL starts its cloud anew at a second vertex element; arsurf read the first.
+TEST(PlyReaderErrors, SecondVertexElement) {
+  const std::string msg = readError("second_vertex", "ply\nformat ascii 1.0\nelement vertex 1\n" + kXyz +
+                                                         "element vertex 1\n" + kXyz + "end_header\n0 0 1\n0 0 1\n");
+  EXPECT_NE(msg.find("t.ply: line 7: a second element 'vertex'"), std::string::npos) << msg;
 }
 
 // --- Files PCL reads: read as PCL reads them. ---

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -71,8 +72,16 @@ class Moments {
   Eigen::Vector3f mean() const { return (ref_ + s_ / n_).cast<float>(); }
   Eigen::Matrix3d covariance() const;  // population covariance, m²
   PcaFit pca() const;
-  // The mean squared distance of the points to a plane (m²), exactly, from the moments: nᵀΣn + (n·mean + d)².
-  double meanSquaredDistance(const Plane& plane) const;
+  // The mean squared distance of the points to a plane (m²), exactly, from the moments: nᵀΣn + (n·mean + d)², with
+  // nᵀΣn = nᵀ(Σqqᵀ)n / N − (n·Σq / N)² about the reference point (no covariance matrix built: refinement asks it
+  // of every supervoxel of every surface and split trial).
+  double meanSquaredDistance(const Plane& plane) const {
+    if (n_ <= 0.0) return 0.0;
+    const Eigen::Vector3d n = plane.normal.cast<double>();
+    const double along = n.dot(s_) / n_;  // n·(mean − ref)
+    const double offset = n.dot(ref_) + along + static_cast<double>(plane.d);
+    return std::max(0.0, n.dot(ss_ * n) / n_ - along * along) + offset * offset;
+  }
 
  private:
   Eigen::Vector3d ref_ = Eigen::Vector3d::Zero();
