@@ -1,5 +1,5 @@
 // arsurf_score: the detector's quality on whole sets of clouds with ground truth, default parameters, one row per
-// set and supervoxel builder — the README's quality tables. Not a test (the tests assert the targets; this prints
+// set and supervoxel builder — the README's quality tables — and a line per prebuilt model of data/scenes/. Not a test (the tests assert the targets; this prints
 // the figures they come from, and per-frame lines with --frames).
 #include <CLI/CLI.hpp>
 
@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arsurf/core/memory.h"
@@ -78,6 +79,51 @@ std::vector<Set> sets(int seeds) {
   return out;
 }
 
+// The prebuilt models and scans of data/scenes/: a line each. Their truth, where they have one (the NavVis
+// offices), is object parts with the room's structure unlabelled: Hoover and F1 over those parts; the share of the
+// points on a surface and how many surfaces are curved say the rest (a wall that comes out curved or as noise is
+// what the scale and noise of a model decide).
+constexpr const char* kScenes[] = {"scenes/bobkov_room1_gt_fine.pcd", "scenes/bobkov_room2_gt_fine.pcd",
+                                   "scenes/open3d_redwood_livingroom1_fragment.pcd", "scenes/pcl_room_scan1.pcd"};
+
+void scoreScenes(const std::filesystem::path& data, const std::vector<std::string>& methods, float mu) {
+  std::printf("\n| scene | builder | valid points | surfaces (planes + curved) | on a surface | Hoover correct (T = 0.8) "
+              "| IoU F1 | ms |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
+  for (const char* src : kScenes) {
+    auto c = io::readCloud(data / src);
+    if (!c) {
+      std::fprintf(stderr, "%s: skipped: %s\n", src, c.error().message.c_str());
+      continue;
+    }
+    const core::Cloud& cloud = c.value();
+    for (const auto& m : methods) {
+      core::DetectParams params;
+      params.supervoxels.method = m == "vccs" ? Method::Vccs : Method::Fast;
+      params.growing.mu = mu;
+      const auto t0 = std::chrono::steady_clock::now();
+      auto seg = segment::detectSurfaces(cloud, params);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (!seg) {
+        std::fprintf(stderr, "%s: %s\n", src, seg.error().message.c_str());
+        continue;
+      }
+      std::size_t planes = 0, labelled = 0;
+      for (const auto& sf : seg->surfaces) planes += sf.type == core::SurfaceType::Plane ? 1 : 0;
+      for (std::size_t i = 0; i < cloud.size(); ++i) labelled += cloud.isValid(i) && seg->labels[i] != 0 ? 1 : 0;
+      std::printf("| %s | %s | %zu | %zu (%zu + %zu) | %.1f %% | ", std::filesystem::path(src).stem().c_str(),
+                  m.c_str(), cloud.validCount(), seg->surfaces.size(), planes, seg->surfaces.size() - planes,
+                  100.0 * double(labelled) / double(std::max<std::size_t>(cloud.validCount(), 1)));
+      if (cloud.hasLabels()) {
+        const eval::EvalReport r = eval::evaluate(cloud.labels, seg->labels, eval::EvalOptions{});
+        std::printf("%d of %d | %.3f | %.0f |\n", r.hoover.correct, r.hoover.groundTruthRegions, r.match.f1, ms);
+      } else {
+        std::printf("— | — | %.0f |\n", ms);
+      }
+      std::fflush(stdout);
+    }
+  }
+}
+
 struct Totals {
   int clouds = 0, tables = 0, goodTables = 0, correct = 0, regions = 0;
   double tableIou = 0, f1 = 0, overlap = 0;
@@ -98,16 +144,18 @@ int main(int argc, char** argv) {
   app.add_option("--data", dataDir, "the shared data folder");
   app.add_option("--methods", methods, "supervoxel builders: fast, vccs")->delimiter(',');
   app.add_option("--mu", mu, "curved weighting");
-  app.add_option("--only", only, "only the sets whose name contains this");
+  app.add_option("--only", only, "only the sets whose name contains this (\"scenes\": the prebuilt models' table)");
   app.add_option("--seeds", seeds, "builtin:clutter seeds 1..N");
   app.add_flag("--frames", frames, "a line per cloud");
   CLI11_PARSE(app, argc, argv);
   core::keepFreedMemory();
 
-  std::printf("| set | builder | clouds | table IoU mean | table a plane with IoU >= 0.95 | Hoover correct (T = 0.8) | "
-              "mean IoU F1 | weighted overlap | median ms |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  bool header = false;
   for (const Set& set : sets(seeds)) {
     if (!only.empty() && set.name.find(only) == std::string::npos) continue;
+    if (!std::exchange(header, true))
+      std::printf("| set | builder | clouds | table IoU mean | table a plane with IoU >= 0.95 | Hoover correct (T = "
+                  "0.8) | mean IoU F1 | weighted overlap | median ms |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
     std::vector<Item> items;
     for (const auto& src : set.sources) {
       auto it = load(src, dataDir);
@@ -174,5 +222,6 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
+  if (only.empty() || std::string("scenes").find(only) != std::string::npos) scoreScenes(dataDir, methods, mu);
   return 0;
 }
