@@ -34,7 +34,7 @@ struct DetectArgs {
 };
 
 std::string builtinList() {
-  std::string s = "Built-in scenes (INPUT = builtin:NAME[?seed=N&noise=0|1]):\n";
+  std::string s = "Built-in scenes (INPUT = builtin:NAME[?seed=N&noise=0|1&laser=SIGMA_M]):\n";
   for (const auto& b : arsurf::scene::builtinScenes()) s += "  builtin:" + b.name + "  " + b.description + "\n";
   return s;
 }

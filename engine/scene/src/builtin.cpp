@@ -17,6 +17,7 @@ namespace {
 
 constexpr int kMinSize = 16, kMaxSize = 4096;
 constexpr double kMinRadius = 0.02, kMaxRadius = 0.7;  // m: the fixtures' object stays clear of camera and wall
+constexpr double kMinLaserSigma = 0.0005, kMaxLaserSigma = 0.05;  // m: survey scanners to a phone's lidar
 
 // The camera walk (`walk=K`: frame K of it): a hand-held sweep at 30 fps that repeats every kWalkPeriod frames —
 // the camera steps up to kWalkStrafe metres to its right and back to its left, turning up to kWalkTurnDeg the other
@@ -33,13 +34,17 @@ void applyWalk(World& w, int k) {
   w.cameraRotation = Eigen::AngleAxisd(turn, w.up).toRotationMatrix() * w.cameraRotation;
 }
 
-// The keys every scene takes: seed, noise, width, height, walk.
+// The keys every scene takes: seed, noise, laser, width, height, walk.
 core::Result<SensorOptions> readSensor(const SceneSpec& spec, std::uint64_t& seed, int& walk) {
   auto s = spec.getUint64("seed", 1);
   if (!s) return s.error();
   seed = s.value();
   auto noise = spec.getFlag("noise", true);
   if (!noise) return noise.error();
+  auto laser = spec.getDouble("laser", 0.0, kMinLaserSigma, kMaxLaserSigma);
+  if (!laser) return laser.error();
+  if (laser.value() > 0.0 && !noise.value())
+    return core::makeError(spec.where() + ": laser (a noise) and noise=0 (no noise) cannot both be given");
   auto width = spec.getInt("width", 640, kMinSize, kMaxSize);
   if (!width) return width.error();
   auto height = spec.getInt("height", 480, kMinSize, kMaxSize);
@@ -56,6 +61,7 @@ core::Result<SensorOptions> readSensor(const SceneSpec& spec, std::uint64_t& see
   o.width = width.value();
   o.height = height.value();
   o.noise = noise.value();
+  o.laserSigma = laser.value();
   o.seed = streamSeed(seed, 2 + 1000 * std::uint64_t(walk));  // each frame of a walk has noise of its own
   return o;
 }
@@ -86,8 +92,8 @@ core::Result<BuiltinScene> makeBuiltin(std::string_view specText) {
     return core::makeError(spec.where() + ": unknown scene '" + name + "' (scenes: " + list + ")");
   }
   const bool hasRadius = name == "sphere" || name == "cylinder";
-  const core::Status keys = hasRadius ? spec.checkKeys({"seed", "noise", "width", "height", "walk", "radius"})
-                                      : spec.checkKeys({"seed", "noise", "width", "height", "walk"});
+  const core::Status keys = hasRadius ? spec.checkKeys({"seed", "noise", "laser", "width", "height", "walk", "radius"})
+                                      : spec.checkKeys({"seed", "noise", "laser", "width", "height", "walk"});
   if (!keys) return keys.error();
 
   std::uint64_t seed = 1;

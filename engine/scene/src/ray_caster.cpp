@@ -1,4 +1,4 @@
-// The ray caster: one primary ray per pixel, Kinect depth noise along it, missing data, colours, labels.
+// The ray caster: one primary ray per pixel, Kinect (or laser) depth noise along it, missing data, colours, labels.
 #include "ray_caster.h"
 
 #include <algorithm>
@@ -165,7 +165,9 @@ BuiltinScene render(const World& world, const SensorOptions& sensor) {
 
       if (cosIncidence < minCos) continue;  // grazing: the projected pattern is not seen back
       double depth = hit.t;
-      if (sensor.noise) {
+      if (sensor.noise && sensor.laserSigma > 0.0) {
+        depth += sensor.laserSigma * gaussian();
+      } else if (sensor.noise) {
         const double dropout = kDropout + kGrazingDropout * smoothstep(rampStart, minCos, cosIncidence);
         if (rng.uniform() < dropout) continue;
         depth += noise.sigma(hit.t) * gaussian();

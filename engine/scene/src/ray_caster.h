@@ -15,6 +15,9 @@ struct SensorOptions {
   int width = 640;
   int height = 480;
   bool noise = true;       // false: an ideal sensor (exact depth, no random dropouts); range and angle limits stay
+  // > 0: a laser scanner's noise instead of the Kinect's, this σ (m) along every ray at any range, and no dropouts
+  // (a laser-scanned model's noise: a few millimetres whatever the distance).
+  double laserSigma = 0.0;
   std::uint64_t seed = 1;  // the noise stream
   double minDepth = 0.5;   // m: nearer or farther measurements are missing
   double maxDepth = 5.0;   // m

@@ -141,6 +141,31 @@ TEST(BuiltinScenes, NoiseOffKeepsTheLayoutOfTheSameSeed) {
   EXPECT_EQ(a.cloud.colors, b.cloud.colors);
 }
 
+// A laser's noise is the same at every range, where the Kinect's grows with the square of the depth (σ 1.4 mm at
+// 1 m, 2.6 cm at 4 m): the depth of each pixel against the same room without noise, near (z < 2.5 m) and far.
+// Truncated at 3 σ, a normal's spread is 0.9866 σ; over tens of thousands of pixels each half is within 4 % of it.
+// No dropouts: every pixel the ideal sensor measures, the laser measures.
+TEST(BuiltinScenes, LaserNoiseIsTheSameAtEveryRange) {
+  const BuiltinScene ideal = make("room?seed=2&noise=0"), laser = make("room?seed=2&laser=0.003");
+  ASSERT_EQ(ideal.cloud.size(), laser.cloud.size());
+  double sum2[2] = {0, 0};
+  std::size_t n[2] = {0, 0}, bothValid = 0;
+  for (std::size_t i = 0; i < ideal.cloud.size(); ++i) {
+    if (!ideal.cloud.isValid(i) || !laser.cloud.isValid(i)) continue;
+    ++bothValid;
+    const double z = ideal.cloud.positions[i].z(), dz = laser.cloud.positions[i].z() - z;
+    const int far = z >= 2.5 ? 1 : 0;
+    sum2[far] += dz * dz;
+    ++n[far];
+  }
+  // Points the noise pushed past the depth limits are the only ones missing.
+  EXPECT_GE(double(bothValid), 0.999 * double(ideal.cloud.validCount()));
+  for (int far : {0, 1}) {
+    ASSERT_GT(n[far], 20000u) << far;
+    EXPECT_NEAR(std::sqrt(sum2[far] / double(n[far])), 0.9866 * 0.003, 0.04 * 0.003) << (far ? "far" : "near");
+  }
+}
+
 TEST(BuiltinScenes, TheWalkSeesTheSameRoomFromACameraThatTurnsAndComesBack) {
   // Frame 0 of the walk is the still view; frame 30 is a quarter period on, where the camera has turned its full 8°
   // about "up": the walls (vertical) turn by 8° in the camera frame, the floor's normal (along up) not at all; frame

@@ -18,11 +18,12 @@ std::string errorOf(const std::string& spec) {
 #define EXPECT_HAS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 TEST(BuiltinSpec, AcceptsEveryDocumentedKey) {
-  // The keys of builtin.h: seed, noise, width, height, walk for all; radius for the sphere and cylinder fixtures.
+  // The keys of builtin.h: seed, noise, laser, width, height, walk for all; radius for the sphere and cylinder.
   for (const std::string spec :
        {"room?seed=2&noise=0&width=32&height=24&walk=7", "occluded?width=16&height=4096&noise=1",
         "sphere?radius=0.1&width=20&height=20", "cylinder?radius=0.5&seed=18446744073709551615&width=40&height=30",
-        "clutter?seed=3&noise=0&width=32&height=24&walk=5", "twins?walk=60&width=40&height=30"}) {
+        "clutter?seed=3&noise=0&width=32&height=24&walk=5", "twins?walk=60&width=40&height=30",
+        "room?laser=0.003&seed=2", "clutter?laser=0.0005&width=32&height=24"}) {
     auto r = makeBuiltin(spec);
     EXPECT_TRUE(r.ok()) << spec << ": " << (r.ok() ? "" : r.error().message);
   }
@@ -41,10 +42,11 @@ TEST(BuiltinSpec, UnknownSceneIsNamedWithTheChoices) {
 
 TEST(BuiltinSpec, UnknownKeyIsNamedWithTheKeys) {
   // The brief's example message.
-  EXPECT_EQ(errorOf("room?sed=3"), "builtin:room: unknown key 'sed' (keys: seed, noise, width, height, walk)");
+  EXPECT_EQ(errorOf("room?sed=3"),
+            "builtin:room: unknown key 'sed' (keys: seed, noise, laser, width, height, walk)");
   EXPECT_HAS(errorOf("room?radius=0.2"), "unknown key 'radius'");  // radius is only for sphere and cylinder
   EXPECT_HAS(errorOf("clutter?radius=0.2"), "unknown key 'radius'");
-  EXPECT_HAS(errorOf("sphere?depth=2"), "(keys: seed, noise, width, height, walk, radius)");
+  EXPECT_HAS(errorOf("sphere?depth=2"), "(keys: seed, noise, laser, width, height, walk, radius)");
 }
 
 TEST(BuiltinSpec, MalformedValuesAreNamed) {
@@ -63,6 +65,9 @@ TEST(BuiltinSpec, MalformedValuesAreNamed) {
   EXPECT_HAS(errorOf("sphere?radius=-0.2"), "'radius'");
   EXPECT_HAS(errorOf("sphere?radius=nan"), "'radius'");
   EXPECT_HAS(errorOf("cylinder?radius=5"), "'radius'");
+  EXPECT_HAS(errorOf("room?laser=0.1"), "'laser'");  // 0.0005 to 0.05 m
+  EXPECT_HAS(errorOf("room?laser=0"), "'laser'");
+  EXPECT_HAS(errorOf("room?laser=0.003&noise=0"), "laser (a noise) and noise=0 (no noise) cannot both be given");
 }
 
 TEST(BuiltinSpec, MalformedParametersAreNamed) {

@@ -52,12 +52,15 @@ struct SceneInfo {
 //   sphere    wall, sphere (radius key, default 0.25 m, 1.7 m ahead, 0.8 m before the wall).
 //   cylinder  wall, cylinder (radius key, default 0.15 m; upright, spanning the image's height; same layout).
 // Every frame has Kinect noise (Nguyen et al. 2012, core::DepthNoise, along each ray, truncated at 3 sigma) and
-// sparse dropouts; noise=0 gives an ideal sensor (exact depth, no dropouts). Always missing: depth outside
-// [0.5, 5] m and incidence beyond 80°. Surfaces with no valid point are left out and the labels renumbered.
+// sparse dropouts; noise=0 gives an ideal sensor (exact depth, no dropouts); laser=SIGMA a laser scanner's noise
+// instead, SIGMA metres along each ray at every range (0.0005 to 0.05, truncated at 3 sigma), without dropouts: with
+// `model:` in the bench, a laser-scanned model with exact truth. Always missing: depth outside [0.5, 5] m and
+// incidence beyond 80°. Surfaces with no valid point are left out and the labels renumbered.
 std::vector<SceneInfo> builtinScenes();
 
 // Makes a scene from a spec "NAME[?key=value&...]" (without the "builtin:" prefix), e.g. "room", "room?seed=3",
-// "room?seed=2&noise=0". Keys: seed (jitters the layout and the noise), noise (1 = Kinect noise, 0 = none),
+// "room?seed=2&noise=0". Keys: seed (jitters the layout and the noise), noise (1 = Kinect noise, 0 = none), laser
+// (a laser's σ in m in place of the Kinect's noise),
 // width/height (image size), walk (frame K of the camera walk that `arsurf live builtin:NAME` plays: the same scene
 // seen from a camera that sweeps sideways and back every 120 frames, with each frame's own noise; 0 = the still
 // view). An unknown name, key or a bad value is an error that names it.
