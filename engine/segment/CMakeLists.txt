@@ -1,7 +1,7 @@
 # arsurf_segment: supervoxels (VCCS adapter), seeds and growing, refinement, curvature, the staged pipeline.
 arsurf_module(segment
   SOURCES src/supervoxel_graph.cpp src/vccs_supervoxels.cpp src/fast_supervoxels.cpp src/octree_supervoxels.cpp
-          src/fast_common.cpp src/growing.cpp src/refinement.cpp
+          src/fast_common.cpp src/noise.cpp src/growing.cpp src/refinement.cpp
           src/description.cpp src/pipeline.cpp src/edits.cpp src/tracking.cpp
   PUBLIC arsurf::core)
 arsurf_use_pcl(arsurf_segment)

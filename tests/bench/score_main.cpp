@@ -124,6 +124,73 @@ void scoreScenes(const std::filesystem::path& data, const std::vector<std::strin
   }
 }
 
+// Generated models with exact truth: the built-in scenes taken as laser-scanned models (their valid points in one
+// row, no camera; laser=SIGMA: constant noise along the ray, density falling with the square of the range), seeds
+// 1..seeds. Scored over the surfaces holding at least 0.5 % of the points: Hoover correct (T = 0.8), and the type of
+// the detected surface that holds most of each one's points against its primitive (a plane typed plane; a sphere,
+// cylinder typed curved).
+void scoreLaserModels(const std::vector<std::string>& methods, float mu, int seeds, bool frames) {
+  std::printf("\n| generated laser models | builder | models | Hoover correct (T = 0.8) | planes typed plane | curved "
+              "typed curved | median ms |\n|---|---|---:|---:|---:|---:|---:|\n");
+  for (const char* sigma : {"0.002", "0.005"})
+    for (const auto& m : methods) {
+      int models = 0, correct = 0, regions = 0, planes = 0, planesRight = 0, curved = 0, curvedRight = 0;
+      std::vector<double> ms;
+      for (const char* name : {"room", "occluded", "twins", "sphere", "cylinder"})
+        for (int seed = 1; seed <= seeds; ++seed) {
+          const std::string spec = std::string(name) + "?seed=" + std::to_string(seed) + "&laser=" + sigma;
+          auto scene = scene::makeBuiltin(spec);
+          if (!scene) {
+            std::fprintf(stderr, "%s: %s\n", spec.c_str(), scene.error().message.c_str());
+            continue;
+          }
+          core::Cloud model;
+          const core::Cloud& c = scene->cloud;
+          for (std::size_t i = 0; i < c.size(); ++i)
+            if (c.isValid(i)) model.positions.push_back(c.positions[i]), model.labels.push_back(c.labels[i]);
+          model.width = std::uint32_t(model.positions.size());
+          model.up = c.up;
+          core::DetectParams params;
+          params.supervoxels.method = m == "vccs" ? Method::Vccs : Method::Fast;
+          params.growing.mu = mu;
+          const auto t0 = std::chrono::steady_clock::now();
+          auto seg = segment::detectSurfaces(model, params);
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+          if (!seg) {
+            std::fprintf(stderr, "%s: %s\n", spec.c_str(), seg.error().message.c_str());
+            continue;
+          }
+          eval::EvalOptions opt;
+          opt.minRegionPoints = std::uint32_t(0.005 * double(model.size()));
+          const eval::EvalReport r = eval::evaluate(model.labels, seg->labels, opt);
+          ++models;
+          correct += r.hoover.correct;
+          regions += r.hoover.groundTruthRegions;
+          for (const auto& g : r.regions) {
+            const scene::GroundTruthSurface* truth = nullptr;
+            for (const auto& t : scene->surfaces)
+              if (t.label == g.label) truth = &t;
+            if (!truth) continue;
+            const bool isPlane = truth->primitive == scene::Primitive::Plane;
+            const bool typedPlane =
+                g.bestMachine > 0 && seg->surfaces[g.bestMachine - 1].type == core::SurfaceType::Plane;
+            const bool typedCurved =
+                g.bestMachine > 0 && seg->surfaces[g.bestMachine - 1].type == core::SurfaceType::Curved;
+            (isPlane ? planes : curved) += 1;
+            (isPlane ? planesRight : curvedRight) += (isPlane ? typedPlane : typedCurved) ? 1 : 0;
+            if (frames && (!g.correct || (isPlane ? !typedPlane : !typedCurved)))
+              std::fprintf(stderr, "%-5s %-34s %-14s %6u points, best IoU %.2f, %s\n", m.c_str(), spec.c_str(),
+                           truth->name.c_str(), g.points, g.bestIou,
+                           g.bestMachine == 0 ? "no surface" : (typedPlane ? "typed plane" : "typed curved"));
+          }
+        }
+      std::sort(ms.begin(), ms.end());
+      std::printf("| σ = %s m | %s | %d | %d of %d | %d of %d | %d of %d | %.0f |\n", sigma, m.c_str(), models, correct,
+                  regions, planesRight, planes, curvedRight, curved, ms.empty() ? 0.0 : ms[ms.size() / 2]);
+      std::fflush(stdout);
+    }
+}
+
 struct Totals {
   int clouds = 0, tables = 0, goodTables = 0, correct = 0, regions = 0;
   double tableIou = 0, f1 = 0, overlap = 0;
@@ -144,7 +211,7 @@ int main(int argc, char** argv) {
   app.add_option("--data", dataDir, "the shared data folder");
   app.add_option("--methods", methods, "supervoxel builders: fast, vccs")->delimiter(',');
   app.add_option("--mu", mu, "curved weighting");
-  app.add_option("--only", only, "only the sets whose name contains this (\"scenes\": the prebuilt models' table)");
+  app.add_option("--only", only, "only the sets whose name contains this (\"scenes\": the prebuilt models' table; \"laser\": the generated laser models')");
   app.add_option("--seeds", seeds, "builtin:clutter seeds 1..N");
   app.add_flag("--frames", frames, "a line per cloud");
   CLI11_PARSE(app, argc, argv);
@@ -223,5 +290,7 @@ int main(int argc, char** argv) {
     }
   }
   if (only.empty() || std::string("scenes").find(only) != std::string::npos) scoreScenes(dataDir, methods, mu);
+  if (only.empty() || std::string("laser models").find(only) != std::string::npos)
+    scoreLaserModels(methods, mu, seeds, frames);
   return 0;
 }

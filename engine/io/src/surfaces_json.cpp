@@ -101,7 +101,12 @@ std::string surfacesJson(const DetectionInfo& info, const core::DetectParams& pa
         {"seeds", seg.stats.seeds},
         {"noise_candidates", seg.stats.noiseCandidates},
         {"recombined_planes", seg.stats.recombined},
-        {"criterion_tests", seg.stats.criterionTests}}},
+        {"criterion_tests", seg.stats.criterionTests},
+        {"noise",
+         {{"source", seg.stats.noise.source},
+          {"sigma_p10_m", num(seg.stats.noise.p10)},
+          {"sigma_median_m", num(seg.stats.noise.median)},
+          {"sigma_p90_m", num(seg.stats.noise.p90)}}}}},
       {"timings_ms", timings},
       {"surfaces", surfaces},
   };

@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "arsurf/core/sensor_noise.h"
@@ -31,6 +32,8 @@ constexpr std::uint32_t kNoCell = std::numeric_limits<std::uint32_t>::max();
 // 2²¹ cells a side (168 km at the default 8 cm).
 constexpr int kKeyBits = 21;
 constexpr std::uint32_t kMaxCell = (1u << kKeyBits) - 1;
+constexpr int kLevels = 2;        // cells of seedResolution and 4 × seedResolution (Build::deferSparse)
+constexpr int kMinOccupancy = 8;  // of a cell's 64 subcubes, on average over its block, for its level to keep it
 
 constexpr std::uint64_t packKey(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
   return (std::uint64_t(x) << (2 * kKeyBits)) | (std::uint64_t(y) << kKeyBits) | std::uint64_t(z);
@@ -148,47 +151,45 @@ constexpr std::array<std::array<int, 3>, 13> kForward = [] {
   return d;
 }();
 
-// One build's state. Every point is read three times: for the bounds, for its subcube's sums, and for its
+// What the levels build together: the supervoxels of every level, numbered level after level.
+struct Levels {
+  std::vector<std::int32_t> assignment;  // per point: its supervoxel, −1 for none
+  std::vector<core::Moments> moments;
+  std::vector<float> full;  // per supervoxel: the points of a full one at its level (SupervoxelGraph::fullPoints)
+  Edges edges;
+  double nominal = 0.0;     // the finest level's full supervoxel
+};
+
+// One level's state. Every point is read three times: for the bounds, for its subcube's sums, and for its
 // supervoxel (and once more to list it); everything between works on the subcubes' sums, which are as many as the
 // surfaces' area needs, whatever the density.
 class Build {
  public:
-  Build(const core::Cloud& cloud, const core::SupervoxelParams& params)
-      : cloud_(cloud), cell_(double(params.seedResolution)), sub_(cell_ / kSide), origin_(cloud.sensorOrigin()),
-        modelTolerance_(0.5 * double(params.voxelResolution)) {}
+  // The points of `active` (all valid points when it is null), in cells of side `cell` counted from `lo` (the
+  // cloud's lower bound, shared by every level so that the levels' grids nest: a level's subcubes are the cells of
+  // the level below).
+  Build(const core::Cloud& cloud, const core::SupervoxelParams& params, double cell, const Eigen::Vector3d& lo,
+        const std::vector<std::uint8_t>* active)
+      : cloud_(cloud), active_(active), cell_(cell), sub_(cell_ / kSide), origin_(cloud.sensorOrigin()),
+        modelTolerance_(0.5 * double(params.voxelResolution)), lo_(lo) {}
 
-  // The valid points' bounds, then each one's subcube (a hash table over packed subcube coordinates) and the
-  // subcubes' sums about their cells' corners. Fails with the reason.
-  core::Status gather() {
+  // Each active point's subcube (a hash table over packed subcube coordinates) and the subcubes' sums about their
+  // cells' corners.
+  void gather() {
     const std::size_t n = cloud_.size();
-    Eigen::Array3f lof = Eigen::Array3f::Constant(std::numeric_limits<float>::infinity()), hif = -lof;
-    std::size_t valid = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!cloud_.isValid(i)) continue;
-      const Eigen::Array3f p = cloud_.positions[i].array();
-      lof = lof.min(p), hif = hif.max(p);
-      ++valid;
-    }
-    const Eigen::Vector3d lo = lof.cast<double>().matrix(), hi = hif.cast<double>().matrix();
-    if (valid == 0) return core::makeError("supervoxels: the cloud has no valid points");
-    const double span = (hi - lo).maxCoeff();
-    if (!(span / sub_ < double(kMaxCell)))
-      return core::makeError("supervoxels: the cloud spans " + std::to_string(span) + " m, more than fast supervoxels' " +
-                             std::to_string(double(kMaxCell) * sub_) + " m at a seed resolution of " +
-                             std::to_string(cell_) + " m");
-    lo_ = lo;
     // Neighbouring points (a scan line, a mesh's vertices) mostly share a subcube: the table is asked only when
     // the key changes.
     subOf_.assign(n, kNoCell);
-    CellTable table(valid / 32);
+    subTable_ = CellTable(n / 32);
     RecentKeys recent;
     std::uint64_t lastKey = ~0ull;
     std::uint32_t last = kNoCell;
     Eigen::Vector3d corner = Eigen::Vector3d::Zero();
     Sums run;  // the sums of the current run of points in one subcube, added to its sums when the run ends
     const double inv = 1.0 / sub_;
+    const Eigen::Vector3d lo = lo_;
     for (std::size_t i = 0; i < n; ++i) {
-      if (!cloud_.isValid(i)) continue;
+      if (!cloud_.isValid(i) || (active_ && !(*active_)[i])) continue;
       const Eigen::Vector3f& p = cloud_.positions[i];
       const double px = double(p.x()), py = double(p.y()), pz = double(p.z());
       auto axis = [&](double v, double l) { return std::min(kMaxCell, std::uint32_t((v - l) * inv)); };
@@ -196,7 +197,7 @@ class Build {
       if (key != lastKey) {
         if (last != kNoCell) subSums_[last] += run;
         run = Sums{};
-        last = recent.findOrAdd(table, key, std::uint32_t(subKeys_.size()));
+        last = recent.findOrAdd(subTable_, key, std::uint32_t(subKeys_.size()));
         if (last == subKeys_.size()) subKeys_.push_back(key), subSums_.emplace_back();
         lastKey = key;
         corner = cellCorner(key);
@@ -205,7 +206,6 @@ class Build {
       run.add(px - corner.x(), py - corner.y(), pz - corner.z());
     }
     if (last != kNoCell) subSums_[last] += run;
-    return {};
   }
 
   // The cells (a second, smaller table, over the subcubes' keys divided by 4) with their occupancy masks, and
@@ -213,7 +213,8 @@ class Build {
   void makeCells() {
     const std::size_t subs = subKeys_.size();
     cells_ = CellTable(subs / 8);
-    std::vector<std::uint32_t> cellOfSub(subs);
+    cellOfSub_.assign(subs, 0);
+    std::vector<std::uint32_t>& cellOfSub = cellOfSub_;
     for (std::size_t s = 0; s < subs; ++s) {
       const std::uint64_t key = cellKey(subKeys_[s]);
       const std::uint32_t c = cells_.findOrAdd(key, std::uint32_t(cellKeys_.size()));
@@ -232,6 +233,39 @@ class Build {
     }
   }
 
+  // Where the points are too sparse for this level's cells (the scan lines of a lidar far from it, a few
+  // centimetres to metres apart): the regions of 4×4×4 cells (a cell of the next level) whose occupied cells have
+  // fewer than kMinOccupancy occupied subcubes on average. A surface crossing a cell occupies 16 of its 64
+  // subcubes or more, one scan line 4 to 10, and subcubes that do not touch give no adjacency: a plane seen as lines
+  // would be lines. Whole regions, not single cells: a straggler or the sliver of a surface at its border is sparse
+  // in its cell, but not its region. (Deferring the sparse cells of regions where they are at least half lost
+  // pcl_room_scan1's points at the first level's cells that two scan lines cross, and 4 of the 5 NavVis office
+  // parts.) A region where a sparse floor meets a dense wall stays at this level whole: that band of the floor is
+  // lines. Their points are marked in `next` for the next level; they take no part here.
+  void deferSparse(std::vector<std::uint8_t>& next) {
+    const std::size_t cells = cellKeys_.size();
+    CellTable regions(cells / 16);
+    std::vector<std::uint32_t> regionOf(cells), occupied, subcubes;
+    for (std::size_t c = 0; c < cells; ++c) {
+      const std::uint64_t k = cellKeys_[c];
+      const std::uint64_t key = packKey(keyAxis(k, 0) / kSide, keyAxis(k, 1) / kSide, keyAxis(k, 2) / kSide);
+      const std::uint32_t r = regions.findOrAdd(key, std::uint32_t(occupied.size()));
+      if (r == occupied.size()) occupied.push_back(0), subcubes.push_back(0);
+      regionOf[c] = r;
+      ++occupied[r];
+      subcubes[r] += std::uint32_t(std::popcount(cellMask_[c]));
+    }
+    deferred_.assign(cells, 0);
+    bool any = false;
+    for (std::size_t c = 0; c < cells; ++c) {
+      const std::uint32_t r = regionOf[c];
+      if (subcubes[r] < std::uint32_t(kMinOccupancy) * occupied[r]) deferred_[c] = 1, any = true;
+    }
+    if (!any) return;
+    for (std::size_t i = 0; i < subOf_.size(); ++i)
+      if (subOf_[i] != kNoCell && deferred_[cellOfSub_[subOf_[i]]]) next[i] = 1;
+  }
+
   // Each cell's octree: the cell kept whole if its points are one plane, else its octants; each node kept is cut
   // into its 26-connected groups of occupied subcubes, each a supervoxel.
   bool partition(const core::Progress& progress) {
@@ -243,7 +277,7 @@ class Build {
         if (progress.cancelled()) return false;
         progress.report("supervoxels", 0.5f + 0.3f * float(c) / float(cells));
       }
-      cellOctree(c);
+      if (deferred_.empty() || !deferred_[c]) cellOctree(c);
       groupStart_[c + 1] = std::uint32_t(groupMask_.size());
     }
     return true;
@@ -278,37 +312,88 @@ class Build {
 
   // Supervoxels under a quarter of a typical whole cell's points (the median over the cells kept whole) join the
   // neighbour whose plane they fit within 1.5 times the plane tolerance (3 σ where the tolerance is 2 σ). Then
-  // every point gets its supervoxel, and the supervoxels their point lists (a counting sort).
-  void absorbAndAssign() {
+  // they are appended to `out`, numbered after those of the levels before, and each point of theirs assigned.
+  void absorbInto(Levels& out) {
     std::vector<std::uint32_t>& w = wholeCounts_;
     if (w.empty())  // no cell kept whole: the median supervoxel
       for (const auto& m : moments_) w.push_back(std::uint32_t(m.weight()));
+    double nominal = 0.0;
     if (!w.empty()) {
       std::nth_element(w.begin(), w.begin() + std::ptrdiff_t(w.size() / 2), w.end());
-      nominal_ = double(w[w.size() / 2]);
+      nominal = double(w[w.size() / 2]);
       const std::vector<std::uint32_t> into =
-          absorptionTargets(moments_, edges_, 0.25 * nominal_, [&](const core::Moments& m) {
+          absorptionTargets(moments_, edges_, 0.25 * nominal, [&](const core::Moments& m) {
             const double t = 1.5 * tolerance(m.mean().cast<double>());
             return t * t;
           });
       const std::vector<std::int32_t> id = mergeAbsorbed(into, moments_, edges_);
       for (auto& o : subOwner_) o = o < 0 ? -1 : id[std::size_t(o)];
     }
-
-    auto& a = g_.pointToSupervoxel;
-    a.resize(cloud_.size());
-    for (std::size_t i = 0; i < a.size(); ++i) a[i] = subOf_[i] == kNoCell ? -1 : subOwner_[subOf_[i]];
-    listPoints(g_, moments_.size());
-    g_.moments = std::move(moments_);
+    const auto first = std::int32_t(out.moments.size());
+    for (auto& o : subOwner_)
+      if (o >= 0) o += first;
+    for (std::size_t i = 0; i < subOf_.size(); ++i)
+      if (subOf_[i] != kNoCell && subOwner_[subOf_[i]] >= 0) out.assignment[i] = subOwner_[subOf_[i]];
+    for (auto [x, y] : edges_) out.edges.emplace_back(x + std::uint32_t(first), y + std::uint32_t(first));
+    out.full.insert(out.full.end(), moments_.size(), float(nominal));
+    out.moments.insert(out.moments.end(), moments_.begin(), moments_.end());
+    if (out.nominal == 0.0) out.nominal = nominal;
   }
 
-  SupervoxelGraph finish() {
-    g_.nominalPoints = nominal_;
-    finishSupervoxelGraph(cloud_, g_, std::move(edges_));
-    return std::move(g_);
+  // Edges from this level's supervoxels to those of a coarser level, `up` levels above, whose subcubes touch the
+  // cells next to this level's deferred cells (the only places where the two meet). A cell of this level is a
+  // subcube of the next, 4^(up−1) cells a side of one `up` levels above.
+  void linkTo(const Build& coarse, int up, Edges& edges) const {
+    if (deferred_.empty()) return;
+    std::vector<std::uint8_t> seam(cellKeys_.size(), 0);
+    for (std::size_t c = 0; c < cellKeys_.size(); ++c)
+      if (deferred_[c]) forBlock(c, [&](std::uint32_t o) { seam[o] = !deferred_[o]; });
+    const std::uint32_t div = 1u << (2 * (up - 1));
+    std::vector<std::int32_t> fine, near;
+    for (std::size_t c = 0; c < cellKeys_.size(); ++c) {
+      if (!seam[c]) continue;
+      fine.clear();
+      for (std::uint32_t k = cellSubStart_[c]; k < cellSubStart_[c + 1]; ++k)
+        if (const std::int32_t o = subOwner_[cellSubs_[k]]; o >= 0) fine.push_back(o);
+      std::sort(fine.begin(), fine.end());
+      fine.erase(std::unique(fine.begin(), fine.end()), fine.end());
+      near.clear();
+      const std::int64_t x = keyAxis(cellKeys_[c], 0) / div, y = keyAxis(cellKeys_[c], 1) / div,
+                         z = keyAxis(cellKeys_[c], 2) / div;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (const std::int32_t o = coarse.ownerAt(x + dx, y + dy, z + dz); o >= 0) near.push_back(o);
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
+      for (std::int32_t f : fine)
+        for (std::int32_t o : near) edges.emplace_back(std::uint32_t(f), std::uint32_t(o));
+    }
   }
 
  private:
+  // The supervoxel (numbered as in Levels) owning the subcube at (x, y, z), −1 if none.
+  std::int32_t ownerAt(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    if (x < 0 || y < 0 || z < 0 || x > kMaxCell || y > kMaxCell || z > kMaxCell) return -1;
+    const std::uint32_t s = subTable_.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
+    return s == kNoCell ? -1 : subOwner_[s];
+  }
+
+  // f(o) for every occupied cell o of the 3×3×3 block around cell c (c included).
+  template <class F>
+  void forBlock(std::size_t c, F&& f) const {
+    const std::uint64_t key = cellKeys_[c];
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::int64_t x = std::int64_t(keyAxis(key, 0)) + dx, y = std::int64_t(keyAxis(key, 1)) + dy,
+                             z = std::int64_t(keyAxis(key, 2)) + dz;
+          if (x < 0 || y < 0 || z < 0 || x > kMaxCell || y > kMaxCell || z > kMaxCell) continue;
+          const std::uint32_t o = cells_.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
+          if (o != kNoCell) f(o);
+        }
+  }
+
 
   static constexpr std::uint64_t cellKey(std::uint64_t subKey) {
     return packKey(keyAxis(subKey, 0) / kSide, keyAxis(subKey, 1) / kSide, keyAxis(subKey, 2) / kSide);
@@ -398,25 +483,27 @@ class Build {
   }
 
   const core::Cloud& cloud_;
+  const std::vector<std::uint8_t>* active_;  // the points of this level (null: every valid point)
   const double cell_, sub_;  // the cells' and subcubes' sides, m
   const std::optional<Eigen::Vector3f> origin_;
   const double modelTolerance_;
   const core::DepthNoise noise_;
-  Eigen::Vector3d lo_ = Eigen::Vector3d::Zero();
-  std::vector<std::uint32_t> subOf_;        // per point: its subcube (kNoCell: invalid)
+  const Eigen::Vector3d lo_;
+  CellTable subTable_{0};
+  std::vector<std::uint32_t> subOf_;        // per point: its subcube (kNoCell: invalid or not of this level)
   std::vector<std::uint64_t> subKeys_;      // per subcube: its packed coordinates
   std::vector<Sums> subSums_;               // per subcube: its points' sums about its cell's corner
-  std::vector<std::int32_t> subOwner_;      // per subcube: its supervoxel (−1: none)
+  std::vector<std::int32_t> subOwner_;      // per subcube: its supervoxel (−1: none; after absorbInto, numbered as in Levels)
   CellTable cells_{0};
   std::vector<std::uint64_t> cellKeys_, cellMask_;       // per cell: its coordinates, its occupied subcubes
   std::vector<std::uint32_t> cellSubStart_, cellSubs_;   // per cell: its subcubes in bit order
+  std::vector<std::uint32_t> cellOfSub_;                 // per subcube: its cell
+  std::vector<std::uint8_t> deferred_;                   // per cell: left to the next level (deferSparse)
   std::vector<std::uint32_t> groupStart_;  // per cell: its first supervoxel (they are numbered cell by cell)
   std::vector<std::uint64_t> groupMask_;   // per supervoxel until absorption: its subcubes in its cell
   std::vector<core::Moments> moments_;      // per supervoxel
   std::vector<std::uint32_t> wholeCounts_;  // the points of each cell kept whole as one supervoxel
   Edges edges_;
-  double nominal_ = 0.0;
-  SupervoxelGraph g_;
 };
 
 }  // namespace
@@ -424,15 +511,61 @@ class Build {
 core::Result<SupervoxelGraph> buildOctreeSupervoxels(const core::Cloud& cloud, const core::SupervoxelParams& params,
                                                      const core::Progress& progress) {
   if (progress.cancelled()) return core::makeError("cancelled");
-  Build b(cloud, params);
-  if (auto s = b.gather(); !s) return s.error();
-  progress.report("supervoxels", 0.5f);
-  b.makeCells();
-  if (!b.partition(progress)) return core::makeError("cancelled");
-  b.connect();
-  b.absorbAndAssign();
+  const std::size_t n = cloud.size();
+  Eigen::Array3f lof = Eigen::Array3f::Constant(std::numeric_limits<float>::infinity()), hif = -lof;
+  std::size_t valid = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cloud.isValid(i)) continue;
+    const Eigen::Array3f p = cloud.positions[i].array();
+    lof = lof.min(p), hif = hif.max(p);
+    ++valid;
+  }
+  if (valid == 0) return core::makeError("supervoxels: the cloud has no valid points");
+  const Eigen::Vector3d lo = lof.cast<double>().matrix(), hi = hif.cast<double>().matrix();
+  const double cell = double(params.seedResolution), span = (hi - lo).maxCoeff();
+  if (!(span / (cell / kSide) < double(kMaxCell)))
+    return core::makeError("supervoxels: the cloud spans " + std::to_string(span) + " m, more than fast supervoxels' " +
+                           std::to_string(double(kMaxCell) * cell / kSide) + " m at a seed resolution of " +
+                           std::to_string(cell) + " m");
+
+  // Level 0 has cells of seedResolution; where the points are too sparse for them (Build::deferSparse), level 1
+  // takes them in cells four times as wide (32 cm by default: scan lines up to 8 cm apart still touch). A third
+  // level, 16 times as wide, took the last 5 % of pcl_room_scan1's points onto surfaces, but its 1.28 m cells
+  // gathered the stragglers of separate objects of the NavVis offices into one supervoxel (Hoover 5 of 44 parts
+  // fell to 1): two levels, until sparse supervoxels can tell a far wall from clutter.
+  Levels out;
+  out.assignment.assign(n, -1);
+  std::vector<std::unique_ptr<Build>> levels;
+  std::vector<std::uint8_t> active, next;
+  for (int level = 0; level < kLevels; ++level) {
+    const double side = cell * double(1 << (2 * level));
+    levels.push_back(std::make_unique<Build>(cloud, params, side, lo, level == 0 ? nullptr : &active));
+    Build& b = *levels.back();
+    b.gather();
+    b.makeCells();
+    if (level + 1 < kLevels) {
+      next.assign(n, 0);
+      b.deferSparse(next);
+    }
+    if (!b.partition(progress)) return core::makeError("cancelled");
+    b.connect();
+    b.absorbInto(out);
+    if (level + 1 == kLevels || std::find(next.begin(), next.end(), 1) == next.end()) break;
+    active.swap(next);
+  }
+  for (std::size_t f = 0; f < levels.size(); ++f)
+    for (std::size_t c = f + 1; c < levels.size(); ++c) levels[f]->linkTo(*levels[c], int(c - f), out.edges);
+  progress.report("supervoxels", 0.9f);
+
+  SupervoxelGraph g;
+  g.pointToSupervoxel = std::move(out.assignment);
+  listPoints(g, out.moments.size());
+  g.moments = std::move(out.moments);
+  g.nominalPoints = out.nominal;
+  if (levels.size() > 1) g.fullPoints = std::move(out.full);
+  finishSupervoxelGraph(cloud, g, std::move(out.edges));
   progress.report("supervoxels", 1.0f);
-  return b.finish();
+  return g;
 }
 
 }  // namespace arsurf::segment::fast

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "arsurf/segment/description.h"
+#include "arsurf/segment/noise.h"
 
 namespace arsurf::segment {
 namespace {
@@ -61,10 +62,22 @@ core::Status Pipeline::updateStages(const core::Progress& progress) {
       return core::makeError("supervoxels: the valid points all lie within about " +
                              std::to_string(int(std::lround(1000.0 * double(params_.supervoxels.voxelResolution)))) +
                              " mm, the voxel resolution: there is no surface to find");
+    // A cloud without a sensor model: its noise measured once per graph, from the supervoxels (noise.h), in
+    // regions of four seed cells.
+    if (!cloud.sensorOrigin()) {
+      const double ms2 = timed([&] {
+        MeasuredNoise noise = measureNoise(*g, 4.0 * double(params_.supervoxels.seedResolution));
+        g->measuredSigma = std::move(noise.sigma);
+        g->measuredSigmaP10 = noise.p10, g->measuredSigmaMedian = noise.median, g->measuredSigmaP90 = noise.p90;
+      });
+      graph_.ms = ms2;  // added to the build's time below
+    } else {
+      graph_.ms = 0.0;
+    }
     graph_.out = std::make_shared<const SupervoxelGraph>(std::move(g).value());
     graph_.params = params_.supervoxels;
     graph_.inputVersion = cloudVersion_;
-    graph_.ms = ms;
+    graph_.ms += ms;
     ++graph_.version;
     ++runs_.supervoxels;
   }
@@ -103,6 +116,7 @@ core::Status Pipeline::updateStages(const core::Progress& progress) {
     seg->stats.criterionTests = grow_.out->criterionTests;
     seg->stats.noiseCandidates = refine_.out->noiseCandidates;
     seg->stats.recombined = refine_.out->recombined;
+    seg->stats.noise = refine_.out->noise;
     seg->seed = grow_.params.seed;
     seg->timings = {{"supervoxels", graph_.ms}, {"growing", grow_.ms}, {"refinement", refine_.ms},
                     {"description", describe_.ms}};

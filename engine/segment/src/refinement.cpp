@@ -13,6 +13,8 @@
 namespace arsurf::segment {
 namespace {
 
+constexpr double kNoiseBlock = 0.32;  // m: for graphs that come without measured noise, 4 default seed cells
+
 // A surface under construction: its supervoxels and the merged moments of their points.
 struct Group {
   std::vector<std::uint32_t> supervoxels;
@@ -69,14 +71,16 @@ bool normalIsMeaningful(const SupervoxelGraph& g, std::size_t i, double sigma) {
 // distance to a plane (Moments::meanSquaredDistance, in float about the mean: a split tests thousands).
 class SupervoxelNoise {
  public:
-  SupervoxelNoise(const SupervoxelGraph& g, const NoiseAt& noise, const std::optional<Eigen::Vector3f>& origin)
-      : sigma_(g.size()), flags_(g.size(), 0), mean_(g.size()), cov_(g.size()) {
+  // σ from the sensor's model at each centroid (noise), or per supervoxel (measured, when not empty).
+  SupervoxelNoise(const SupervoxelGraph& g, const NoiseAt& noise, const std::optional<Eigen::Vector3f>& origin,
+                  const std::vector<float>& measured)
+      : measured_(!measured.empty()), sigma_(g.size()), flags_(g.size(), 0), mean_(g.size()), cov_(g.size()) {
     if (origin) ray_.resize(g.size());
     for (std::size_t i = 0; i < g.size(); ++i) {
       mean_[i] = g.moments[i].mean();
       const Eigen::Matrix3d c = g.moments[i].covariance();
       cov_[i] = {float(c(0, 0)), float(c(1, 1)), float(c(2, 2)), float(c(0, 1)), float(c(0, 2)), float(c(1, 2))};
-      sigma_[i] = noise(g.centroids[i]);
+      sigma_[i] = measured.empty() ? noise(g.centroids[i]) : double(measured[i]);
       if (origin) {
         const Eigen::Vector3f r = g.centroids[i] - *origin;
         const float n = r.norm();
@@ -94,6 +98,8 @@ class SupervoxelNoise {
     const double c = r.isZero(0.0f) ? 1.0 : std::abs(double(r.dot(n)));
     return sigma_[i] * std::max(c, minCos);
   }
+  bool measured() const { return measured_; }
+  bool sensor() const { return !ray_.empty(); }
   bool certain(std::size_t i) const { return flags_[i] & kCertain; }
   bool meaningful(std::size_t i) const { return flags_[i] & kMeaningful; }
   // The mean squared distance of supervoxel i's points to the plane: nᵀΣn + (n·mean + d)².
@@ -108,6 +114,7 @@ class SupervoxelNoise {
 
  private:
   static constexpr std::uint8_t kCertain = 1, kMeaningful = 2;
+  bool measured_;
   std::vector<double> sigma_;
   std::vector<Eigen::Vector3f> ray_;  // empty without a sensor
   std::vector<std::uint8_t> flags_;
@@ -129,6 +136,21 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
     scratch.emplace_back(static_cast<float>(rms / noise.sigma(sv)), graph.pointCount(sv));
   }
   s.normalizedRms = weightedQuantile(scratch, 1, 2);
+  // A model's surfaces (no sensor: the noise measured from the data) may also be flat at their own scale: merged
+  // scans and fused reconstructions are warped by millimetres over metres — more than their local noise, far less
+  // than any curved object bends. Such a surface is a plane when the same median RMS, in metres, is at most
+  // kFlatShare of its narrower extent (√(12 λ₂), the width of a rectangle of the fit's in-plane spread): a floor
+  // 2 m wide within 2 cm of its plane; the visible half of a cylinder departs from its plane by about 0.3 r, 10 %
+  // of its width.
+  bool flatAtItsScale = false;
+  if (!noise.sensor()) {
+    constexpr double kFlatShare = 0.01;
+    scratch.clear();
+    for (std::uint32_t sv : s.supervoxels)
+      scratch.emplace_back(std::sqrt(noise.meanSquaredDistance(sv, plane)), graph.pointCount(sv));
+    const double width = std::sqrt(12.0 * double(std::max(0.0f, s.fit.eigenvalues.y())));
+    flatAtItsScale = double(weightedQuantile(scratch, 1, 2)) <= kFlatShare * width;
+  }
 
   // The 90th percentile of the supervoxel normals' angles to the plane, each supervoxel weighted by its points:
   // slivers at depth edges have few points and noisy normals, and must not make a wall "curved". Left out: the
@@ -150,7 +172,8 @@ void classify(const SupervoxelGraph& graph, const core::RefineParams& params, co
   s.normalSpreadDeg =
       scratch.empty() ? 0.0f : float(core::radToDeg(std::atan(std::sqrt(double(weightedQuantile(scratch, 9, 10))))));
 
-  const bool flat = s.normalizedRms <= params.planeRmsSigmas && s.normalSpreadDeg <= params.planeNormalSpreadDeg;
+  const bool flat = (s.normalizedRms <= params.planeRmsSigmas || flatAtItsScale) &&
+                    s.normalSpreadDeg <= params.planeNormalSpreadDeg;
   s.type = flat ? core::SurfaceType::Plane : core::SurfaceType::Curved;
 }
 
@@ -390,7 +413,31 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   }
 
   const NoiseAt sigmaAt(cloud, params);
-  const SupervoxelNoise noise(graph, sigmaAt, cloud.sensorOrigin());
+  // The noise: the sensor's model, a fixed σ, or measured from the data (noise.h; once per graph, by the pipeline,
+  // or here for a graph that came without it).
+  const bool measure = !cloud.sensorOrigin() && !(params.noiseSigma > 0.0f);
+  MeasuredNoise measuredHere;
+  if (measure && graph.measuredSigma.size() != graph.size()) measuredHere = measureNoise(graph, kNoiseBlock);
+  const std::vector<float>& measured =
+      !measure ? measuredHere.sigma : (graph.measuredSigma.size() == graph.size() ? graph.measuredSigma : measuredHere.sigma);
+  const SupervoxelNoise noise(graph, sigmaAt, cloud.sensorOrigin(), measured);
+  out.noise.source = cloud.sensorOrigin() ? "sensor" : (measure ? "measured" : "fixed");
+  {
+    std::vector<std::pair<float, std::uint32_t>> q;
+    for (std::size_t i = 0; i < graph.size(); ++i) q.emplace_back(float(noise.sigma(i)), graph.pointCount(i));
+    std::vector<std::pair<float, std::uint32_t>> copy = q;
+    out.noise.p10 = weightedQuantile(copy, 1, 10);
+    copy = q;
+    out.noise.median = weightedQuantile(copy, 1, 2);
+    out.noise.p90 = weightedQuantile(q, 9, 10);
+  }
+  // σ where a surface's centroid is: the sensor's there, or its supervoxels' median measured σ, by points.
+  const auto surfaceSigma = [&](const RefinedSurface& s) {
+    if (measured.empty()) return sigmaAt(s.fit.centroid);
+    std::vector<std::pair<float, std::uint32_t>> v;
+    for (std::uint32_t sv : s.supervoxels) v.emplace_back(measured[sv], graph.pointCount(sv));
+    return double(weightedQuantile(v, 1, 2));
+  };
   std::vector<std::pair<float, std::uint32_t>> scratch;
 
   // 2. Surfaces that hold a plane and something else: split (PlaneSplitter), the pieces appended and split in
@@ -398,7 +445,7 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   // where the noise is the sensor's, known: a prebuilt model's σ is a guess (noiseSigma), and on the built-in rooms
   // taken as models, whose far walls are noisier than it, splitting cut surfaces apart (Hoover 32 of 38 instead of
   // 34 in OctreeSupervoxels.OnBuiltinModelsFindAsManyRegionsAsVccs).
-  if (cloud.sensorOrigin()) {
+  if (cloud.sensorOrigin() || measure) {
     PlaneSplitter splitter(graph, noise);
     for (std::size_t i = 0; i < surfaces.size(); ++i) {
       auto pieces = splitter.split(surfaces[i].supervoxels);
@@ -509,7 +556,7 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
         if (std::abs(sp.signedDistance(g.fit.centroid)) > params.mergeDistance) continue;
         const core::Moments local = nearestPart(graph, g.supervoxels, s.fit.centroid, s.fit.count, nearScratch);
         const core::Plane lp = local.pca().plane();
-        if (double(std::abs(lp.signedDistance(s.fit.centroid))) > kMergeSigmas * sigmaAt(s.fit.centroid)) continue;
+        if (double(std::abs(lp.signedDistance(s.fit.centroid))) > kMergeSigmas * surfaceSigma(s)) continue;
         if (!gapIsCovered(gi, i, gp)) continue;
         g.supervoxels.insert(g.supervoxels.end(), s.supervoxels.begin(), s.supervoxels.end());
         groupOf[i] = static_cast<std::uint32_t>(gi);

@@ -166,6 +166,37 @@ TEST(OctreeSupervoxels, OnBuiltinModelsFindAsManyRegionsAsVccs) {
   EXPECT_GE(f1[0], f1[1]);
 }
 
+// A lidar's floor far from it: scan lines 6 cm apart, a point every 5 mm along each, 2 mm of noise, beside a wall
+// sampled densely (1 cm). Lines 6 cm apart share no 2 cm subcube with their neighbours, so with 8 cm cells alone
+// every line was a row of supervoxels touching nothing else, and the floor no surface; the octree's second level
+// takes the sparse region in cells of 32 cm (8 cm subcubes, which the lines cross). The wall is one plane, whole;
+// the floor one plane, but for the band of it that shares 32 cm regions with the wall (Build::deferSparse: those
+// stay at the first level), 0.37 m of its 3 m: its IoU at least 1 − 0.37 / 3 = 0.877, less a little.
+TEST(OctreeSupervoxels, ScanLinesFarApartStillMakeOneFloor) {
+  core::Rng rng(5);
+  std::vector<Eigen::Vector3f> pts;
+  std::vector<std::uint32_t> truth;
+  for (double y = 0.0; y <= 3.0; y += 0.06)
+    for (double x = 0.0; x <= 3.0; x += 0.005)
+      pts.emplace_back(float(x), float(y), float(0.002 * rng.normal())), truth.push_back(1);
+  for (double y = 0.0; y <= 3.0; y += 0.01)
+    for (double z = 0.05; z <= 2.0; z += 0.01)
+      pts.emplace_back(float(-0.05 + 0.002 * rng.normal()), float(y), float(z)), truth.push_back(2);
+  core::Cloud c = unorganized(std::move(pts));
+  auto seg = detectSurfaces(c, core::DetectParams{});
+  ASSERT_TRUE(seg.ok()) << seg.error().message;
+  const eval::EvalReport r = eval::evaluate(truth, seg->labels, eval::EvalOptions{0.8, 0.75, 0});
+  ASSERT_EQ(r.regions.size(), 2u);
+  for (const auto& g : r.regions) {
+    std::printf("truth %u: best IoU %.3f\n", g.label, g.bestIou);
+    ASSERT_GT(g.bestMachine, 0u);
+    EXPECT_EQ(seg->surfaces[g.bestMachine - 1].type, core::SurfaceType::Plane) << "truth " << g.label;
+    EXPECT_GE(g.bestIou, g.label == 1 ? 0.85 : 0.99) << "truth " << g.label;
+  }
+  // Two surfaces, not one bent over the seam.
+  EXPECT_NE(r.regions[0].bestMachine, r.regions[1].bestMachine);
+}
+
 TEST(OctreeSupervoxels, SayWhatIsWrong) {
   auto none = makeFastBuilder()->build(unorganized({core::missingPoint(), core::missingPoint()}), {}, core::Progress());
   ASSERT_FALSE(none.ok());

@@ -59,7 +59,9 @@ struct RefineParams {
   float planeRmsSigmas = 2.0f;
   float planeNormalSpreadDeg = 35.0f;
   DepthNoise noise;                // σ(depth) for camera clouds
-  float noiseSigma = 0.005f;       // σ in m for clouds without a sensor (prebuilt models)
+  // σ in m for clouds without a sensor (prebuilt models); 0, the default: measured from the data, per region
+  // (segment/noise.h).
+  float noiseSigma = 0.005f;
   bool operator==(const RefineParams&) const = default;
 };
 

@@ -14,6 +14,14 @@ struct StageTiming {
   double ms = 0.0;    // wall-clock milliseconds
 };
 
+// The noise the plane test and recombination measured against: the sensor's model (σ grows with the range), a
+// fixed σ (RefineParams::noiseSigma), or measured from the data; σ's 10th, 50th and 90th percentiles over the
+// supervoxels' points, at each one's centroid (along the ray, for a sensor).
+struct NoiseStats {
+  std::string source;  // "sensor", "fixed" or "measured"
+  float p10 = 0.0f, median = 0.0f, p90 = 0.0f;  // m
+};
+
 struct SegmentationStats {
   std::uint32_t supervoxels = 0;
   std::uint32_t adjacencyEdges = 0;   // undirected
@@ -21,6 +29,7 @@ struct SegmentationStats {
   std::uint32_t noiseCandidates = 0;  // candidates removed as noise
   std::uint32_t recombined = 0;       // planes merged into another by planar recombination
   std::uint64_t criterionTests = 0;   // evaluations of equation (1)/(2): bounded by 2·edges, whatever μ is
+  NoiseStats noise;
 };
 
 struct Segmentation {

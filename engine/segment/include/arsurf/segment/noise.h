@@ -8,6 +8,7 @@
 
 #include "arsurf/core/cloud.h"
 #include "arsurf/core/params.h"
+#include "arsurf/segment/supervoxel_graph.h"
 
 namespace arsurf::segment {
 
@@ -36,5 +37,19 @@ class NoiseAt {
   double fixed_;
   std::optional<Eigen::Vector3f> origin_;
 };
+
+// The noise of a cloud without a sensor model (a prebuilt model, merged scans, a reconstruction), measured from
+// the data where RefineParams::noiseSigma is 0 (the default): each supervoxel's RMS distance of its points to
+// their own plane, and per region — blocks of `block` metres (4 seed cells), each with its 26 neighbours — the lower
+// quartile of those residuals, by points. Measured at the supervoxels' scale, the scale at which the plane test
+// compares supervoxels with a surface's plane: a fused reconstruction warped by millimetres over centimetres, or
+// merged scans offset by their registration, read as noisier than a single scan's points do, and must. A laser's
+// σ, the same at every range, and one that grows with the range (a lidar whose spots widen) are both what their
+// regions read. Regions of fewer than 6 measured supervoxels take the cloud's lower quartile.
+struct MeasuredNoise {
+  std::vector<float> sigma;              // per supervoxel, m
+  float p10 = 0.0f, median = 0.0f, p90 = 0.0f;  // of σ over the points, m
+};
+MeasuredNoise measureNoise(const SupervoxelGraph& graph, double block);
 
 }  // namespace arsurf::segment

@@ -7,6 +7,7 @@
 #include "arsurf/core/cloud.h"
 #include "arsurf/core/geometry.h"
 #include "arsurf/core/params.h"
+#include "arsurf/core/segmentation.h"
 #include "arsurf/core/surface.h"
 #include "arsurf/segment/growing.h"
 #include "arsurf/segment/supervoxel_graph.h"
@@ -26,6 +27,7 @@ struct RefinementResult {
   std::vector<RefinedSurface> surfaces;   // largest (most points) first
   std::uint32_t noiseCandidates = 0;
   std::uint32_t recombined = 0;           // planes merged into another plane
+  core::NoiseStats noise;                 // the noise it measured against
 };
 
 RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const GrowingResult& grown,

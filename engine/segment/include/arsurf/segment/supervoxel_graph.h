@@ -29,6 +29,13 @@ struct SupervoxelGraph {
   // The points of a full-sized supervoxel, for builders whose supervoxels are not of one size (the fast builder's
   // quadtree: a full cell); 0 when every supervoxel counts as one (VCCS). See supervoxelCount().
   double nominalPoints = 0.0;
+  // Per supervoxel, the points of a full one where that differs between supervoxels (the octree builder's coarser
+  // levels, for sparse parts of a scan); empty: nominalPoints for every one.
+  std::vector<float> fullPoints;
+  // Per supervoxel, the noise σ measured from the data (measureNoise, noise.h) for clouds without a sensor model;
+  // empty: not measured (refinement measures it itself when it needs it).
+  std::vector<float> measuredSigma;
+  float measuredSigmaP10 = 0.0f, measuredSigmaMedian = 0.0f, measuredSigmaP90 = 0.0f;  // over the points, m
 
   std::size_t size() const { return centroids.size(); }
   std::uint32_t pointCount(std::size_t i) const { return pointOffsets[i + 1] - pointOffsets[i]; }
@@ -42,7 +49,8 @@ struct SupervoxelGraph {
   // How many supervoxels supervoxel i counts for in size rules (refinement's noise removal): 1, or with a nominal
   // size, the share of a full one its points fill (at most 1), so that four quarter cells count as one cell.
   double supervoxelCount(std::size_t i) const {
-    return nominalPoints > 0.0 ? std::min(1.0, double(pointCount(i)) / nominalPoints) : 1.0;
+    const double full = fullPoints.empty() ? nominalPoints : double(fullPoints[i]);
+    return full > 0.0 ? std::min(1.0, double(pointCount(i)) / full) : 1.0;
   }
 };
 
