@@ -74,7 +74,7 @@ void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args,
       ->capture_default_str();
   cmd.add_option("--plane-spread", r.planeNormalSpreadDeg, "plane test: max spread of supervoxel normals, degrees")
       ->capture_default_str();
-  cmd.add_option("--noise-sigma", r.noiseSigma, "σ (m) for clouds without a sensor (prebuilt models); 0: measured from the data, per region")
+  cmd.add_option("--noise-sigma", r.noiseSigma, "least σ (m) for clouds without a sensor (prebuilt models), whose σ is measured from the data; 0: as measured")
       ->capture_default_str();
   cmd.add_option("--up", up, "\"up\" as x,y,z (default: the cloud's own, else the sensor's -y, else +z)");
   cmd.add_option("--threads", o.params.describe.threads,

@@ -732,8 +732,9 @@ struct Viewer::State {
         if (ImGui::Selectable(label, isSelected(s.id) || hovered == s.id, ImGuiSelectableFlags_SpanAllColumns))
           select(isSelected(s.id) && !ImGui::GetIO().KeyCtrl ? 0 : s.id, ImGui::GetIO().KeyCtrl);
         if (ImGui::IsItemHovered())
-          ImGui::SetTooltip("centroid %s m\nrms %.1f mm, %u supervoxels", formatVector(s.centroid).c_str(),
-                            double(s.rms) * 1000.0, s.supervoxelCount);
+          ImGui::SetTooltip("centroid %s m\nrms %.1f mm against a noise sigma of %.1f mm, %u supervoxels",
+                            formatVector(s.centroid).c_str(), double(s.rms) * 1000.0, double(s.noiseSigma) * 1000.0,
+                            s.supervoxelCount);
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(std::string(core::toString(s.type)).c_str());
         ImGui::TableNextColumn();

@@ -40,7 +40,7 @@ std::optional<std::string> validate(const DetectParams& p) {
            range("merge distance", r.mergeDistance, 0.0, 100.0, " m"),
            positive("plane RMS sigmas", r.planeRmsSigmas, 1e3, ""),
            range("plane normal spread", r.planeNormalSpreadDeg, 0.0, 90.0, " degrees"),
-           range("noise sigma", r.noiseSigma, 0.0, 10.0, " m (0: measured from the data)"),
+           range("noise sigma", r.noiseSigma, 0.0, 10.0, " m"),
            range("orientation tolerance", p.describe.orientationToleranceDeg, 0.0, 45.0, " degrees"),
            range("threads", double(p.describe.threads), 1.0, 8.0, ""),
        }) {

@@ -77,6 +77,7 @@ std::string surfacesJson(const DetectionInfo& info, const core::DetectParams& pa
               {"normal", vec<3>(s.normal)},
               {"plane", s.type == core::SurfaceType::Plane ? vec<4>(s.plane) : json(nullptr)},
               {"rms", num(s.rms)},
+              {"noise_sigma", num(s.noiseSigma)},
               {"curvature", num(s.curvature)},
               {"area", num(s.area)},
               {"extent", vec<3>(s.extent)},
@@ -84,6 +85,8 @@ std::string surfacesJson(const DetectionInfo& info, const core::DetectParams& pa
     if (s.kind != core::SurfaceKind::Unset) j["kind"] = core::toString(s.kind);  // set by a user in the viewer
     surfaces.push_back(std::move(j));
   }
+  json cells = json::array();
+  for (const auto& [side, points] : seg.stats.cells) cells.push_back({{"side_m", num(side)}, {"points", points}});
   json timings = json::object();
   for (const auto& t : seg.timings) timings[t.stage] = t.ms;
   timings["total"] = seg.totalMs();
@@ -106,7 +109,8 @@ std::string surfacesJson(const DetectionInfo& info, const core::DetectParams& pa
          {{"source", seg.stats.noise.source},
           {"sigma_p10_m", num(seg.stats.noise.p10)},
           {"sigma_median_m", num(seg.stats.noise.median)},
-          {"sigma_p90_m", num(seg.stats.noise.p90)}}}}},
+          {"sigma_p90_m", num(seg.stats.noise.p90)}}},
+        {"octree_cells", cells}}},
       {"timings_ms", timings},
       {"surfaces", surfaces},
   };

@@ -332,6 +332,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     s.normal = core::orientToward(r.fit.normal, r.fit.centroid, facing);
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = r.fit.rms();
+    s.noiseSigma = r.sigma;
     s.curvature = curvWeight[k + 1] > 0.0 ? static_cast<float>(std::abs(curvSum[k + 1] / curvWeight[k + 1]))
                                    : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
     s.area = static_cast<float>(area[k + 1]);
@@ -415,6 +416,7 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     s.key = given[l - 1].key ? given[l - 1].key : s.id;
     s.kind = given[l - 1].kind;
     s.type = given[l - 1].type;
+    s.noiseSigma = given[l - 1].noiseSigma;
     if (moments[l].empty()) continue;
     fits[l] = moments[l].pca();
     s.pointCount = static_cast<std::uint32_t>(fits[l].count);

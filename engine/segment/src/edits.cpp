@@ -43,7 +43,7 @@ core::Result<core::Segmentation> applyEdit(const core::Cloud& cloud, const Super
   std::vector<LabelledSurface> given(n + 1);  // by old id, then the split part at n + 1
   std::uint32_t maxKey = 0;
   for (const auto& s : seg.surfaces) {
-    given[s.id - 1] = {s.type, s.key ? s.key : s.id, s.kind};
+    given[s.id - 1] = {s.type, s.key ? s.key : s.id, s.kind, s.noiseSigma};
     maxKey = std::max(maxKey, s.key ? s.key : s.id);
   }
   bool hasSplit = false;
@@ -71,7 +71,7 @@ core::Result<core::Segmentation> applyEdit(const core::Cloud& cloud, const Super
       if (moved == 0) return core::makeError(describe(edit) + ": the selection holds none of the surface's points");
       if (moved == seg.surfaces[id - 1].pointCount)
         return core::makeError(describe(edit) + ": the selection holds all of the surface's points");
-      given[n] = {seg.surfaces[id - 1].type, maxKey + 1, core::SurfaceKind::Unset};
+      given[n] = {seg.surfaces[id - 1].type, maxKey + 1, core::SurfaceKind::Unset, seg.surfaces[id - 1].noiseSigma};
       hasSplit = true;
       break;
     }

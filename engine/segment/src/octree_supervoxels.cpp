@@ -158,6 +158,8 @@ struct Levels {
   std::vector<float> full;  // per supervoxel: the points of a full one at its level (SupervoxelGraph::fullPoints)
   Edges edges;
   double nominal = 0.0;     // the finest level's full supervoxel
+  std::size_t assigned = 0;  // points with a supervoxel
+  std::vector<std::pair<float, std::uint32_t>> levels;  // SupervoxelGraph::levels
 };
 
 // One level's state. Every point is read three times: for the bounds, for its subcube's sums, and for its
@@ -333,7 +335,7 @@ class Build {
     for (auto& o : subOwner_)
       if (o >= 0) o += first;
     for (std::size_t i = 0; i < subOf_.size(); ++i)
-      if (subOf_[i] != kNoCell && subOwner_[subOf_[i]] >= 0) out.assignment[i] = subOwner_[subOf_[i]];
+      if (subOf_[i] != kNoCell && subOwner_[subOf_[i]] >= 0) out.assignment[i] = subOwner_[subOf_[i]], ++out.assigned;
     for (auto [x, y] : edges_) out.edges.emplace_back(x + std::uint32_t(first), y + std::uint32_t(first));
     out.full.insert(out.full.end(), moments_.size(), float(nominal));
     out.moments.insert(out.moments.end(), moments_.begin(), moments_.end());
@@ -549,7 +551,9 @@ core::Result<SupervoxelGraph> buildOctreeSupervoxels(const core::Cloud& cloud, c
     }
     if (!b.partition(progress)) return core::makeError("cancelled");
     b.connect();
+    const std::size_t before = out.assigned;
     b.absorbInto(out);
+    out.levels.emplace_back(float(side), std::uint32_t(out.assigned - before));
     if (level + 1 == kLevels || std::find(next.begin(), next.end(), 1) == next.end()) break;
     active.swap(next);
   }
@@ -562,6 +566,7 @@ core::Result<SupervoxelGraph> buildOctreeSupervoxels(const core::Cloud& cloud, c
   listPoints(g, out.moments.size());
   g.moments = std::move(out.moments);
   g.nominalPoints = out.nominal;
+  g.levels = std::move(out.levels);
   if (levels.size() > 1) g.fullPoints = std::move(out.full);
   finishSupervoxelGraph(cloud, g, std::move(out.edges));
   progress.report("supervoxels", 1.0f);

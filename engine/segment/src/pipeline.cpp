@@ -117,6 +117,7 @@ core::Status Pipeline::updateStages(const core::Progress& progress) {
     seg->stats.noiseCandidates = refine_.out->noiseCandidates;
     seg->stats.recombined = refine_.out->recombined;
     seg->stats.noise = refine_.out->noise;
+    seg->stats.cells = graph_.out->levels;
     seg->seed = grow_.params.seed;
     seg->timings = {{"supervoxels", graph_.ms}, {"growing", grow_.ms}, {"refinement", refine_.ms},
                     {"description", describe_.ms}};

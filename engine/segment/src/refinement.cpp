@@ -413,15 +413,16 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   }
 
   const NoiseAt sigmaAt(cloud, params);
-  // The noise: the sensor's model, a fixed σ, or measured from the data (noise.h; once per graph, by the pipeline,
-  // or here for a graph that came without it).
-  const bool measure = !cloud.sensorOrigin() && !(params.noiseSigma > 0.0f);
+  // The noise: the sensor's model, or for a cloud without one the σ measured from the data (noise.h; once per
+  // graph, by the pipeline, or here for a graph that came without it), never under noiseSigma.
+  const bool measure = !cloud.sensorOrigin();
   MeasuredNoise measuredHere;
   if (measure && graph.measuredSigma.size() != graph.size()) measuredHere = measureNoise(graph, kNoiseBlock);
-  const std::vector<float>& measured =
+  std::vector<float> measured =
       !measure ? measuredHere.sigma : (graph.measuredSigma.size() == graph.size() ? graph.measuredSigma : measuredHere.sigma);
+  for (float& x : measured) x = std::max(x, params.noiseSigma);
   const SupervoxelNoise noise(graph, sigmaAt, cloud.sensorOrigin(), measured);
-  out.noise.source = cloud.sensorOrigin() ? "sensor" : (measure ? "measured" : "fixed");
+  out.noise.source = cloud.sensorOrigin() ? "sensor" : "measured";
   {
     std::vector<std::pair<float, std::uint32_t>> q;
     for (std::size_t i = 0; i < graph.size(); ++i) q.emplace_back(float(noise.sigma(i)), graph.pointCount(i));
@@ -441,11 +442,11 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   std::vector<std::pair<float, std::uint32_t>> scratch;
 
   // 2. Surfaces that hold a plane and something else: split (PlaneSplitter), the pieces appended and split in
-  // their turn. Rest pieces too small to be a surface (slivers at the plane's border) stay with the plane. Only
-  // where the noise is the sensor's, known: a prebuilt model's σ is a guess (noiseSigma), and on the built-in rooms
-  // taken as models, whose far walls are noisier than it, splitting cut surfaces apart (Hoover 32 of 38 instead of
-  // 34 in OctreeSupervoxels.OnBuiltinModelsFindAsManyRegionsAsVccs).
-  if (cloud.sensorOrigin() || measure) {
+  // their turn. Rest pieces too small to be a surface (slivers at the plane's border) stay with the plane. Where the
+  // noise is known: the sensor's, or measured from the data (with a fixed σ of 5 mm, the built-in rooms taken as
+  // models, whose far walls are noisier than it, were cut apart: Hoover 32 of 38 instead of 34 in
+  // OctreeSupervoxels.OnBuiltinModels...; measured, VCCS's supervoxels find all 38).
+  {
     PlaneSplitter splitter(graph, noise);
     for (std::size_t i = 0; i < surfaces.size(); ++i) {
       auto pieces = splitter.split(surfaces[i].supervoxels);
@@ -585,6 +586,11 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   // Largest first, so that surface 1 is the biggest.
   std::stable_sort(merged.begin(), merged.end(),
                    [](const RefinedSurface& a, const RefinedSurface& b) { return a.fit.count > b.fit.count; });
+  for (RefinedSurface& s : merged) {
+    scratch.clear();
+    for (std::uint32_t sv : s.supervoxels) scratch.emplace_back(float(noise.sigma(sv)), graph.pointCount(sv));
+    s.sigma = weightedQuantile(scratch, 1, 2);
+  }
   out.labelOf.assign(graph.size(), 0);
   for (std::size_t k = 0; k < merged.size(); ++k)
     for (std::uint32_t sv : merged[k].supervoxels) out.labelOf[sv] = static_cast<std::uint32_t>(k + 1);

@@ -30,7 +30,8 @@ TEST(Models, AScanWhoseDensityFallsWithRangeIsSurfacesNotNoise) {
   const double share = double(on) / double(valid);
   std::printf("pcl_room_scan1: %.1f %% of %zu points on %zu surfaces\n", 100.0 * share, valid, seg->surfaces.size());
   EXPECT_GE(share, 0.90);
-  EXPECT_EQ(seg->stats.noise.source, "fixed");  // a model without a sensor, at the default σ
+  EXPECT_EQ(seg->stats.noise.source, "measured");  // a model without a sensor
+  EXPECT_GE(seg->stats.noise.median, 0.005f);       // never under the default's least σ
 }
 
 }  // namespace

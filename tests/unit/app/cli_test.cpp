@@ -320,8 +320,8 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
   EXPECT_EQ(j["surfaces"].size(), seg->surfaces.size());
   int planes = 0, curved = 0;
   for (const auto& s : j["surfaces"]) {
-    for (const char* key : {"id", "type", "points", "supervoxels", "centroid", "normal", "plane", "rms", "curvature",
-                            "area", "extent", "orientation"})
+    for (const char* key : {"id", "type", "points", "supervoxels", "centroid", "normal", "plane", "rms", "noise_sigma",
+                            "curvature", "area", "extent", "orientation"})
       EXPECT_TRUE(s.contains(key)) << "surface record lacks \"" << key << "\": " << s.dump();
     if (!s.contains("id") || !s.contains("points") || !s.contains("type")) continue;
     // A record's point count is the number of points carrying its id as label (core/surface.h).
@@ -337,6 +337,16 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
     EXPECT_TRUE(j["timings_ms"].contains(stage)) << "timings_ms lacks " << stage << ": " << j["timings_ms"].dump();
   ASSERT_TRUE(j.contains("seed"));
   EXPECT_EQ(j["seed"].get<std::uint64_t>(), arsurf::core::GrowingParams{}.seed);
+  // The noise the plane test used: a frame's is its sensor's, σ(z) = 1.2 mm + 1.9 mm·(z − 0.4)², so between
+  // 1.2 mm and the 5 m far end's 41 mm, each quantile above the one before.
+  ASSERT_TRUE(j.contains("stats") && j["stats"].contains("noise")) << j.dump();
+  const auto& noise = j["stats"]["noise"];
+  EXPECT_EQ(noise["source"], "sensor");
+  EXPECT_GE(noise["sigma_p10_m"].get<double>(), 0.0012);
+  EXPECT_LE(noise["sigma_p10_m"].get<double>(), noise["sigma_median_m"].get<double>());
+  EXPECT_LE(noise["sigma_median_m"].get<double>(), noise["sigma_p90_m"].get<double>());
+  EXPECT_LE(noise["sigma_p90_m"].get<double>(), 0.041);
+  EXPECT_TRUE(j["stats"]["octree_cells"].empty());  // a frame: image cells, not the octree
 
   // Written through a temporary file and a rename (io::writeAtomically): nothing else is left in the folder.
   EXPECT_EQ(listFolder(out_), (std::set<std::string>{"X.ply", "X.json"}));
@@ -948,5 +958,39 @@ TEST_F(CliTest, DetectJsonNamesTheSupervoxelBuilderThatRan) {
     const CliRun r = run({"detect", kRoomInput, "--supervoxels", builder, "--json", json.string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(readAll(json))["supervoxel_builder"], builder);
+  }
+}
+
+// A prebuilt model (a floor 2 m square below the origin, a point every 1 cm, ±1 mm of regular relief: no camera
+// sees it as an image): the JSON says which noise the plane test used — measured, and not under --noise-sigma's
+// 5 mm by default; with --noise-sigma 0 as measured, under 1 mm (the relief's RMS is 0.82 mm) — and the octree's
+// cells, the first of 8 cm, whose points add up to at most the valid points.
+TEST_F(CliTest, DetectJsonOfAModelSaysItsNoiseAndCells) {
+  const fs::path pcd = in_ / "floor.pcd";
+  {
+    std::ofstream f(pcd);
+    f << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 40000\nHEIGHT 1\n"
+         "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 40000\nDATA ascii\n";
+    for (int i = 0; i < 200; ++i)
+      for (int k = 0; k < 200; ++k) f << 0.01 * i << ' ' << 0.01 * k << ' ' << -1.0 + 0.001 * ((i + 2 * k) % 3 - 1) << '\n';
+  }
+  for (const std::string sigma : {"0.005", "0"}) {
+    const fs::path json = out_ / ("model" + sigma + ".json");
+    const CliRun r = run({"detect", pcd.string(), "--noise-sigma", sigma, "--json", json.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(readAll(json));
+    const auto& noise = j["stats"]["noise"];
+    if (sigma == "0") {
+      EXPECT_LT(noise["sigma_median_m"].get<double>(), 0.001) << noise.dump();
+    }
+    EXPECT_EQ(noise["source"], "measured") << noise.dump();
+    if (sigma != "0") {
+      EXPECT_NEAR(noise["sigma_median_m"].get<double>(), 0.005, 1e-6);
+    }
+    std::uint64_t onCells = 0;
+    for (const auto& c : j["stats"]["octree_cells"]) onCells += c["points"].get<std::uint64_t>();
+    EXPECT_GT(onCells, 0u);
+    EXPECT_LE(onCells, j["valid_points"].get<std::uint64_t>());
+    EXPECT_NEAR(j["stats"]["octree_cells"][0]["side_m"].get<double>(), 0.08, 1e-6);
   }
 }

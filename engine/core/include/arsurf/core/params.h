@@ -59,8 +59,10 @@ struct RefineParams {
   float planeRmsSigmas = 2.0f;
   float planeNormalSpreadDeg = 35.0f;
   DepthNoise noise;                // σ(depth) for camera clouds
-  // σ in m for clouds without a sensor (prebuilt models); 0, the default: measured from the data, per region
-  // (segment/noise.h).
+  // Clouds without a sensor (prebuilt models): their noise is measured from the data, per region
+  // (segment/noise.h), and never taken under this σ (m). 5 mm: a surface within 5 mm of its plane is flat enough
+  // to stand a model on, whatever finer noise the scanner has; on the generated laser models (σ = 2 mm) a floor of
+  // 5 mm types 216 of 217 planes right, measured alone 215 (arsurf_score). 0: as measured.
   float noiseSigma = 0.005f;
   bool operator==(const RefineParams&) const = default;
 };

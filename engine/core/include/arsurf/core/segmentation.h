@@ -14,11 +14,11 @@ struct StageTiming {
   double ms = 0.0;    // wall-clock milliseconds
 };
 
-// The noise the plane test and recombination measured against: the sensor's model (σ grows with the range), a
-// fixed σ (RefineParams::noiseSigma), or measured from the data; σ's 10th, 50th and 90th percentiles over the
-// supervoxels' points, at each one's centroid (along the ray, for a sensor).
+// The noise the plane test and recombination measured against: the sensor's model (σ grows with the range), or
+// measured from the data (at least RefineParams::noiseSigma); σ's 10th, 50th and 90th percentiles over the
+// supervoxels' points, at each one's centroid.
 struct NoiseStats {
-  std::string source;  // "sensor", "fixed" or "measured"
+  std::string source;  // "sensor" or "measured"
   float p10 = 0.0f, median = 0.0f, p90 = 0.0f;  // m
 };
 
@@ -30,6 +30,10 @@ struct SegmentationStats {
   std::uint32_t recombined = 0;       // planes merged into another by planar recombination
   std::uint64_t criterionTests = 0;   // evaluations of equation (1)/(2): bounded by 2·edges, whatever μ is
   NoiseStats noise;
+  // The cells the fast builder's octree used on a cloud that is not a frame: each level's side (m) and the points
+  // its supervoxels took (the first level's cells are seedResolution, the next four times as wide where the
+  // first's are too sparse); empty for frames and VCCS.
+  std::vector<std::pair<float, std::uint32_t>> cells;
 };
 
 struct Segmentation {

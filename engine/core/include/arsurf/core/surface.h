@@ -29,6 +29,9 @@ struct Surface {
   Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();   // unit, of the least-squares plane, toward the sensor
   Eigen::Vector4f plane = Eigen::Vector4f::Zero();     // (a, b, c, d), a·x + b·y + c·z + d = 0; planes only
   float rms = 0.0f;        // m, RMS distance of the points to the least-squares plane
+  // m, the noise σ its plane test measured it against: its supervoxels' median σ, by points (the sensor's at their
+  // range, the fixed σ, or the σ measured from the data; RefineParams::noiseSigma)
+  float noiseSigma = 0.0f;
   float curvature = 0.0f;  // 1/m, |mean of (n_j − n_i)·(c_j − c_i)/|c_j − c_i|²| over its supervoxel adjacencies
   float area = 0.0f;       // m²
   Eigen::Vector3f extent = Eigen::Vector3f::Zero();  // m, along the principal axes, largest first

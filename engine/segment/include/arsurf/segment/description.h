@@ -27,6 +27,7 @@ struct LabelledSurface {
   core::SurfaceType type = core::SurfaceType::Plane;
   std::uint32_t key = 0;
   core::SurfaceKind kind = core::SurfaceKind::Unset;
+  float noiseSigma = 0.0f;  // m, as detected (Surface::noiseSigma); a merge keeps the target's
 };
 
 // Surface records for point labels that need not follow the supervoxels (after a user's edits): out.labels holds

@@ -12,8 +12,9 @@
 
 namespace arsurf::segment {
 
-// The sensor's depth noise at the point's range for clouds from a sensor (σ(z), RefineParams::noise), a fixed σ for
-// prebuilt models (RefineParams::noiseSigma). A value: copies what it needs of the cloud and the params.
+// The sensor's depth noise at the point's range for clouds from a sensor (σ(z), RefineParams::noise); for prebuilt
+// models the least σ (RefineParams::noiseSigma), where refinement has no measured σ (measureNoise) at hand. A
+// value: copies what it needs of the cloud and the params.
 class NoiseAt {
  public:
   NoiseAt(const core::Cloud& cloud, const core::RefineParams& p)
@@ -39,7 +40,8 @@ class NoiseAt {
 };
 
 // The noise of a cloud without a sensor model (a prebuilt model, merged scans, a reconstruction), measured from
-// the data where RefineParams::noiseSigma is 0 (the default): each supervoxel's RMS distance of its points to
+// the data, never under RefineParams::noiseSigma (5 mm by default: a surface within 5 mm of its plane is flat
+// enough to stand a model on, whatever finer noise the scanner has): each supervoxel's RMS distance of its points to
 // their own plane, and per region — blocks of `block` metres (4 seed cells), each with its 26 neighbours — the lower
 // quartile of those residuals, by points. Measured at the supervoxels' scale, the scale at which the plane test
 // compares supervoxels with a surface's plane: a fused reconstruction warped by millimetres over centimetres, or

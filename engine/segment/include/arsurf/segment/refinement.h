@@ -19,6 +19,7 @@ struct RefinedSurface {
   core::PcaFit fit;                      // least-squares plane of the surface's points
   float normalizedRms = 0.0f;            // point-weighted median over supervoxels of RMS distance to the plane / σ
   float normalSpreadDeg = 0.0f;          // point-weighted 90th percentile angle, supervoxel normals to the plane normal
+  float sigma = 0.0f;                    // m, its supervoxels' median noise σ, by points
   std::vector<std::uint32_t> supervoxels;
 };
 

@@ -35,6 +35,9 @@ struct SupervoxelGraph {
   // Per supervoxel, the noise σ measured from the data (measureNoise, noise.h) for clouds without a sensor model;
   // empty: not measured (refinement measures it itself when it needs it).
   std::vector<float> measuredSigma;
+  // The octree builder's levels: the side of each level's cells (m) and the points its supervoxels took; empty
+  // for the other builders.
+  std::vector<std::pair<float, std::uint32_t>> levels;
   float measuredSigmaP10 = 0.0f, measuredSigmaMedian = 0.0f, measuredSigmaP90 = 0.0f;  // over the points, m
 
   std::size_t size() const { return centroids.size(); }
