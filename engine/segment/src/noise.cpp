@@ -1,11 +1,12 @@
 // The noise of a cloud without a sensor model, measured from its supervoxels (see noise.h).
 #include "arsurf/segment/noise.h"
 
+#include "quantile.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 
 namespace arsurf::segment {
 namespace {
@@ -17,22 +18,8 @@ constexpr std::size_t kMinPerRegion = 6;
 // The lower quartile, by points, of the residuals: in a region that holds a crease or a curved object beside a
 // plane, the supervoxels straddling the crease or bent by the curvature read high, and they are seldom a quarter of
 // the region's points; on a plane every supervoxel reads the noise.
-constexpr double kQuantile = 0.25;
+constexpr std::uint64_t kQuantileNum = 1, kQuantileDen = 4;
 constexpr double kMinSigma = 1e-4;  // 0.1 mm: a floor under synthetic, exact clouds
-
-// The point-weighted q-quantile of (value, weight) pairs; reorders them.
-double weightedQuantile(std::vector<std::pair<float, std::uint32_t>>& v, double q) {
-  std::sort(v.begin(), v.end());
-  std::uint64_t total = 0;
-  for (const auto& e : v) total += e.second;
-  const double target = q * double(total);
-  std::uint64_t acc = 0;
-  for (const auto& e : v) {
-    acc += e.second;
-    if (double(acc) >= target) return double(e.first);
-  }
-  return v.empty() ? 0.0 : double(v.back().first);
-}
 
 std::uint64_t blockKey(std::int64_t x, std::int64_t y, std::int64_t z) {
   constexpr std::int64_t kBias = 1 << 20, kMask = (1 << 21) - 1;
@@ -57,41 +44,51 @@ MeasuredNoise measureNoise(const SupervoxelGraph& g, double block) {
     all.emplace_back(residual[i], n);
   }
   if (all.empty()) return out;
-  const double global = std::max(kMinSigma, weightedQuantile(all, kQuantile));
-  // Blocks of `block` metres, each with its measured supervoxels; a region is a block and its 26 neighbours.
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> blocks;
+  const double global = std::max(kMinSigma, double(weightedQuantile(all, kQuantileNum, kQuantileDen)));
+  // Blocks of `block` metres, each with its measured supervoxels (sorted by block: a block's are one run); a region
+  // is a block and its 26 neighbours, its σ computed once for all the supervoxels of its block.
   std::vector<std::uint64_t> keyOf(m);
   std::vector<std::array<std::int64_t, 3>> cellOf(m);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> byBlock;  // (block, measured supervoxel)
   for (std::size_t i = 0; i < m; ++i) {
     const Eigen::Vector3f& c = g.centroids[i];
     cellOf[i] = {std::int64_t(std::floor(double(c.x()) / block)), std::int64_t(std::floor(double(c.y()) / block)),
                  std::int64_t(std::floor(double(c.z()) / block))};
     keyOf[i] = blockKey(cellOf[i][0], cellOf[i][1], cellOf[i][2]);
-    if (residual[i] >= 0.0f) blocks[keyOf[i]].push_back(std::uint32_t(i));
+    if (residual[i] >= 0.0f) byBlock.emplace_back(keyOf[i], std::uint32_t(i));
   }
-  std::unordered_map<std::uint64_t, float> regionSigma;
+  std::sort(byBlock.begin(), byBlock.end());
+  std::vector<std::uint32_t> order(m);
+  for (std::size_t i = 0; i < m; ++i) order[i] = std::uint32_t(i);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keyOf[a] < keyOf[b]; });
   std::vector<std::pair<float, std::uint32_t>> near;
-  for (std::size_t i = 0; i < m; ++i) {
-    auto [it, added] = regionSigma.try_emplace(keyOf[i], 0.0f);
-    if (added) {
+  float sigma = 0.0f;
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t i = order[k];
+    if (k == 0 || keyOf[i] != keyOf[order[k - 1]]) {  // a new block: its region's σ
       near.clear();
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
-            const auto b = blocks.find(blockKey(cellOf[i][0] + dx, cellOf[i][1] + dy, cellOf[i][2] + dz));
-            if (b == blocks.end()) continue;
-            for (std::uint32_t j : b->second) near.emplace_back(residual[j], g.pointCount(j));
+            const std::uint64_t key = blockKey(cellOf[i][0] + dx, cellOf[i][1] + dy, cellOf[i][2] + dz);
+            auto it = std::lower_bound(byBlock.begin(), byBlock.end(), std::make_pair(key, std::uint32_t(0)));
+            for (; it != byBlock.end() && it->first == key; ++it)
+              near.emplace_back(residual[it->second], g.pointCount(it->second));
           }
-      it->second = float(near.size() >= kMinPerRegion ? std::max(kMinSigma, weightedQuantile(near, kQuantile)) : global);
+      sigma = float(near.size() >= kMinPerRegion
+                        ? std::max(kMinSigma, double(weightedQuantile(near, kQuantileNum, kQuantileDen)))
+                        : global);
     }
-    out.sigma[i] = it->second;
+    out.sigma[i] = sigma;
   }
   // The summary: quantiles of σ over the points.
   std::vector<std::pair<float, std::uint32_t>> bySigma;
   for (std::size_t i = 0; i < m; ++i) bySigma.emplace_back(out.sigma[i], g.pointCount(i));
-  out.p10 = float(weightedQuantile(bySigma, 0.1));
-  out.median = float(weightedQuantile(bySigma, 0.5));
-  out.p90 = float(weightedQuantile(bySigma, 0.9));
+  std::vector<std::pair<float, std::uint32_t>> copy = bySigma;
+  out.p10 = weightedQuantile(copy, 1, 10);
+  copy = bySigma;
+  out.median = weightedQuantile(copy, 1, 2);
+  out.p90 = weightedQuantile(bySigma, 9, 10);
   return out;
 }
 
