@@ -84,11 +84,8 @@ MeasuredNoise measureNoise(const SupervoxelGraph& g, double block) {
   // The summary: quantiles of σ over the points.
   std::vector<std::pair<float, std::uint32_t>> bySigma;
   for (std::size_t i = 0; i < m; ++i) bySigma.emplace_back(out.sigma[i], g.pointCount(i));
-  std::vector<std::pair<float, std::uint32_t>> copy = bySigma;
-  out.p10 = weightedQuantile(copy, 1, 10);
-  copy = bySigma;
-  out.median = weightedQuantile(copy, 1, 2);
-  out.p90 = weightedQuantile(bySigma, 9, 10);
+  const Deciles d = deciles(std::move(bySigma));
+  out.p10 = d.p10, out.median = d.median, out.p90 = d.p90;
   return out;
 }
 

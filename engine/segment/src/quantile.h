@@ -34,4 +34,16 @@ inline float weightedQuantile(std::vector<std::pair<float, std::uint32_t>>& v, s
   }
 }
 
+// The 10th, 50th and 90th point-weighted percentiles of (value, points) pairs.
+struct Deciles {
+  float p10 = 0.0f, median = 0.0f, p90 = 0.0f;
+};
+inline Deciles deciles(std::vector<std::pair<float, std::uint32_t>> v) {
+  Deciles d;
+  d.p10 = weightedQuantile(v, 1, 10);
+  d.median = weightedQuantile(v, 1, 2);
+  d.p90 = weightedQuantile(v, 9, 10);
+  return d;
+}
+
 }  // namespace arsurf::segment

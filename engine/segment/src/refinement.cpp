@@ -49,7 +49,7 @@ class SupervoxelNoise {
   // σ from the sensor's model at each centroid (noise), or per supervoxel (measured, when not empty).
   SupervoxelNoise(const SupervoxelGraph& g, const NoiseAt& noise, const std::optional<Eigen::Vector3f>& origin,
                   const std::vector<float>& measured)
-      : measured_(!measured.empty()), sigma_(g.size()), flags_(g.size(), 0), mean_(g.size()), cov_(g.size()) {
+      : sigma_(g.size()), flags_(g.size(), 0), mean_(g.size()), cov_(g.size()) {
     if (origin) ray_.resize(g.size());
     for (std::size_t i = 0; i < g.size(); ++i) {
       mean_[i] = g.moments[i].mean();
@@ -73,7 +73,6 @@ class SupervoxelNoise {
     const double c = r.isZero(0.0f) ? 1.0 : std::abs(double(r.dot(n)));
     return sigma_[i] * std::max(c, minCos);
   }
-  bool measured() const { return measured_; }
   bool sensor() const { return !ray_.empty(); }
   bool certain(std::size_t i) const { return flags_[i] & kCertain; }
   bool meaningful(std::size_t i) const { return flags_[i] & kMeaningful; }
@@ -89,7 +88,6 @@ class SupervoxelNoise {
 
  private:
   static constexpr std::uint8_t kCertain = 1, kMeaningful = 2;
-  bool measured_;
   std::vector<double> sigma_;
   std::vector<Eigen::Vector3f> ray_;  // empty without a sensor
   std::vector<std::uint8_t> flags_;
@@ -390,22 +388,18 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   const NoiseAt sigmaAt(cloud, params);
   // The noise: the sensor's model, or for a cloud without one the σ measured from the data (noise.h; once per
   // graph, by the pipeline, or here for a graph that came without it), never under noiseSigma.
-  const bool measure = !cloud.sensorOrigin();
-  MeasuredNoise measuredHere;
-  if (measure && graph.measuredSigma.size() != graph.size()) measuredHere = measureNoise(graph, kNoiseBlock);
-  std::vector<float> measured =
-      !measure ? measuredHere.sigma : (graph.measuredSigma.size() == graph.size() ? graph.measuredSigma : measuredHere.sigma);
-  for (float& x : measured) x = std::max(x, params.noiseSigma);
+  std::vector<float> measured;  // per supervoxel; empty with a sensor
+  if (!cloud.sensorOrigin()) {
+    measured = graph.measuredSigma.size() == graph.size() ? graph.measuredSigma : measureNoise(graph, kNoiseBlock).sigma;
+    for (float& x : measured) x = std::max(x, params.noiseSigma);
+  }
   const SupervoxelNoise noise(graph, sigmaAt, cloud.sensorOrigin(), measured);
   out.noise.source = cloud.sensorOrigin() ? "sensor" : "measured";
   {
     std::vector<std::pair<float, std::uint32_t>> q;
     for (std::size_t i = 0; i < graph.size(); ++i) q.emplace_back(float(noise.sigma(i)), graph.pointCount(i));
-    std::vector<std::pair<float, std::uint32_t>> copy = q;
-    out.noise.p10 = weightedQuantile(copy, 1, 10);
-    copy = q;
-    out.noise.median = weightedQuantile(copy, 1, 2);
-    out.noise.p90 = weightedQuantile(q, 9, 10);
+    const Deciles d = deciles(std::move(q));
+    out.noise.p10 = d.p10, out.noise.median = d.median, out.noise.p90 = d.p90;
   }
   // σ where a surface's centroid is: the sensor's there, or its supervoxels' median measured σ, by points.
   const auto surfaceSigma = [&](const RefinedSurface& s) {
