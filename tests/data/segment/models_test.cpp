@@ -4,6 +4,7 @@
 #include <arsurf_test/data.h>
 
 #include <cstdio>
+#include <string>
 
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/segment/pipeline.h"
@@ -32,6 +33,26 @@ TEST(Models, AScanWhoseDensityFallsWithRangeIsSurfacesNotNoise) {
   EXPECT_GE(share, 0.90);
   EXPECT_EQ(seg->stats.noise.source, "measured");  // a model without a sensor
   EXPECT_GE(seg->stats.noise.median, 0.005f);       // never under the default's least σ
+}
+
+// Open3D's redwood living-room fragment: a fused RGB-D reconstruction, smooth at the millimetre and warped at the
+// centimetre scale (its σ measured alone is under 1 mm; its wall lies within an RMS of 7 mm of its plane). It was
+// typed curved against the fixed σ of 5 mm; against the measured noise, with a model's surface a plane when it is
+// flat to 1 % of its width, the wall (in `arsurf render`, the one surface behind the furniture, 58 % of the points
+// on 2026-12-22) is one plane. Asserted: the largest surface is a plane and holds at least half of the points.
+TEST(Models, AFusedReconstructionsWallIsOnePlane) {
+  ARSURF_REQUIRE_DATA(path, "scenes/open3d_redwood_livingroom1_fragment.pcd");
+  auto cloud = io::readCloud(path);
+  ASSERT_TRUE(cloud.ok()) << cloud.error().message;
+  auto seg = segment::detectSurfaces(cloud.value(), core::DetectParams{});
+  ASSERT_TRUE(seg.ok()) << seg.error().message;
+  ASSERT_FALSE(seg->surfaces.empty());
+  const core::Surface& wall = seg->surfaces[0];  // largest first
+  std::printf("redwood: largest surface %s, %u of %zu points, rms %.1f mm, sigma %.2f mm\n",
+              std::string(core::toString(wall.type)).c_str(), wall.pointCount, cloud->validCount(),
+              1000.0 * double(wall.rms), 1000.0 * double(wall.noiseSigma));
+  EXPECT_EQ(wall.type, core::SurfaceType::Plane);
+  EXPECT_GE(double(wall.pointCount), 0.5 * double(cloud->validCount()));
 }
 
 }  // namespace
