@@ -12,27 +12,36 @@
 namespace arsurf {
 namespace {
 
+// The model at `path`, read and detected at default parameters.
+void detect(const std::filesystem::path& path, core::Cloud& cloud, core::Segmentation& seg) {
+  auto c = io::readCloud(path);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  cloud = std::move(c).value();
+  auto s = segment::detectSurfaces(cloud, core::DetectParams{});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  seg = std::move(s).value();
+}
+
 // PCL's room scan: one terrestrial scan of a hall whose scan lines fall centimetres apart a few metres out. With
 // cells of one size (8 cm) its far floor and walls were lines of supervoxels that touched nothing, and 42.5 % of
 // the points ended on a surface; the octree's second level (cells of 32 cm where the first is too sparse) puts
 // 90.2 % on one (arsurf_score, the prebuilt models' table). The bar is the one set for such scans: 90 %.
 TEST(Models, AScanWhoseDensityFallsWithRangeIsSurfacesNotNoise) {
   ARSURF_REQUIRE_DATA(path, "scenes/pcl_room_scan1.pcd");
-  auto cloud = io::readCloud(path);
-  ASSERT_TRUE(cloud.ok()) << cloud.error().message;
-  auto seg = segment::detectSurfaces(cloud.value(), core::DetectParams{});
-  ASSERT_TRUE(seg.ok()) << seg.error().message;
+  core::Cloud cloud;
+  core::Segmentation seg;
+  ASSERT_NO_FATAL_FAILURE(detect(path, cloud, seg));
   std::size_t on = 0, valid = 0;
-  for (std::size_t i = 0; i < cloud->size(); ++i) {
-    if (!cloud->isValid(i)) continue;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.isValid(i)) continue;
     ++valid;
-    on += seg->labels[i] != 0 ? 1 : 0;
+    on += seg.labels[i] != 0 ? 1 : 0;
   }
   const double share = double(on) / double(valid);
-  std::printf("pcl_room_scan1: %.1f %% of %zu points on %zu surfaces\n", 100.0 * share, valid, seg->surfaces.size());
+  std::printf("pcl_room_scan1: %.1f %% of %zu points on %zu surfaces\n", 100.0 * share, valid, seg.surfaces.size());
   EXPECT_GE(share, 0.90);
-  EXPECT_EQ(seg->stats.noise.source, "measured");  // a model without a sensor
-  EXPECT_GE(seg->stats.noise.median, 0.005f);       // never under the default's least σ
+  EXPECT_EQ(seg.stats.noise.source, "measured");  // a model without a sensor
+  EXPECT_GE(seg.stats.noise.median, 0.005f);       // never under the default's least σ
 }
 
 // Open3D's redwood living-room fragment: a fused RGB-D reconstruction, smooth at the millimetre and warped at the
@@ -42,17 +51,16 @@ TEST(Models, AScanWhoseDensityFallsWithRangeIsSurfacesNotNoise) {
 // on 2026-12-22) is one plane. Asserted: the largest surface is a plane and holds at least half of the points.
 TEST(Models, AFusedReconstructionsWallIsOnePlane) {
   ARSURF_REQUIRE_DATA(path, "scenes/open3d_redwood_livingroom1_fragment.pcd");
-  auto cloud = io::readCloud(path);
-  ASSERT_TRUE(cloud.ok()) << cloud.error().message;
-  auto seg = segment::detectSurfaces(cloud.value(), core::DetectParams{});
-  ASSERT_TRUE(seg.ok()) << seg.error().message;
-  ASSERT_FALSE(seg->surfaces.empty());
-  const core::Surface& wall = seg->surfaces[0];  // largest first
+  core::Cloud cloud;
+  core::Segmentation seg;
+  ASSERT_NO_FATAL_FAILURE(detect(path, cloud, seg));
+  ASSERT_FALSE(seg.surfaces.empty());
+  const core::Surface& wall = seg.surfaces[0];  // largest first
   std::printf("redwood: largest surface %s, %u of %zu points, rms %.1f mm, sigma %.2f mm\n",
-              std::string(core::toString(wall.type)).c_str(), wall.pointCount, cloud->validCount(),
+              std::string(core::toString(wall.type)).c_str(), wall.pointCount, cloud.validCount(),
               1000.0 * double(wall.rms), 1000.0 * double(wall.noiseSigma));
   EXPECT_EQ(wall.type, core::SurfaceType::Plane);
-  EXPECT_GE(double(wall.pointCount), 0.5 * double(cloud->validCount()));
+  EXPECT_GE(double(wall.pointCount), 0.5 * double(cloud.validCount()));
 }
 
 }  // namespace
