@@ -33,7 +33,7 @@ constexpr std::uint32_t kNoCell = std::numeric_limits<std::uint32_t>::max();
 constexpr int kKeyBits = 21;
 constexpr std::uint32_t kMaxCell = (1u << kKeyBits) - 1;
 constexpr int kLevels = 2;        // cells of seedResolution and 4 × seedResolution (Build::deferSparse)
-constexpr int kMinOccupancy = 8;  // of a cell's 64 subcubes, on average over its block, for its level to keep it
+constexpr int kMinOccupancy = 8;  // of a cell's 64 subcubes, on average over its region, for its level to keep it
 
 constexpr std::uint64_t packKey(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
   return (std::uint64_t(x) << (2 * kKeyBits)) | (std::uint64_t(y) << kKeyBits) | std::uint64_t(z);
@@ -89,6 +89,13 @@ class CellTable {
   int shift_ = 0;
   std::size_t used_ = 0;
 };
+
+// The id of the cell (or subcube) at (x, y, z) in `table`, kNoCell if none or if the coordinates are outside the
+// key's range (a neighbour of a cell at the edge of it).
+std::uint32_t findAt(const CellTable& table, std::int64_t x, std::int64_t y, std::int64_t z) {
+  if (x < 0 || y < 0 || z < 0 || x > kMaxCell || y > kMaxCell || z > kMaxCell) return kNoCell;
+  return table.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
+}
 
 // A direct-mapped cache of recently used keys in front of a CellTable, small enough for the L1 cache: the points
 // of a scan line fall in the subcubes its previous lines did.
@@ -167,13 +174,13 @@ struct Levels {
 // surfaces' area needs, whatever the density.
 class Build {
  public:
-  // The points of `active` (all valid points when it is null), in cells of side `cell` counted from `lo` (the
-  // cloud's lower bound, shared by every level so that the levels' grids nest: a level's subcubes are the cells of
-  // the level below).
+  // The `points` points of `active` (all valid points when it is null), in cells of side `cell` counted from `lo`
+  // (the cloud's lower bound, shared by every level so that the levels' grids nest: a level's subcubes are the
+  // cells of the level below).
   Build(const core::Cloud& cloud, const core::SupervoxelParams& params, double cell, const Eigen::Vector3d& lo,
-        const std::vector<std::uint8_t>* active)
-      : cloud_(cloud), active_(active), cell_(cell), sub_(cell_ / kSide), origin_(cloud.sensorOrigin()),
-        modelTolerance_(0.5 * double(params.voxelResolution)), lo_(lo) {}
+        const std::vector<std::uint8_t>* active, std::size_t points)
+      : cloud_(cloud), active_(active), points_(points), cell_(cell), sub_(cell_ / kSide),
+        origin_(cloud.sensorOrigin()), modelTolerance_(0.5 * double(params.voxelResolution)), lo_(lo) {}
 
   // Each active point's subcube (a hash table over packed subcube coordinates) and the subcubes' sums about their
   // cells' corners.
@@ -182,7 +189,7 @@ class Build {
     // Neighbouring points (a scan line, a mesh's vertices) mostly share a subcube: the table is asked only when
     // the key changes.
     subOf_.assign(n, kNoCell);
-    subTable_ = CellTable(n / 32);
+    subTable_ = CellTable(points_ / 32);
     RecentKeys recent;
     std::uint64_t lastKey = ~0ull;
     std::uint32_t last = kNoCell;
@@ -240,11 +247,12 @@ class Build {
   // fewer than kMinOccupancy occupied subcubes on average. A surface crossing a cell occupies 16 of its 64
   // subcubes or more, one scan line 4 to 10, and subcubes that do not touch give no adjacency: a plane seen as lines
   // would be lines. Whole regions, not single cells: a straggler or the sliver of a surface at its border is sparse
-  // in its cell, but not its region. (Deferring the sparse cells of regions where they are at least half lost
-  // pcl_room_scan1's points at the first level's cells that two scan lines cross, and 4 of the 5 NavVis office
-  // parts.) A region where a sparse floor meets a dense wall stays at this level whole: that band of the floor is
-  // lines. Their points are marked in `next` for the next level; they take no part here.
-  void deferSparse(std::vector<std::uint8_t>& next) {
+  // in its cell, but not its region. (Deferring instead the sparse cells of regions where they are at least half
+  // left the cells that two scan lines cross at the first level: the synthetic scan-line floor's IoU fell from 0.88
+  // to 0.69 and pcl_room_scan1's share on surfaces to 89.5 %.) A region where a sparse floor meets a dense wall
+  // stays at this level whole: that band of the floor is lines. Their points are marked in `next` for the next
+  // level; they take no part here. Returns how many were marked.
+  std::size_t deferSparse(std::vector<std::uint8_t>& next) {
     const std::size_t cells = cellKeys_.size();
     CellTable regions(cells / 16);
     std::vector<std::uint32_t> regionOf(cells), occupied, subcubes;
@@ -263,9 +271,11 @@ class Build {
       const std::uint32_t r = regionOf[c];
       if (subcubes[r] < std::uint32_t(kMinOccupancy) * occupied[r]) deferred_[c] = 1, any = true;
     }
-    if (!any) return;
+    std::size_t marked = 0;
+    if (!any) return marked;
     for (std::size_t i = 0; i < subOf_.size(); ++i)
-      if (subOf_[i] != kNoCell && deferred_[cellOfSub_[subOf_[i]]]) next[i] = 1;
+      if (subOf_[i] != kNoCell && deferred_[cellOfSub_[subOf_[i]]]) next[i] = 1, ++marked;
+    return marked;
   }
 
   // Each cell's octree: the cell kept whole if its points are one plane, else its octants; each node kept is cut
@@ -299,8 +309,7 @@ class Build {
       for (const auto& d : kForward) {
         const std::int64_t x = std::int64_t(keyAxis(key, 0)) + d[0], y = std::int64_t(keyAxis(key, 1)) + d[1],
                            z = std::int64_t(keyAxis(key, 2)) + d[2];
-        if (x < 0 || y < 0 || z < 0 || x > kMaxCell || y > kMaxCell || z > kMaxCell) continue;
-        const std::uint32_t o = cells_.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
+        const std::uint32_t o = findAt(cells_, x, y, z);
         if (o == kNoCell || !(spill(cellMask_[c], d[0], d[1], d[2]) & cellMask_[o])) continue;
         for (std::uint32_t i = g0; i < g1; ++i) {
           const std::uint64_t near = spill(groupMask_[i], d[0], d[1], d[2]);
@@ -376,8 +385,7 @@ class Build {
  private:
   // The supervoxel (numbered as in Levels) owning the subcube at (x, y, z), −1 if none.
   std::int32_t ownerAt(std::int64_t x, std::int64_t y, std::int64_t z) const {
-    if (x < 0 || y < 0 || z < 0 || x > kMaxCell || y > kMaxCell || z > kMaxCell) return -1;
-    const std::uint32_t s = subTable_.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
+    const std::uint32_t s = findAt(subTable_, x, y, z);
     return s == kNoCell ? -1 : subOwner_[s];
   }
 
@@ -390,9 +398,7 @@ class Build {
         for (int dx = -1; dx <= 1; ++dx) {
           const std::int64_t x = std::int64_t(keyAxis(key, 0)) + dx, y = std::int64_t(keyAxis(key, 1)) + dy,
                              z = std::int64_t(keyAxis(key, 2)) + dz;
-          if (x < 0 || y < 0 || z < 0 || x > kMaxCell || y > kMaxCell || z > kMaxCell) continue;
-          const std::uint32_t o = cells_.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
-          if (o != kNoCell) f(o);
+          if (const std::uint32_t o = findAt(cells_, x, y, z); o != kNoCell) f(o);
         }
   }
 
@@ -486,6 +492,7 @@ class Build {
 
   const core::Cloud& cloud_;
   const std::vector<std::uint8_t>* active_;  // the points of this level (null: every valid point)
+  const std::size_t points_;                 // how many
   const double cell_, sub_;  // the cells' and subcubes' sides, m
   const std::optional<Eigen::Vector3f> origin_;
   const double modelTolerance_;
@@ -539,23 +546,25 @@ core::Result<SupervoxelGraph> buildOctreeSupervoxels(const core::Cloud& cloud, c
   out.assignment.assign(n, -1);
   std::vector<std::unique_ptr<Build>> levels;
   std::vector<std::uint8_t> active, next;
+  std::size_t points = valid, deferred = 0;
   for (int level = 0; level < kLevels; ++level) {
     const double side = cell * double(1 << (2 * level));
-    levels.push_back(std::make_unique<Build>(cloud, params, side, lo, level == 0 ? nullptr : &active));
+    levels.push_back(std::make_unique<Build>(cloud, params, side, lo, level == 0 ? nullptr : &active, points));
     Build& b = *levels.back();
     b.gather();
     b.makeCells();
     if (level + 1 < kLevels) {
       next.assign(n, 0);
-      b.deferSparse(next);
+      deferred = b.deferSparse(next);
     }
     if (!b.partition(progress)) return core::makeError("cancelled");
     b.connect();
     const std::size_t before = out.assigned;
     b.absorbInto(out);
     out.levels.emplace_back(float(side), std::uint32_t(out.assigned - before));
-    if (level + 1 == kLevels || std::find(next.begin(), next.end(), 1) == next.end()) break;
+    if (level + 1 == kLevels || deferred == 0) break;
     active.swap(next);
+    points = deferred;
   }
   for (std::size_t f = 0; f < levels.size(); ++f)
     for (std::size_t c = f + 1; c < levels.size(); ++c) levels[f]->linkTo(*levels[c], int(c - f), out.edges);

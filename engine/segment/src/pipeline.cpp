@@ -64,20 +64,13 @@ core::Status Pipeline::updateStages(const core::Progress& progress) {
                              " mm, the voxel resolution: there is no surface to find");
     // A cloud without a sensor model: its noise measured once per graph, from the supervoxels (noise.h), in
     // regions of four seed cells.
-    if (!cloud.sensorOrigin()) {
-      const double ms2 = timed([&] {
-        MeasuredNoise noise = measureNoise(*g, 4.0 * double(params_.supervoxels.seedResolution));
-        g->measuredSigma = std::move(noise.sigma);
-        g->measuredSigmaP10 = noise.p10, g->measuredSigmaMedian = noise.median, g->measuredSigmaP90 = noise.p90;
-      });
-      graph_.ms = ms2;  // added to the build's time below
-    } else {
-      graph_.ms = 0.0;
-    }
+    const double noiseMs = cloud.sensorOrigin() ? 0.0 : timed([&] {
+      g->measuredSigma = measureNoise(*g, 4.0 * double(params_.supervoxels.seedResolution)).sigma;
+    });
     graph_.out = std::make_shared<const SupervoxelGraph>(std::move(g).value());
     graph_.params = params_.supervoxels;
     graph_.inputVersion = cloudVersion_;
-    graph_.ms += ms;
+    graph_.ms = ms + noiseMs;
     ++graph_.version;
     ++runs_.supervoxels;
   }

@@ -401,14 +401,13 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
     const Deciles d = deciles(std::move(q));
     out.noise.p10 = d.p10, out.noise.median = d.median, out.noise.p90 = d.p90;
   }
-  // σ where a surface's centroid is: the sensor's there, or its supervoxels' median measured σ, by points.
-  const auto surfaceSigma = [&](const RefinedSurface& s) {
-    if (measured.empty()) return sigmaAt(s.fit.centroid);
-    std::vector<std::pair<float, std::uint32_t>> v;
-    for (std::uint32_t sv : s.supervoxels) v.emplace_back(measured[sv], graph.pointCount(sv));
-    return double(weightedQuantile(v, 1, 2));
-  };
   std::vector<std::pair<float, std::uint32_t>> scratch;
+  // A surface's σ: its supervoxels' median σ, by points.
+  const auto medianSigma = [&](const RefinedSurface& s) {
+    scratch.clear();
+    for (std::uint32_t sv : s.supervoxels) scratch.emplace_back(float(noise.sigma(sv)), graph.pointCount(sv));
+    return weightedQuantile(scratch, 1, 2);
+  };
 
   // 2. Surfaces that hold a plane and something else: split (PlaneSplitter), the pieces appended and split in
   // their turn. Rest pieces too small to be a surface (slivers at the plane's border) stay with the plane. Where the
@@ -526,7 +525,9 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
         if (std::abs(sp.signedDistance(g.fit.centroid)) > params.mergeDistance) continue;
         const core::Moments local = nearestPart(graph, g.supervoxels, s.fit.centroid, s.fit.count, nearScratch);
         const core::Plane lp = local.pca().plane();
-        if (double(std::abs(lp.signedDistance(s.fit.centroid))) > kMergeSigmas * surfaceSigma(s)) continue;
+        // σ where the piece is: the sensor's at its centroid, or its measured σ
+        const double sigma = measured.empty() ? sigmaAt(s.fit.centroid) : double(medianSigma(s));
+        if (double(std::abs(lp.signedDistance(s.fit.centroid))) > kMergeSigmas * sigma) continue;
         if (!gapIsCovered(gi, i, gp)) continue;
         g.supervoxels.insert(g.supervoxels.end(), s.supervoxels.begin(), s.supervoxels.end());
         groupOf[i] = static_cast<std::uint32_t>(gi);
@@ -555,11 +556,7 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   // Largest first, so that surface 1 is the biggest.
   std::stable_sort(merged.begin(), merged.end(),
                    [](const RefinedSurface& a, const RefinedSurface& b) { return a.fit.count > b.fit.count; });
-  for (RefinedSurface& s : merged) {
-    scratch.clear();
-    for (std::uint32_t sv : s.supervoxels) scratch.emplace_back(float(noise.sigma(sv)), graph.pointCount(sv));
-    s.sigma = weightedQuantile(scratch, 1, 2);
-  }
+  for (RefinedSurface& s : merged) s.sigma = medianSigma(s);
   out.labelOf.assign(graph.size(), 0);
   for (std::size_t k = 0; k < merged.size(); ++k)
     for (std::uint32_t sv : merged[k].supervoxels) out.labelOf[sv] = static_cast<std::uint32_t>(k + 1);

@@ -38,7 +38,6 @@ struct SupervoxelGraph {
   // The octree builder's levels: the side of each level's cells (m) and the points its supervoxels took; empty
   // for the other builders.
   std::vector<std::pair<float, std::uint32_t>> levels;
-  float measuredSigmaP10 = 0.0f, measuredSigmaMedian = 0.0f, measuredSigmaP90 = 0.0f;  // over the points, m
 
   std::size_t size() const { return centroids.size(); }
   std::uint32_t pointCount(std::size_t i) const { return pointOffsets[i + 1] - pointOffsets[i]; }
