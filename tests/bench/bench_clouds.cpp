@@ -79,25 +79,6 @@ std::optional<std::string> unavailable(const CloudSpec& spec) {
   return "file not found: " + spec.source + " (set --data or ARSURF_DATA to the shared/data folder)";
 }
 
-namespace {
-
-// A prebuilt model's form of a cloud: its valid points only, in one row, with no camera.
-core::Cloud asModel(const core::Cloud& c) {
-  core::Cloud m;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!c.isValid(i)) continue;
-    m.positions.push_back(c.positions[i]);
-    if (c.hasColors()) m.colors.push_back(c.colors[i]);
-    if (c.hasLabels()) m.labels.push_back(c.labels[i]);
-  }
-  m.width = static_cast<std::uint32_t>(m.positions.size());
-  m.height = 1;
-  m.up = c.up;
-  return m;
-}
-
-}  // namespace
-
 core::Result<core::Cloud> loadCloud(const CloudSpec& spec) {
   core::Result<core::Cloud> cloud = core::makeError("");
   if (scene::isBuiltinSpec(spec.source)) {
@@ -108,7 +89,7 @@ core::Result<core::Cloud> loadCloud(const CloudSpec& spec) {
     cloud = io::readCloud(spec.source);
   }
   if (!cloud || !spec.model) return cloud;
-  return asModel(cloud.value());
+  return scene::asModel(cloud.value());
 }
 
 std::vector<std::uint32_t> groundTruth(const CloudSpec& spec, const core::Cloud& cloud) {

@@ -144,12 +144,7 @@ void scoreLaserModels(const std::vector<std::string>& methods, float mu, int see
             std::fprintf(stderr, "%s: %s\n", spec.c_str(), scene.error().message.c_str());
             continue;
           }
-          core::Cloud model;
-          const core::Cloud& c = scene->cloud;
-          for (std::size_t i = 0; i < c.size(); ++i)
-            if (c.isValid(i)) model.positions.push_back(c.positions[i]), model.labels.push_back(c.labels[i]);
-          model.width = std::uint32_t(model.positions.size());
-          model.up = c.up;
+          const core::Cloud model = scene::asModel(scene->cloud);
           core::DetectParams params;
           params.supervoxels.method = m == "vccs" ? Method::Vccs : Method::Fast;
           params.growing.mu = mu;

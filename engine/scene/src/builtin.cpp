@@ -119,4 +119,18 @@ core::Result<BuiltinScene> makeBuiltin(std::string_view specText) {
   return render(world, sensor.value());
 }
 
+core::Cloud asModel(const core::Cloud& frame) {
+  core::Cloud m;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    if (!frame.isValid(i)) continue;
+    m.positions.push_back(frame.positions[i]);
+    if (frame.hasColors()) m.colors.push_back(frame.colors[i]);
+    if (frame.hasLabels()) m.labels.push_back(frame.labels[i]);
+  }
+  m.width = static_cast<std::uint32_t>(m.positions.size());
+  m.height = 1;
+  m.up = frame.up;
+  return m;
+}
+
 }  // namespace arsurf::scene

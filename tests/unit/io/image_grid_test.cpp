@@ -47,17 +47,10 @@ const core::Cloud& room() {
 // A frame's valid points as a file without its grid holds them: one row, every attribute, no camera; in the
 // frame's row-major order, and the pixel each came from in `pixels`.
 core::Cloud validPoints(const core::Cloud& frame, std::vector<std::size_t>* pixels = nullptr) {
-  core::Cloud c;
-  for (std::size_t i = 0; i < frame.size(); ++i) {
-    if (!frame.isValid(i)) continue;
-    c.positions.push_back(frame.positions[i]);
-    if (frame.hasColors()) c.colors.push_back(frame.colors[i]);
-    if (frame.hasLabels()) c.labels.push_back(frame.labels[i]);
-    if (pixels) pixels->push_back(i);
-  }
-  c.width = static_cast<std::uint32_t>(c.size());
-  c.up = frame.up;
-  return c;
+  if (pixels)
+    for (std::size_t i = 0; i < frame.size(); ++i)
+      if (frame.isValid(i)) pixels->push_back(i);
+  return scene::asModel(frame);
 }
 
 // The cloud's own labels as a segmentation, for the labelled writers (curvature 0).

@@ -153,7 +153,7 @@ TEST(BuiltinScenes, LaserNoiseIsTheSameAtEveryRange) {
   for (std::size_t i = 0; i < ideal.cloud.size(); ++i) {
     if (!ideal.cloud.isValid(i) || !laser.cloud.isValid(i)) continue;
     ++bothValid;
-    const double z = ideal.cloud.positions[i].z(), dz = laser.cloud.positions[i].z() - z;
+    const double z = ideal.cloud.positions[i].z(), dz = double(laser.cloud.positions[i].z()) - z;
     const int far = z >= 2.5 ? 1 : 0;
     sum2[far] += dz * dz;
     ++n[far];

@@ -52,11 +52,7 @@ TEST(MeasuredNoise, LaserModelsOfTheBuiltinScenes) {
       const std::string spec = std::string(name) + "?seed=" + std::to_string(seed) + "&laser=0.004";
       auto scene = scene::makeBuiltin(spec);
       ASSERT_TRUE(scene.ok()) << scene.error().message;
-      core::Cloud model;
-      for (std::size_t i = 0; i < scene->cloud.size(); ++i)
-        if (scene->cloud.isValid(i))
-          model.positions.push_back(scene->cloud.positions[i]), model.labels.push_back(scene->cloud.labels[i]);
-      model.width = std::uint32_t(model.positions.size());
+      const core::Cloud model = scene::asModel(scene->cloud);
       core::DetectParams params;
       params.refine.noiseSigma = 0.0f;  // measured
       auto seg = detectSurfaces(model, params);

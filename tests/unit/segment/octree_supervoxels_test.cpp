@@ -23,19 +23,6 @@ core::Cloud unorganized(std::vector<Eigen::Vector3f> points) {
   return c;
 }
 
-// A prebuilt model's form of a cloud: its valid points only, in one row, with no camera.
-core::Cloud asModel(const core::Cloud& c) {
-  core::Cloud m;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!c.isValid(i)) continue;
-    m.positions.push_back(c.positions[i]);
-    m.labels.push_back(c.labels[i]);
-  }
-  m.width = std::uint32_t(m.positions.size());
-  m.height = 1;
-  return m;
-}
-
 // Random clouds: planes at any angle, sphere caps, uniform fog, clusters of identical points; with missing points,
 // sometimes far from the origin, sometimes with a sensor. Beyond being well-formed, the graph keeps the builder's
 // promise about adjacency: two assigned points closer than a subcube (seedResolution / 4) on every axis lie in
@@ -115,7 +102,7 @@ TEST(OctreeSupervoxels, KeepAPlanesCellsWhole) {
 TEST(OctreeSupervoxels, OnTheRoomModelAreAsPureAsVccs) {
   auto room = scene::makeBuiltin("room");
   ASSERT_TRUE(room.ok());
-  const core::Cloud c = asModel(room->cloud);
+  const core::Cloud c = scene::asModel(room->cloud);
   core::SupervoxelParams params;
   auto fast = makeFastBuilder()->build(c, params, core::Progress());
   auto vccs = makeVccsBuilder()->build(c, params, core::Progress());
@@ -146,7 +133,7 @@ TEST(OctreeSupervoxels, OnBuiltinModelsScoreAsVccsAndKeepTheirRegions) {
   for (const char* spec : {"room", "room?seed=2", "room?seed=3", "occluded", "sphere", "cylinder"}) {
     auto scene = scene::makeBuiltin(spec);
     ASSERT_TRUE(scene.ok()) << scene.error().message;
-    const core::Cloud model = asModel(scene->cloud);
+    const core::Cloud model = scene::asModel(scene->cloud);
     for (int k = 0; k < 2; ++k) {
       core::DetectParams params;
       params.supervoxels.method = k == 0 ? core::SupervoxelParams::Method::Fast : core::SupervoxelParams::Method::Vccs;
@@ -214,7 +201,7 @@ TEST(OctreeSupervoxels, SayWhatIsWrong) {
   EXPECT_NE(sparse.error().message.find("no supervoxel"), std::string::npos) << sparse.error().message;
   core::Progress cancelled;
   cancelled.cancel();
-  auto stopped = makeFastBuilder()->build(asModel(scene::makeBuiltin("room?width=160&height=120")->cloud), {}, cancelled);
+  auto stopped = makeFastBuilder()->build(scene::asModel(scene::makeBuiltin("room?width=160&height=120")->cloud), {}, cancelled);
   ASSERT_FALSE(stopped.ok());
   EXPECT_EQ(stopped.error().message, "cancelled");
 }

@@ -69,4 +69,8 @@ core::Result<BuiltinScene> makeBuiltin(std::string_view spec);
 // True for "builtin:..." inputs.
 inline bool isBuiltinSpec(std::string_view input) { return input.rfind("builtin:", 0) == 0; }
 
+// A frame as a prebuilt model would give it (a scan or a reconstruction with exact truth): its valid points only,
+// in one row, with their colours and labels and the cloud's "up", and no camera (no intrinsics, no viewpoint).
+core::Cloud asModel(const core::Cloud& frame);
+
 }  // namespace arsurf::scene
