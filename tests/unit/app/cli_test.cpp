@@ -224,6 +224,9 @@ TEST_F(CliTest, ParametersOutOfRangeAreUsageErrorsNamingTheParameterAndItsRange)
       {"--angle", "inf", "'inf' is not a finite number"},
       {"--angle", "91", "angle must be in [0, 90] degrees, got 91"},
       {"--merge-distance", "-1", "merge distance must be in [0, 100] m, got -1"},
+      {"--noise-sigma", "-0.001", "noise sigma must be in [0, 10] m, got -0.001"},  // 0 means "as measured"
+      {"--noise-sigma", "1e30", "noise sigma must be in [0, 10] m, got 1e+30"},
+      {"--noise-sigma", "nan", "'nan' is not a finite number"},
   };
   for (const auto& [option, value, says] : cases) {
     const CliRun r = run({"detect", option, value, "-o", (out_ / "out.ply").string()});

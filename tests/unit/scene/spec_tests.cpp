@@ -67,6 +67,9 @@ TEST(BuiltinSpec, MalformedValuesAreNamed) {
   EXPECT_HAS(errorOf("cylinder?radius=5"), "'radius'");
   EXPECT_HAS(errorOf("room?laser=0.1"), "'laser'");  // 0.0005 to 0.05 m
   EXPECT_HAS(errorOf("room?laser=0"), "'laser'");
+  EXPECT_HAS(errorOf("room?laser=nan"), "bad value 'nan' for 'laser'");
+  EXPECT_HAS(errorOf("room?laser=-0.003"), "bad value '-0.003' for 'laser'");
+  EXPECT_HAS(errorOf("room?laser=0.003x"), "bad value '0.003x' for 'laser'");
   EXPECT_HAS(errorOf("room?laser=0.003&noise=0"), "laser (a noise) and noise=0 (no noise) cannot both be given");
 }
 
