@@ -278,7 +278,10 @@ int runCommandLine(int argc, char** argv) {
                                                     "(repeatable)");
   pathCmd->add_option("--snap", path.snapM, "--from/--to must be within this of walkable ground, m")
       ->capture_default_str();
-  pathCmd->add_option("--nav-voxel", path.nav.voxelM, "navigation voxel size, m")->capture_default_str();
+  auto* navVoxel = pathCmd->add_option("--nav-voxel", path.nav.voxelM,
+                                       "navigation voxel size, m (by default, on a prebuilt model: enlarged until its "
+                                       "floor is solid; given: exactly this)")
+                       ->capture_default_str();
   pathCmd->add_option("--max-slope", path.nav.maxSlopeDeg, "steepest walkable ground, degrees")->capture_default_str();
   pathCmd->add_option("--agent-height", path.nav.agentHeightM, "free space the walker needs above the ground, m")
       ->capture_default_str();
@@ -393,6 +396,7 @@ int runCommandLine(int argc, char** argv) {
     if (auto bad = applyDetectArgs(pathArgs, path.detect)) return usage(*bad);
     if (auto bad = sizeError(path.width, path.height, 1)) return usage(*bad);
     if (!(path.snapM > 0.0f && path.snapM <= 100.0f)) return usage("--snap must be in (0, 100] m");
+    path.nav.adaptVoxel = navVoxel->count() == 0;
     if (auto st = arsurf::nav::validate(path.nav); !st) return usage(st.error().message);
     return arsurf::app::runPath(path);
   }

@@ -1012,8 +1012,9 @@ struct Viewer::State {
     rebuild |= ImGui::IsItemDeactivatedAfterEdit();
     ImGui::SliderFloat("step (m)", &navParams.stepHeightM, 0.0f, 0.3f, "%.2f");
     rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+    // On a model the map's voxel may be larger than the slider's (NavParams::adaptVoxel) until the slider is moved.
     ImGui::SliderFloat("voxel (m)", &navParams.voxelM, 0.02f, 0.2f, "%.3f");
-    rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+    if (ImGui::IsItemDeactivatedAfterEdit()) rebuild = true, navParams.adaptVoxel = false;
     if (rebuild) {
       if (auto st = nav::validate(navParams); st) navigation.setParams(navParams);
       else message = st.error().message, messageIsError = true;
@@ -1026,7 +1027,8 @@ struct Viewer::State {
       ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s", st.error.c_str());
     } else if (st.map) {
       const nav::NavStats& n = st.map->stats;
-      ImGui::TextDisabled("%zu walkable voxels of %zu; up from %s", n.walkable, n.voxels, st.map->up.source.c_str());
+      ImGui::TextDisabled("%zu walkable voxels of %zu (%.0f mm); up from %s", n.walkable, n.voxels,
+                          1000.0 * double(st.map->params.voxelM), st.map->up.source.c_str());
     }
     if (st.hasEnds && st.map) {
       if (st.path) {

@@ -71,11 +71,13 @@ core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Seg
     return core::makeError("surface #" + std::to_string(surfaceId) + " has too few points there to fit a plane (" +
                            std::to_string(pts.size()) + ")");
 
-  // The inlier band: the sensor's noise at this depth, or 1 cm for prebuilt models.
+  // The inlier band: 2.5 σ of the sensor's noise at this depth, or of the noise the detector measured on the surface
+  // of a prebuilt model (at least 1 cm: 2.5 × the 5 mm the detector takes at least, and a band earlier versions used).
   float band = params.inlierDistanceM;
   if (band <= 0.0f) {
     const auto origin = cloud.sensorOrigin();
-    band = origin ? static_cast<float>(2.5 * core::DepthNoise{}.sigma((surface.centroid - *origin).norm())) : 0.01f;
+    band = origin ? static_cast<float>(2.5 * core::DepthNoise{}.sigma((surface.centroid - *origin).norm()))
+                  : std::max(0.01f, 2.5f * surface.noiseSigma);
   }
 
   core::Rng rng(params.seed);
@@ -99,7 +101,12 @@ core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Seg
   out.local = curved && at.has_value();
   out.pointsFitted = pts.size();
   out.inlierRatio = static_cast<float>(inliers) / static_cast<float>(pts.size());
-  out.normal = core::orientToward(fit.normal.normalized(), fit.centroid, eye);
+  // A floor faces up and a ceiling down, as the detector oriented them against "up", wherever the viewer is: a
+  // prebuilt model's viewer may look at its floor from below. Other surfaces face the viewer.
+  const bool horizontal = surface.orientation == core::Orientation::HorizontalUp ||
+                          surface.orientation == core::Orientation::HorizontalDown;
+  out.normal = horizontal ? core::orientToward(fit.normal.normalized(), fit.centroid, fit.centroid + surface.normal)
+                          : core::orientToward(fit.normal.normalized(), fit.centroid, eye);
   const core::Plane plane{out.normal, -out.normal.dot(fit.centroid)};
   double sum2 = 0.0;
   for (const auto& p : pts)

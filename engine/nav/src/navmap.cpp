@@ -50,17 +50,66 @@ core::Status validate(const NavParams& p) {
 }
 
 Up chooseUp(const core::Cloud& cloud, const core::Segmentation* seg, const NavParams& params) {
-  if (params.up) return {params.up->normalized(), "given"};
-  if (seg) {
-    const core::Surface* floor = nullptr;
+  const core::Surface* floor = nullptr;
+  if (seg)
     for (const core::Surface& s : seg->surfaces)
       if (s.type == core::SurfaceType::Plane && s.orientation == core::Orientation::HorizontalUp &&
           (!floor || s.pointCount > floor->pointCount))
         floor = &s;
-    if (floor) return {floor->normal.normalized(), "floor (surface #" + std::to_string(floor->id) + ")"};
-  }
+  if (params.up) return {params.up->normalized(), "given", floor ? floor->id : 0};
+  if (floor) return {floor->normal.normalized(), "floor (surface #" + std::to_string(floor->id) + ")", floor->id};
   if (cloud.up) return {cloud.up->normalized(), "the cloud's own"};
   return {-Eigen::Vector3f::UnitY(), "the sensor's -y"};
+}
+
+float groundVoxel(const core::Cloud& cloud, const core::Segmentation& seg, std::uint32_t floor,
+                  const Eigen::Vector3f& up, const NavParams& params) {
+  constexpr double kSolidShare = 0.8;
+  // Gaps must be rare, not only within what the agent's footprint tolerates: the walkable graph joins neighbouring
+  // voxels only, and a row of gaps between two scan lines cuts it in two.
+  constexpr double kMaxGapShare = 0.05;
+  // The ladder stops at the agent's width (2 × its radius, at least voxelM): coarser voxels would hide the
+  // obstacles it must walk around.
+  const double largest = std::max(double(params.voxelM), 2.0 * double(params.agentRadiusM));
+  const int kSteps = int(std::floor(2.0 * std::log2(largest / double(params.voxelM)) + 1e-9));
+  // The floor's points in the plane across up, as 2-D coordinates.
+  const Eigen::Matrix3f R = rotationTaking(up);
+  std::vector<Eigen::Vector2f> pts;
+  for (std::size_t i = 0; i < cloud.size() && i < seg.labels.size(); ++i)
+    if (seg.labels[i] == floor && cloud.isValid(i)) pts.push_back((R * cloud.positions[i]).head<2>());
+  if (pts.empty()) return params.voxelM;
+  const auto minPts = static_cast<std::uint32_t>(params.hough.minPoints);
+  std::vector<std::pair<std::int64_t, std::int64_t>> cells(pts.size());
+  std::vector<std::pair<std::int64_t, std::int64_t>> sorted;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double size = double(params.voxelM) * std::pow(2.0, 0.5 * k);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      cells[i] = {std::int64_t(std::floor(double(pts[i].x()) / size)), std::int64_t(std::floor(double(pts[i].y()) / size))};
+    sorted = cells;
+    std::sort(sorted.begin(), sorted.end());
+    const auto count = [&](std::pair<std::int64_t, std::int64_t> c) {
+      const auto [a, b] = std::equal_range(sorted.begin(), sorted.end(), c);
+      return std::uint32_t(b - a);
+    };
+    // Solid: the floor's points in voxels with a normal's worth of them, and few gaps between its voxels — empty
+    // voxels with occupied ones on two opposite sides (a row between two scan lines), not the floor's border.
+    std::size_t solid = 0, occupied = 0, gaps = 0;
+    for (auto it = sorted.begin(); it != sorted.end();) {
+      const auto c = *it;
+      const auto end = std::upper_bound(it, sorted.end(), c);
+      const auto n = std::uint32_t(end - it);
+      ++occupied;
+      if (n >= minPts) solid += n;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{-1, 0}, std::pair{0, -1}}) {
+        const std::pair<std::int64_t, std::int64_t> e{c.first + dx, c.second + dy};
+        if (count(e) == 0 && count({c.first + 2 * dx, c.second + 2 * dy}) > 0) ++gaps;  // each gap seen from both sides
+      }
+      it = end;
+    }
+    const bool fewGaps = double(gaps) / 2.0 <= kMaxGapShare * double(occupied);
+    if (fewGaps && double(solid) >= kSolidShare * double(pts.size())) return float(size);
+  }
+  return float(double(params.voxelM) * std::pow(2.0, 0.5 * kSteps));
 }
 
 std::optional<std::uint32_t> NavMap::nearestNode(const Eigen::Vector3f& p, float maxDistanceM) const {
@@ -93,7 +142,9 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
   map.params = params;
   map.up = chooseUp(cloud, seg, params);
   const Eigen::Vector3f up = map.up.direction;
-  auto grid = voxelize(cloud, params.voxelM, rotationTaking(up));
+  if (params.adaptVoxel && !cloud.sensorOrigin() && seg && map.up.floor)
+    map.params.voxelM = groundVoxel(cloud, *seg, map.up.floor, up, params);
+  auto grid = voxelize(cloud, map.params.voxelM, rotationTaking(up));
   if (!grid) return grid.error();
   map.grid = std::move(grid.value());
   const VoxelGrid& g = map.grid;
@@ -119,7 +170,7 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
   }
 
   const auto minPts = static_cast<std::uint32_t>(params.hough.minPoints);
-  const float cell = params.voxelM;
+  const float cell = map.params.voxelM;
   const int step = std::max(1, static_cast<int>(std::ceil(params.stepHeightM / cell - 1e-4f)));
   const int above = static_cast<int>(std::ceil(params.agentHeightM / cell)) + 1;  // levels the agent may reach into
   const float cosSlope = std::cos(params.maxSlopeDeg * std::numbers::pi_v<float> / 180.0f);
@@ -153,6 +204,13 @@ core::Result<NavMap> buildNavMap(const core::Cloud& cloud, const core::Segmentat
     const Eigen::Vector3f& n = map.normals[v];
     if (!finite(n.x()) || n.dot(up) < cosSlope) continue;
     if (params.onSurfacesOnly && seg && map.surface[v] == 0) continue;
+    // A plane the detector faced down (a ceiling, a table's underside) is no ground, though its voxels' normals,
+    // turned up where there is no sensor to turn them toward, say it is: on a prebuilt model the agent would
+    // walk on top of the ceiling.
+    if (seg && map.surface[v] != 0 && map.surface[v] <= seg->surfaces.size()) {
+      const core::Surface& s = seg->surfaces[map.surface[v] - 1];
+      if (s.type == core::SurfaceType::Plane && s.orientation == core::Orientation::HorizontalDown) continue;
+    }
     ground[v] = 1;
     ++map.stats.ground;
   }

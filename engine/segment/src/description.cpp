@@ -115,7 +115,10 @@ class PixelFootprint {
 };
 
 // Areas of an unorganized cloud's supervoxels: each one's points projected on its own tangent plane, counted in
-// square cells of `cell` metres (a cell is covered when a point falls in it). One pass over the points in cloud
+// square cells of `cell` metres (a cell is covered when a point falls in it) — or, where its points are sparser
+// than the cells (a laser scan's far floor, its scan lines 10–20 cm apart, each cell a point), the rectangle of
+// its points' spread, 12 √(λ₁λ₂), if that is more: counted in 1 cm cells, pcl_room_scan1's floor of about 25 m²
+// came to 0.6 m². One pass over the points in cloud
 // order (a scan's neighbouring points share a supervoxel: its frame is looked up once per run); supervoxels are
 // small, so each one's cells are marked in a 32×32 bitmap about its centroid, and the few cells beyond it (a large
 // supervoxel's) are counted by sorting.
@@ -155,9 +158,16 @@ std::vector<double> supervoxelAreas(const core::Cloud& cloud, const SupervoxelGr
       covered += std::size_t(std::popcount(bits[sv * std::size_t(kSide) + r]));
     area[sv] = static_cast<double>(covered) * c2;
   }
+  std::vector<double> spread(m, 0.0);  // 12 √(λ₁λ₂)
+  for (std::size_t sv = 0; sv < m; ++sv) {
+    const double l2 = double(graph.inPlaneVariance[sv]);
+    const double l1 = graph.moments[sv].covariance().trace() - l2 - double(graph.planeVariance[sv]);
+    spread[sv] = 12.0 * std::sqrt(std::max(0.0, l1 * l2));
+  }
   std::sort(far.begin(), far.end());
   far.erase(std::unique(far.begin(), far.end()), far.end());
   for (std::uint64_t k : far) area[std::size_t(k >> (2 * kFarBits))] += c2;
+  for (std::size_t sv = 0; sv < m; ++sv) area[sv] = std::max(area[sv], spread[sv]);
   return area;
 }
 

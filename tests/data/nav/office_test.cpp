@@ -6,22 +6,18 @@
 
 #include <cmath>
 
-#include "arsurf/io/cloud_io.h"
 #include "arsurf/nav/navigation.h"
-#include "arsurf/segment/pipeline.h"
 #include "arsurf_test/data.h"
+#include "detected_map.h"
 
 namespace arsurf::nav {
 namespace {
 
 TEST(OfficeFrame, APathOverTheFloorStaysOnTheDetectedFloor) {
   ARSURF_REQUIRE_DATA(file, "organized/pcl/office1.pcd");
-  auto cloud = io::readCloud(file);
-  ASSERT_TRUE(cloud.ok()) << cloud.error().message;
-  auto seg = segment::detectSurfaces(*cloud, core::DetectParams{});
-  ASSERT_TRUE(seg.ok());
-  auto map = buildNavMap(*cloud, &seg.value(), NavParams{});
-  ASSERT_TRUE(map.ok()) << map.error().message;
+  test::DetectedMap d;
+  ASSERT_NO_FATAL_FAILURE(test::detectAndMap(file, d));
+  const NavMap* map = &d.map;
   // The floor: the detected surface under the point (−0.35, 1.40, 3.30), between the chair and the bag.
   const auto s = map->nearestNode({-0.35f, 1.40f, 3.30f}, 0.3f), t = map->nearestNode({0.35f, 1.36f, 4.05f}, 0.3f);
   ASSERT_TRUE(s && t) << "walkable ground near both ends";

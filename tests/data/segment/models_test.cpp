@@ -3,8 +3,12 @@
 
 #include <arsurf_test/data.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/segment/pipeline.h"
@@ -61,6 +65,44 @@ TEST(Models, AFusedReconstructionsWallIsOnePlane) {
               1000.0 * double(wall.rms), 1000.0 * double(wall.noiseSigma));
   EXPECT_EQ(wall.type, core::SurfaceType::Plane);
   EXPECT_GE(double(wall.pointCount), 0.5 * double(cloud.validCount()));
+}
+
+// The same scan's floor is one plane, and its area is what its points span. The floor: the largest horizontal-up
+// plane. Of the points within 5 cm of its plane that are on a surface, at least 90 % on it (94.7 % on 2026-12-22:
+// the rest are the feet of furniture). Its area at least 70 % of the area of the 10 cm cells its points occupy, an
+// independent count (which itself misses the cells between the farthest scan lines): counted in 1 cm cells, as
+// before a sparse supervoxel's area was, it came to 0.6 m² of about 14.
+TEST(Models, AScansFloorIsOnePlaneAndItsAreaIsWhatItsPointsSpan) {
+  ARSURF_REQUIRE_DATA(path, "scenes/pcl_room_scan1.pcd");
+  core::Cloud cloud;
+  core::Segmentation seg;
+  ASSERT_NO_FATAL_FAILURE(detect(path, cloud, seg));
+  const core::Surface* floor = nullptr;
+  for (const core::Surface& s : seg.surfaces)
+    if (s.type == core::SurfaceType::Plane && s.orientation == core::Orientation::HorizontalUp &&
+        (!floor || s.pointCount > floor->pointCount))
+      floor = &s;
+  ASSERT_NE(floor, nullptr);
+  const core::Plane plane{floor->normal, -floor->normal.dot(floor->centroid)};
+  const Eigen::Vector3f a = floor->normal.unitOrthogonal(), b = floor->normal.cross(a);
+  std::size_t near = 0, onFloor = 0;
+  std::vector<std::pair<int, int>> cells;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.isValid(i)) continue;
+    const Eigen::Vector3f& p = cloud.positions[i];
+    if (seg.labels[i] != 0 && std::abs(plane.signedDistance(p)) <= 0.05f) ++near, onFloor += seg.labels[i] == floor->id;
+    if (seg.labels[i] == floor->id)
+      cells.emplace_back(int(std::floor(a.dot(p) / 0.1f)), int(std::floor(b.dot(p) / 0.1f)));
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  const double occupied = 0.01 * double(cells.size());
+  std::printf("pcl_room_scan1: floor #%u, %.1f %% of the %zu surface points within 5 cm of its plane; area %.2f m², "
+              "its 10 cm cells %.2f m²\n", floor->id, 100.0 * double(onFloor) / double(near), near,
+              double(floor->area), occupied);
+  EXPECT_GE(double(onFloor), 0.9 * double(near));
+  EXPECT_GE(double(floor->area), 0.7 * occupied);
+  EXPECT_LE(double(floor->area), 1.2 * occupied);
 }
 
 }  // namespace

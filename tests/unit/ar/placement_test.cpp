@@ -47,6 +47,7 @@ const Room& room() {
       auto& s2 = x.seg.surfaces[t.label - 1];
       s2.type = t.primitive == scene::Primitive::Plane ? core::SurfaceType::Plane : core::SurfaceType::Curved;
       s2.orientation = t.name == "floor" ? core::Orientation::HorizontalUp : core::Orientation::Vertical;
+      s2.normal = core::orientToward(t.normal, s2.centroid, Eigen::Vector3f::Zero());  // as the detector faces it
       s2.pointCount = static_cast<std::uint32_t>(m[t.label].weight());
     }
     return x;
@@ -89,6 +90,26 @@ TEST(Placement, TheFrameIsARCoresYUpXAcrossTheViewRay) {
   EXPECT_TRUE(R.col(1).isApprox(p->normal, 1e-6f));
   EXPECT_NEAR(R.col(0).dot(p->position.normalized()), 0.0f, 1e-5f) << "X is perpendicular to the view ray";
   EXPECT_GT(p->normal.dot(-p->position), 0.0f) << "the normal faces the eye";
+}
+
+// A prebuilt model has no sensor, and its viewer may look at the floor from anywhere, below it too: a floor's
+// normal is its up (as the detector faced it), wherever the eye is; a wall's faces the eye.
+TEST(Placement, AFloorSeenFromBelowStillFacesUpAndAWallFacesTheEye) {
+  const Room& r = room();
+  const auto& floor = r.named("floor");
+  const Eigen::Vector3f up = r.seg.surfaces[floor.label - 1].normal;
+  const Eigen::Vector3f below = floorPoint(floor) - 2.0f * up;
+  auto p = placeOnSurface(r.cloud, r.seg, floor.label, floorPoint(floor), below);
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  EXPECT_GT(p->normal.dot(up), 0.99f) << "the model stands on the floor, not under it";
+  const auto& wall = r.named("wall-left");
+  const Eigen::Vector3f c = r.seg.surfaces[wall.label - 1].centroid;
+  for (const float side : {1.0f, -1.0f}) {
+    const Eigen::Vector3f eye = c + side * wall.normal;
+    auto w = placeOnSurface(r.cloud, r.seg, wall.label, std::nullopt, eye);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    EXPECT_GT(w->normal.dot(eye - w->position), 0.0f) << "the wall's normal faces the eye, on side " << side;
+  }
 }
 
 TEST(Placement, WithoutAPointItGoesToTheCentreAndIsRepeatable) {

@@ -221,5 +221,42 @@ TEST(NavMap, OnTheBuiltinRoomTheGroundIsTheDetectedFloor) {
   EXPECT_GT(double(facingUp), 0.98 * double(map->graph.nodes())) << "the rest is the table and the box tops";
 }
 
+// A laser scan's floor a few metres out: scan lines 8 cm apart, a point every 5 mm along them (the detector's octree
+// takes such a floor in 32 cm cells whose 8 cm subcubes the lines cross: OctreeSupervoxels.ScanLinesFarApart...).
+// At 5 cm voxels about one row in three falls between two lines: holes beyond what the agent's footprint tolerates
+// (1 − supportRatio = 25 %), and rows of them that cut the walkable graph. On a model (no sensor) the voxel grows,
+// by √2 at a time, until the floor is solid (groundVoxel): at 7.1 cm one row in about nine still falls between two
+// lines, at 10 cm none does. The floor is then walkable from corner to corner; a voxel the user gives is kept. (The
+// lines are set 13 mm off the voxels' boundaries: where one lay on a boundary, rows 16 and 24, its two halves' rows
+// held no walkable voxel, a case this test does not study.)
+TEST(NavMap, OnAScanTheVoxelGrowsUntilTheFloorBetweenItsLinesIsSolid) {
+  core::Rng rng(3);
+  core::Cloud c;
+  for (int line = 0; line * 8 <= 300; ++line)
+    for (int k = 0; k <= 600; ++k)
+      c.positions.emplace_back(0.005f * float(k), 0.013f + 0.08f * float(line), 0.002f * float(rng.normal()));
+  c.width = std::uint32_t(c.positions.size());
+  c.up = Eigen::Vector3f::UnitZ();
+  auto seg = segment::detectSurfaces(c, core::DetectParams{});
+  ASSERT_TRUE(seg.ok()) << seg.error().message;
+  ASSERT_FALSE(seg->surfaces.empty());
+  ASSERT_EQ(seg->surfaces[0].orientation, core::Orientation::HorizontalUp) << "the floor is found";
+  auto map = buildNavMap(c, &seg.value(), NavParams{});
+  ASSERT_TRUE(map.ok()) << map.error().message;
+  std::printf("scan lines 8 cm apart: voxel %.1f mm, %zu walkable\n", 1000.0 * double(map->params.voxelM),
+              map->graph.nodes());
+  EXPECT_NEAR(map->params.voxelM, 0.1f, 1e-4f);
+  const auto a = map->nearestNode({0.3f, 0.3f, 0}, 0.3f), b = map->nearestNode({2.7f, 2.7f, 0}, 0.3f);
+  ASSERT_TRUE(a && b) << "walkable near both corners";
+  EXPECT_TRUE(aStar(map->graph, *a, *b).has_value()) << "and joined";
+
+  NavParams given;
+  given.adaptVoxel = false;
+  auto fine = buildNavMap(c, &seg.value(), given);
+  ASSERT_TRUE(fine.ok());
+  EXPECT_EQ(fine->params.voxelM, 0.05f);
+  EXPECT_LT(fine->graph.nodes(), map->graph.nodes() / 10) << "5 cm voxels leave the floor in holes";
+}
+
 }  // namespace
 }  // namespace arsurf::nav

@@ -15,7 +15,7 @@ namespace arsurf::ar {
 
 struct PlacementParams {
   float inlierDistanceM = 0.0f;  // RANSAC inlier band, m; 0 = 2.5 σ of the sensor's noise at the surface's depth
-                                 // (clouds with a sensor), else 1 cm
+                                 // (clouds with a sensor), else of the surface's measured σ, at least 1 cm
   int iterations = 200;          // RANSAC hypotheses
   std::uint64_t seed = 1;        // RANSAC's random seed: the same pose every run
   float localRadiusM = 0.15f;    // curved surfaces: fit only the points within this distance of the hit point
@@ -24,7 +24,8 @@ struct PlacementParams {
 };
 
 struct Placement {
-  // Model → cloud frame: +Y the surface normal (toward the eye), X in the plane perpendicular to the view ray,
+  // Model → cloud frame: +Y the surface normal (a floor's up, a ceiling's down, else toward the eye), X in the
+  // plane perpendicular to the view ray,
   // Z = X × Y (ARCore's convention); the origin on the fitted plane.
   Eigen::Matrix4f pose = Eigen::Matrix4f::Identity();
   Eigen::Vector3f position = Eigen::Vector3f::Zero();  // m, on the plane
@@ -36,7 +37,8 @@ struct Placement {
 };
 
 // Places on surface `surfaceId` of `seg`: at `at` (projected onto the fitted plane) or, without it, at the centre of
-// the inliers; `eye` is the viewer's position (orients the normal and the X axis). Errors: no such surface, too few
+// the inliers; `eye` is the viewer's position (orients the X axis, and the normal of a surface that is not
+// horizontal). Errors: no such surface, too few
 // points, `at` off the surface (farther than onSurfaceM from all its points).
 core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Segmentation& seg,
                                        std::uint32_t surfaceId, const std::optional<Eigen::Vector3f>& at,

@@ -19,7 +19,10 @@
 namespace arsurf::nav {
 
 struct NavParams {
-  float voxelM = 0.05f;         // voxel edge, m
+  float voxelM = 0.05f;         // voxel edge, m (the least one, with adaptVoxel on a model)
+  // On a cloud without a sensor (a prebuilt model, a laser scan), the voxel is enlarged where voxelM would leave its
+  // floor in holes: a scan's floor thins with the square of the range (groundVoxel). Off: exactly voxelM.
+  bool adaptVoxel = true;
   float maxSlopeDeg = 30.0f;    // a walkable voxel's normal is within this angle of up, degrees
   float agentHeightM = 0.30f;   // free space needed above a walkable voxel, m (the walker is 0.30 m tall)
   float agentRadiusM = 0.10f;   // free, walkable ground needed around it, m
@@ -39,11 +42,23 @@ core::Status validate(const NavParams& p);
 struct Up {
   Eigen::Vector3f direction = -Eigen::Vector3f::UnitY();  // unit, cloud frame
   std::string source;  // "given", "floor (surface #N)", "the cloud's own", "the sensor's -y"
+  std::uint32_t floor = 0;  // the floor's surface id (the largest horizontal-up plane), 0 without one
 };
 
 // "Up": params.up when given; else the normal of the detected floor — the largest horizontal-up plane of `seg` —
 // when there is one; else the cloud's own up (built-in scenes, IMU); else the sensor's −y.
 Up chooseUp(const core::Cloud& cloud, const core::Segmentation* seg, const NavParams& params);
+
+// The voxel size at which a floor is solid enough to walk on: the smallest of voxelM × 2^(k/2), k = 0, 1, ... up to
+// the agent's width (2 × agentRadiusM; coarser voxels would hide what it walks around), at which at least
+// kSolidShare (80 %) of the floor surface's points lie in voxels holding hough.minPoints of them (enough for a
+// normal), and empty voxels between occupied ones (across a row, as between two scan lines) are at most 5 % of the
+// occupied (a row of them cuts the walkable graph, which joins neighbouring voxels only); the agent's width when
+// none is. A depth frame's floor is solid at 5 cm; a lidar scan's, whose scan lines are 10–20 cm apart a few metres out,
+// at 14–20 cm (pcl_room_scan1). `floor` is the floor's label in `seg`; its points are taken in the plane across
+// `up`.
+float groundVoxel(const core::Cloud& cloud, const core::Segmentation& seg, std::uint32_t floor,
+                  const Eigen::Vector3f& up, const NavParams& params);
 
 struct Edge {
   std::uint32_t to = 0;
