@@ -76,4 +76,10 @@ std::vector<std::int32_t> mergeAbsorbed(const std::vector<std::uint32_t>& into, 
 core::Result<SupervoxelGraph> buildOctreeSupervoxels(const core::Cloud& cloud, const core::SupervoxelParams& params,
                                                      const core::Progress& progress);
 
+// The points of an unorganized cloud too sparse for cells of seedResolution (marked 1, `count` of them): the
+// regions the octree builder leaves to its second level of cells four times as wide. VCCS takes them at four times
+// its resolutions too.
+core::Result<std::vector<std::uint8_t>> sparsePoints(const core::Cloud& cloud, const core::SupervoxelParams& params,
+                                                     std::size_t& count);
+
 }  // namespace arsurf::segment::fast

@@ -517,25 +517,57 @@ class Build {
 
 }  // namespace
 
-core::Result<SupervoxelGraph> buildOctreeSupervoxels(const core::Cloud& cloud, const core::SupervoxelParams& params,
-                                                     const core::Progress& progress) {
-  if (progress.cancelled()) return core::makeError("cancelled");
-  const std::size_t n = cloud.size();
-  Eigen::Array3f lof = Eigen::Array3f::Constant(std::numeric_limits<float>::infinity()), hif = -lof;
+namespace {
+
+// The valid points' lower bound and count, and whether cells of `cell` metres (subcubes of a quarter of that) can
+// key the cloud's extent.
+struct Bounds {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero();
   std::size_t valid = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+};
+core::Result<Bounds> boundsFor(const core::Cloud& cloud, double cell) {
+  Eigen::Array3f lof = Eigen::Array3f::Constant(std::numeric_limits<float>::infinity()), hif = -lof;
+  Bounds b;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
     if (!cloud.isValid(i)) continue;
     const Eigen::Array3f p = cloud.positions[i].array();
     lof = lof.min(p), hif = hif.max(p);
-    ++valid;
+    ++b.valid;
   }
-  if (valid == 0) return core::makeError("supervoxels: the cloud has no valid points");
-  const Eigen::Vector3d lo = lof.cast<double>().matrix(), hi = hif.cast<double>().matrix();
-  const double cell = double(params.seedResolution), span = (hi - lo).maxCoeff();
+  if (b.valid == 0) return core::makeError("supervoxels: the cloud has no valid points");
+  b.lo = lof.cast<double>().matrix();
+  const double span = (hif.cast<double>().matrix() - b.lo).maxCoeff();
   if (!(span / (cell / kSide) < double(kMaxCell)))
     return core::makeError("supervoxels: the cloud spans " + std::to_string(span) + " m, more than fast supervoxels' " +
                            std::to_string(double(kMaxCell) * cell / kSide) + " m at a seed resolution of " +
                            std::to_string(cell) + " m");
+  return b;
+}
+
+}  // namespace
+
+core::Result<std::vector<std::uint8_t>> sparsePoints(const core::Cloud& cloud, const core::SupervoxelParams& params,
+                                                     std::size_t& count) {
+  const double cell = double(params.seedResolution);
+  auto bounds = boundsFor(cloud, cell);
+  if (!bounds) return bounds.error();
+  Build b(cloud, params, cell, bounds->lo, nullptr, bounds->valid);
+  b.gather();
+  b.makeCells();
+  std::vector<std::uint8_t> sparse(cloud.size(), 0);
+  count = b.deferSparse(sparse);
+  return sparse;
+}
+
+core::Result<SupervoxelGraph> buildOctreeSupervoxels(const core::Cloud& cloud, const core::SupervoxelParams& params,
+                                                     const core::Progress& progress) {
+  if (progress.cancelled()) return core::makeError("cancelled");
+  const std::size_t n = cloud.size();
+  const double cell = double(params.seedResolution);
+  auto bounds = boundsFor(cloud, cell);
+  if (!bounds) return bounds.error();
+  const Eigen::Vector3d lo = bounds->lo;
+  const std::size_t valid = bounds->valid;
 
   // Level 0 has cells of seedResolution; where the points are too sparse for them (Build::deferSparse), level 1
   // takes them in cells four times as wide (32 cm by default: scan lines up to 8 cm apart still touch). A third

@@ -2,6 +2,8 @@
 #include <pcl/point_types.h>
 #include <pcl/segmentation/supervoxel_clustering.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,6 +12,7 @@
 #include "arsurf/core/limits.h"
 
 #include "arsurf/segment/supervoxels.h"
+#include "fast_common.h"
 
 namespace arsurf::segment {
 namespace {
@@ -46,6 +49,89 @@ core::Status checkGridSize(const pcl::PointCloud<pcl::PointXYZRGBA>& points, boo
   return {};
 }
 
+// One VCCS run over the cloud's points `index` at the given resolutions: each point's supervoxel label (PCL's,
+// offset by `first`; −1 for none), written into `assignment`, and the adjacency, offset too. Returns the largest
+// label written.
+struct VccsRun {
+  float voxel = 0.0f, seed = 0.0f;
+};
+std::uint32_t runVccs(const core::Cloud& cloud, const std::vector<std::uint32_t>& index, const VccsRun& res,
+                      const core::SupervoxelParams& params, bool camera, std::uint32_t first,
+                      std::vector<std::int32_t>& assignment, std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+  auto input = pcl::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
+  input->reserve(index.size());
+  for (std::uint32_t i : index) {
+    pcl::PointXYZRGBA p;
+    p.getVector3fMap() = cloud.positions[i];
+    if (cloud.hasColors()) {
+      p.r = cloud.colors[i].r;
+      p.g = cloud.colors[i].g;
+      p.b = cloud.colors[i].b;
+    }
+    p.a = 255;
+    input->push_back(p);
+  }
+  pcl::SupervoxelClustering<pcl::PointXYZRGBA> vccs(res.voxel, res.seed);
+  vccs.setUseSingleCameraTransform(camera);
+  vccs.setInputCloud(input);
+  vccs.setColorImportance(params.colorWeight);
+  vccs.setSpatialImportance(params.spatialWeight);
+  vccs.setNormalImportance(params.normalWeight);
+  std::map<std::uint32_t, pcl::Supervoxel<pcl::PointXYZRGBA>::Ptr> clusters;
+  vccs.extract(clusters);  // one call PCL cannot interrupt; its result is kept even when cancelled meanwhile
+
+  // Per-point supervoxel label (0 = unlabelled in PCL), mapped back to the cloud's indices.
+  std::uint32_t last = first;
+  const auto labelled = vccs.getLabeledCloud();
+  if (labelled && labelled->size() == input->size()) {
+    for (std::size_t k = 0; k < labelled->size(); ++k) {
+      const std::uint32_t l = (*labelled)[k].label;
+      if (l == 0) continue;
+      assignment[index[k]] = static_cast<std::int32_t>(first + l);
+      last = std::max(last, first + l);
+    }
+  }
+  std::multimap<std::uint32_t, std::uint32_t> adjacency;
+  vccs.getSupervoxelAdjacency(adjacency);
+  for (const auto& [a, b] : adjacency) edges.emplace_back(first + a, first + b);
+  return last;
+}
+
+// Edges between the supervoxels of two runs where their points come within `reach` metres of each other (cells of
+// `reach`, each point's 27 nearest): the seam between a scan's dense and sparse parts.
+void linkRuns(const core::Cloud& cloud, const std::vector<std::uint32_t>& dense, const std::vector<std::uint32_t>& sparse,
+              const std::vector<std::int32_t>& assignment, double reach,
+              std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+  const auto cellOf = [&](std::uint32_t i) {
+    const Eigen::Vector3f& p = cloud.positions[i];
+    return std::array<std::int64_t, 3>{std::int64_t(std::floor(double(p.x()) / reach)),
+                                       std::int64_t(std::floor(double(p.y()) / reach)),
+                                       std::int64_t(std::floor(double(p.z()) / reach))};
+  };
+  std::vector<std::pair<std::array<std::int64_t, 3>, std::int32_t>> coarse;  // (cell, sparse supervoxel)
+  coarse.reserve(sparse.size());
+  for (std::uint32_t i : sparse)
+    if (assignment[i] >= 0) coarse.emplace_back(cellOf(i), assignment[i]);
+  std::sort(coarse.begin(), coarse.end());
+  coarse.erase(std::unique(coarse.begin(), coarse.end()), coarse.end());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> found;
+  for (std::uint32_t i : dense) {
+    if (assignment[i] < 0) continue;
+    const auto c = cellOf(i);
+    for (std::int64_t dz = -1; dz <= 1; ++dz)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const std::array<std::int64_t, 3> key{c[0] + dx, c[1] + dy, c[2] + dz};
+          auto it = std::lower_bound(coarse.begin(), coarse.end(), std::make_pair(key, std::int32_t(-1)));
+          for (; it != coarse.end() && it->first == key; ++it)
+            found.emplace_back(std::uint32_t(assignment[i]), std::uint32_t(it->second));
+        }
+  }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  edges.insert(edges.end(), found.begin(), found.end());
+}
+
 class VccsBuilder final : public SupervoxelBuilder {
  public:
   std::string_view name() const override { return "vccs"; }
@@ -57,54 +143,60 @@ class VccsBuilder final : public SupervoxelBuilder {
     // z <= 0 maps to infinity, and PCL's octree then aborts on an assertion (found by fuzzing: an organized cloud
     // whose missing points were written as 0, 0, 0). Such points are not measurements; they get no supervoxel.
     const bool camera = usesCameraTransform(cloud, params);
-    auto input = pcl::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
     std::vector<std::uint32_t> index;
-    input->reserve(cloud.size());
     index.reserve(cloud.size());
+    auto probe = pcl::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       if (!cloud.isValid(i) || (camera && !(cloud.positions[i].z() > kMinCameraDepth))) continue;
+      index.push_back(static_cast<std::uint32_t>(i));
       pcl::PointXYZRGBA p;
       p.getVector3fMap() = cloud.positions[i];
-      if (cloud.hasColors()) {
-        p.r = cloud.colors[i].r;
-        p.g = cloud.colors[i].g;
-        p.b = cloud.colors[i].b;
-      }
-      p.a = 255;
-      input->push_back(p);
-      index.push_back(static_cast<std::uint32_t>(i));
+      probe->push_back(p);
     }
-    if (input->empty())
+    if (index.empty())
       return core::makeError(camera ? "supervoxels: no valid point lies in front of the camera (z > 1 mm), which VCCS's "
                                       "camera transform needs (--camera-transform off treats the cloud as a model)"
                                     : "supervoxels: the cloud has no valid points");
-    if (auto s = checkGridSize(*input, camera, params.voxelResolution); !s) return s.error();
+    if (auto s = checkGridSize(*probe, camera, params.voxelResolution); !s) return s.error();
+    probe.reset();
     if (progress.cancelled()) return core::makeError("cancelled");
     progress.report("supervoxels", 0.0f);
 
-    pcl::SupervoxelClustering<pcl::PointXYZRGBA> vccs(params.voxelResolution, params.seedResolution);
-    vccs.setUseSingleCameraTransform(camera);
-    vccs.setInputCloud(input);
-    vccs.setColorImportance(params.colorWeight);
-    vccs.setSpatialImportance(params.spatialWeight);
-    vccs.setNormalImportance(params.normalWeight);
-    std::map<std::uint32_t, pcl::Supervoxel<pcl::PointXYZRGBA>::Ptr> clusters;
-    vccs.extract(clusters);  // one call PCL cannot interrupt; its result is kept even when cancelled meanwhile
-
-    // Per-point supervoxel label (0 = unlabelled in PCL), mapped back to the cloud's indices.
-    const auto labelled = vccs.getLabeledCloud();
-    std::vector<std::int32_t> assignment(cloud.size(), -1);
-    if (labelled && labelled->size() == input->size()) {
-      for (std::size_t k = 0; k < labelled->size(); ++k) {
-        const std::uint32_t l = (*labelled)[k].label;
-        if (l != 0) assignment[index[k]] = static_cast<std::int32_t>(l);
-      }
+    // A model's scale from its density, as the octree builder finds it (fast::sparsePoints): where the points are
+    // too sparse for cells of seedResolution (a laser scan's far floor and walls, its lines centimetres apart),
+    // VCCS runs again at four times both resolutions, and the two runs are joined where their points meet (within
+    // the coarse voxel). One resolution left those parts in no supervoxel or in lines of them: 34.5 % of
+    // pcl_room_scan1's points on surfaces.
+    std::vector<std::uint32_t> dense, sparse;
+    if (!camera) {
+      std::size_t count = 0;
+      auto marks = fast::sparsePoints(cloud, params, count);
+      if (!marks) return marks.error();
+      if (count > 0 && count < index.size())
+        for (std::uint32_t i : index) ((*marks)[i] ? sparse : dense).push_back(i);
     }
-    std::multimap<std::uint32_t, std::uint32_t> adjacency;
-    vccs.getSupervoxelAdjacency(adjacency);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges(adjacency.begin(), adjacency.end());
+    std::vector<std::int32_t> assignment(cloud.size(), -1);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    SupervoxelGraph g;
+    if (sparse.empty()) {
+      runVccs(cloud, index, {params.voxelResolution, params.seedResolution}, params, camera, 0, assignment, edges);
+      progress.report("supervoxels", 1.0f);
+      return buildSupervoxelGraph(cloud, std::move(assignment), edges);
+    }
+    const VccsRun fine{params.voxelResolution, params.seedResolution};
+    const VccsRun coarse{4.0f * params.voxelResolution, 4.0f * params.seedResolution};
+    const std::uint32_t last = runVccs(cloud, dense, fine, params, camera, 0, assignment, edges);
+    if (progress.cancelled()) return core::makeError("cancelled");
+    progress.report("supervoxels", 0.6f);
+    runVccs(cloud, sparse, coarse, params, camera, last + 1, assignment, edges);
+    linkRuns(cloud, dense, sparse, assignment, double(coarse.voxel), edges);
     progress.report("supervoxels", 1.0f);
-    return buildSupervoxelGraph(cloud, std::move(assignment), edges);
+    g = buildSupervoxelGraph(cloud, std::move(assignment), edges);
+    std::uint32_t onFine = 0, onCoarse = 0;
+    for (std::uint32_t i : dense) onFine += g.pointToSupervoxel[i] >= 0 ? 1 : 0;
+    for (std::uint32_t i : sparse) onCoarse += g.pointToSupervoxel[i] >= 0 ? 1 : 0;
+    g.levels = {{fine.seed, onFine}, {coarse.seed, onCoarse}};
+    return g;
   }
 };
 

@@ -159,7 +159,9 @@ TEST(OctreeSupervoxels, OnBuiltinModelsScoreAsVccsAndKeepTheirRegions) {
 // every line was a row of supervoxels touching nothing else, and the floor no surface; the octree's second level
 // takes the sparse region in cells of 32 cm (8 cm subcubes, which the lines cross). The wall is one plane, whole;
 // the floor one plane, but for the band of it that shares 32 cm regions with the wall (Build::deferSparse: those
-// stay at the first level), 0.37 m of its 3 m: its IoU at least 1 − 0.37 / 3 = 0.877, less a little.
+// stay at the first level), 0.37 m of its 3 m: its IoU at least 1 − 0.37 / 3 = 0.877, less a little. VCCS, the
+// reference, takes the same sparse region (fast::sparsePoints) in a second run at four times its resolutions, joined
+// to the first where their points meet: with one voxel size (1.5 cm) the floor was no surface.
 TEST(OctreeSupervoxels, ScanLinesFarApartStillMakeOneFloor) {
   core::Rng rng(5);
   std::vector<Eigen::Vector3f> pts;
@@ -171,18 +173,25 @@ TEST(OctreeSupervoxels, ScanLinesFarApartStillMakeOneFloor) {
     for (double z = 0.05; z <= 2.0; z += 0.01)
       pts.emplace_back(float(-0.05 + 0.002 * rng.normal()), float(y), float(z)), truth.push_back(2);
   core::Cloud c = unorganized(std::move(pts));
-  auto seg = detectSurfaces(c, core::DetectParams{});
-  ASSERT_TRUE(seg.ok()) << seg.error().message;
-  const eval::EvalReport r = eval::evaluate(truth, seg->labels, eval::EvalOptions{0.8, 0.75, 0});
-  ASSERT_EQ(r.regions.size(), 2u);
-  for (const auto& g : r.regions) {
-    std::printf("truth %u: best IoU %.3f\n", g.label, g.bestIou);
-    ASSERT_GT(g.bestMachine, 0u);
-    EXPECT_EQ(seg->surfaces[g.bestMachine - 1].type, core::SurfaceType::Plane) << "truth " << g.label;
-    EXPECT_GE(g.bestIou, g.label == 1 ? 0.85 : 0.99) << "truth " << g.label;
+  for (const auto method : {core::SupervoxelParams::Method::Fast, core::SupervoxelParams::Method::Vccs}) {
+    const std::string name(core::toString(method));
+    core::DetectParams params;
+    params.supervoxels.method = method;
+    auto seg = detectSurfaces(c, params);
+    ASSERT_TRUE(seg.ok()) << seg.error().message;
+    const eval::EvalReport r = eval::evaluate(truth, seg->labels, eval::EvalOptions{0.8, 0.75, 0});
+    ASSERT_EQ(r.regions.size(), 2u);
+    for (const auto& g : r.regions) {
+      std::printf("%s: truth %u: best IoU %.3f\n", name.c_str(), g.label, g.bestIou);
+      ASSERT_GT(g.bestMachine, 0u) << name;
+      EXPECT_EQ(seg->surfaces[g.bestMachine - 1].type, core::SurfaceType::Plane) << name << ", truth " << g.label;
+      EXPECT_GE(g.bestIou, g.label == 1 ? 0.85 : 0.99) << name << ", truth " << g.label;
+    }
+    // Two surfaces, not one bent over the seam.
+    EXPECT_NE(r.regions[0].bestMachine, r.regions[1].bestMachine) << name;
+    ASSERT_EQ(seg->stats.cells.size(), 2u) << name << ": both scales reported";
+    EXPECT_FLOAT_EQ(seg->stats.cells[1].first, 4.0f * params.supervoxels.seedResolution) << name;
   }
-  // Two surfaces, not one bent over the seam.
-  EXPECT_NE(r.regions[0].bestMachine, r.regions[1].bestMachine);
 }
 
 TEST(OctreeSupervoxels, SayWhatIsWrong) {

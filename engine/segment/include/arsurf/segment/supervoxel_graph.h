@@ -35,8 +35,8 @@ struct SupervoxelGraph {
   // Per supervoxel, the noise σ measured from the data (measureNoise, noise.h) for clouds without a sensor model;
   // empty: not measured (refinement measures it itself when it needs it).
   std::vector<float> measuredSigma;
-  // The octree builder's levels: the side of each level's cells (m) and the points its supervoxels took; empty
-  // for the other builders.
+  // The scales of the builders that take a model's sparse parts coarser (the octree's levels; VCCS's two runs): the
+  // side of each level's cells or seeds (m) and the points its supervoxels took; empty otherwise.
   std::vector<std::pair<float, std::uint32_t>> levels;
 
   std::size_t size() const { return centroids.size(); }
