@@ -51,8 +51,10 @@ int runPath(const PathOptions& o) {
   if (!built) return fail(o.detect.input + ": " + built.error().message);
   const nav::NavMap& map = built.value();
   const nav::NavStats& counts = map.stats;
-  std::printf("%s: %zu voxels of %.0f mm: %zu with a normal, %zu facing up, %zu with headroom, %zu walkable; up from "
-              "%s\n", o.detect.input.c_str(), counts.voxels, 1000.0 * double(map.params.voxelM), counts.withNormal, counts.ground,
+  const bool grown = map.params.voxelM != params.voxelM;  // NavParams::adaptVoxel on a model's sparse floor
+  std::printf("%s: %zu voxels of %.0f mm%s: %zu with a normal, %zu facing up, %zu with headroom, %zu walkable; up "
+              "from %s\n", o.detect.input.c_str(), counts.voxels, 1000.0 * double(map.params.voxelM),
+              grown ? " (grown until the model's floor is solid)" : "", counts.withNormal, counts.ground,
               counts.standable, counts.walkable, map.up.source.c_str());
 
   auto snap = [&](const Eigen::Vector3f& p, const char* what) -> core::Result<std::uint32_t> {
@@ -98,7 +100,7 @@ int runPath(const PathOptions& o) {
     for (const auto& ob : obstacles) j["obstacles"].push_back({{"base", vec(ob.base)}, {"radius_m", ob.radiusM}});
     j["up"] = vec(map.up.direction), j["up_source"] = map.up.source;
     j["walkable_voxels"] = map.graph.nodes();
-    j["params"] = {{"voxel_m", map.params.voxelM}, {"max_slope_deg", params.maxSlopeDeg},
+    j["params"] = {{"voxel_m", map.params.voxelM}, {"voxel_grown", grown}, {"max_slope_deg", params.maxSlopeDeg},
                    {"agent_height_m", params.agentHeightM}, {"agent_radius_m", params.agentRadiusM},
                    {"step_height_m", params.stepHeightM}, {"slope_penalty", params.slopePenalty}};
     if (auto st = outputs.write(o.json, io::textWriter(j.dump(1) + "\n")); !st) return fail(st.error().message);

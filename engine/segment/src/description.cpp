@@ -44,6 +44,15 @@ Eigen::Vector3f facingPoint(const core::Cloud& cloud, const SupervoxelGraph& gra
   return all.empty() ? Eigen::Vector3f::Zero() : all.mean();
 }
 
+// A surface's normal, facing `facing` (facingPoint); where that point lies on the surface's plane (within 1 cm: a
+// model that is one floor, whose middle is on it), facing up instead, since a side cannot be told from it.
+Eigen::Vector3f facedNormal(const Eigen::Vector3f& n, const Eigen::Vector3f& centroid, const Eigen::Vector3f& facing,
+                            const Eigen::Vector3f& up) {
+  constexpr float kOnPlane = 0.01f;  // m
+  if (std::abs(n.dot(facing - centroid)) < kOnPlane) return n.dot(up) < 0.0f ? Eigen::Vector3f(-n) : n;
+  return core::orientToward(n, centroid, facing);
+}
+
 Orientation orientationOf(const Eigen::Vector3f& normal, const Eigen::Vector3f& up, double toleranceDeg) {
   const double a = core::radToDeg(core::angleBetween(normal, up));  // 0 = faces up
   if (a <= toleranceDeg) return Orientation::HorizontalUp;
@@ -339,7 +348,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     s.supervoxelCount = static_cast<std::uint32_t>(r.supervoxels.size());
     s.centroid = r.fit.centroid;
     // Toward the sensor; without one, toward the middle of the cloud (the inside of a scanned room).
-    s.normal = core::orientToward(r.fit.normal, r.fit.centroid, facing);
+    s.normal = facedNormal(r.fit.normal, r.fit.centroid, facing, up);
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = r.fit.rms();
     s.noiseSigma = r.sigma;
@@ -432,7 +441,7 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     s.pointCount = static_cast<std::uint32_t>(fits[l].count);
     s.supervoxelCount = svCount[l];
     s.centroid = fits[l].centroid;
-    s.normal = core::orientToward(fits[l].normal, fits[l].centroid, facing);
+    s.normal = facedNormal(fits[l].normal, fits[l].centroid, facing, up);
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = fits[l].rms();
     if (curvWeight[l] > 0.0) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "arsurf/core/rng.h"
 #include "arsurf/eval/metrics.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
@@ -807,6 +808,40 @@ TEST_F(CliTest, PathStaysOnTheFloorGoesAroundATowerAndSaysNoPath) {
   EXPECT_EQ(blocked.exitCode, 1);
   EXPECT_TRUE(contains(blocked.out, "no path")) << blocked.out;
   EXPECT_FALSE(readPath(none)["found"].get<bool>());
+}
+
+// A model that is a laser scan's floor, its scan lines 8 cm apart (a point every 5 mm along them, 2 mm of noise;
+// set 13 mm off the 5 cm voxels' rows): at the 5 cm of a depth frame no path crosses it; by default the voxel
+// grows until the floor is solid, the command says so, and the JSON gives the voxel used. A voxel the user gives is
+// used as given. (NavMap.OnAScanTheVoxelGrowsUntilTheFloorBetweenItsLinesIsSolid tests the choice itself.)
+TEST_F(CliTest, PathOnAScansSparseFloorGrowsTheVoxelAndSaysSo) {
+  arsurf::core::Rng rng(3);
+  arsurf::core::Cloud floor;
+  for (int line = 0; line * 8 <= 300; ++line)
+    for (int k = 0; k <= 600; ++k)
+      floor.positions.emplace_back(0.005f * float(k), 0.013f + 0.08f * float(line), 0.002f * float(rng.normal()));
+  floor.width = std::uint32_t(floor.positions.size());
+  const fs::path model = in_ / "scan_floor.ply";
+  arsurf::core::Segmentation none;  // written unlabelled: a model as a scanner exports it
+  none.labels.assign(floor.size(), 0);
+  none.curvature.assign(floor.size(), 0.0f);
+  ASSERT_TRUE(arsurf::io::writeLabelledPly(model, floor, none).ok());
+  const std::vector<std::string> ends = {"path", model.string(), "--from", "0.3,0.3,0", "--to", "2.7,2.7,0"};
+  auto args = ends;
+  const fs::path grown = out_ / "grown.json";
+  args.insert(args.end(), {"--json", grown.string()});
+  const CliRun r = run(args);
+  ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+  EXPECT_TRUE(contains(r.out, "(grown until the model's floor is solid)")) << r.out;
+  const auto j = nlohmann::json::parse(readAll(grown));
+  EXPECT_TRUE(j["found"].get<bool>());
+  EXPECT_TRUE(j["params"]["voxel_grown"].get<bool>());
+  EXPECT_GT(j["params"]["voxel_m"].get<double>(), 0.05);
+  args = ends;
+  args.insert(args.end(), {"--nav-voxel", "0.05"});
+  const CliRun given = run(args);
+  EXPECT_NE(given.exitCode, 0) << "at 5 cm the floor is holes: " << given.out;
+  EXPECT_FALSE(contains(given.out, "grown")) << given.out;
 }
 
 TEST_F(CliTest, PathRefusesPointsOffTheGroundAndBadParameters) {
