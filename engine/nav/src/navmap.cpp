@@ -72,41 +72,62 @@ float groundVoxel(const core::Cloud& cloud, const core::Segmentation& seg, std::
   // obstacles it must walk around.
   const double largest = std::max(double(params.voxelM), 2.0 * double(params.agentRadiusM));
   const int kSteps = int(std::floor(2.0 * std::log2(largest / double(params.voxelM)) + 1e-9));
-  // The floor's points in the plane across up, as 2-D coordinates.
+  // The floor's points in the plane across up, as 2-D coordinates: every `stride`-th one of a floor of more than
+  // kMaxSample points, each standing for `stride` (a dense floor is solid at the first size whichever are taken).
+  constexpr std::size_t kMaxSample = std::size_t(1) << 17;
   const Eigen::Matrix3f R = rotationTaking(up);
-  std::vector<Eigen::Vector2f> pts;
+  std::size_t onFloor = 0;
   for (std::size_t i = 0; i < cloud.size() && i < seg.labels.size(); ++i)
-    if (seg.labels[i] == floor && cloud.isValid(i)) pts.push_back((R * cloud.positions[i]).head<2>());
-  if (pts.empty()) return params.voxelM;
-  const auto minPts = static_cast<std::uint32_t>(params.hough.minPoints);
-  std::vector<std::pair<std::int64_t, std::int64_t>> cells(pts.size());
-  std::vector<std::pair<std::int64_t, std::int64_t>> sorted;
+    onFloor += seg.labels[i] == floor && cloud.isValid(i) ? 1 : 0;
+  if (onFloor == 0) return params.voxelM;
+  const std::size_t stride = (onFloor + kMaxSample - 1) / kMaxSample;
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(onFloor / stride + 1);
+  for (std::size_t i = 0, seen = 0; i < cloud.size() && i < seg.labels.size(); ++i)
+    if (seg.labels[i] == floor && cloud.isValid(i) && seen++ % stride == 0)
+      pts.push_back((R * cloud.positions[i]).head<2>().cast<double>());
+  const double minPts = double(params.hough.minPoints) / double(stride);
+  // Cells as one key each, (x, y) biased into 32 bits apiece; a floor too wide for that at a size is left to
+  // voxelize, which refuses it.
+  constexpr double kReach = double(1 << 30);
+  const auto key = [](std::int64_t x, std::int64_t y) {
+    return (std::uint64_t(x + (std::int64_t(1) << 31)) << 32) | std::uint64_t(y + (std::int64_t(1) << 31));
+  };
+  std::vector<std::uint64_t> keys(pts.size());
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> cells;  // (key, points), sorted
   for (int k = 0; k <= kSteps; ++k) {
     const double size = double(params.voxelM) * std::pow(2.0, 0.5 * k);
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      cells[i] = {std::int64_t(std::floor(double(pts[i].x()) / size)), std::int64_t(std::floor(double(pts[i].y()) / size))};
-    sorted = cells;
-    std::sort(sorted.begin(), sorted.end());
-    const auto count = [&](std::pair<std::int64_t, std::int64_t> c) {
-      const auto [a, b] = std::equal_range(sorted.begin(), sorted.end(), c);
-      return std::uint32_t(b - a);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double x = std::floor(pts[i].x() / size), y = std::floor(pts[i].y() / size);
+      if (!(std::abs(x) < kReach && std::abs(y) < kReach)) return params.voxelM;
+      keys[i] = key(std::int64_t(x), std::int64_t(y));
+    }
+    std::sort(keys.begin(), keys.end());
+    cells.clear();
+    for (std::size_t i = 0; i < keys.size();) {
+      std::size_t e = i + 1;
+      while (e < keys.size() && keys[e] == keys[i]) ++e;
+      cells.emplace_back(keys[i], std::uint32_t(e - i));
+      i = e;
+    }
+    const auto occupiedAt = [&](std::uint64_t c) {
+      const auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(c, std::uint32_t(0)));
+      return it != cells.end() && it->first == c;
     };
     // Solid: the floor's points in voxels with a normal's worth of them, and few gaps between its voxels — empty
     // voxels with occupied ones on two opposite sides (a row between two scan lines), not the floor's border.
-    std::size_t solid = 0, occupied = 0, gaps = 0;
-    for (auto it = sorted.begin(); it != sorted.end();) {
-      const auto c = *it;
-      const auto end = std::upper_bound(it, sorted.end(), c);
-      const auto n = std::uint32_t(end - it);
-      ++occupied;
-      if (n >= minPts) solid += n;
+    std::size_t solid = 0, gaps = 0;
+    for (const auto& [c, n] : cells) {
+      if (double(n) >= minPts) solid += n;
       for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{-1, 0}, std::pair{0, -1}}) {
-        const std::pair<std::int64_t, std::int64_t> e{c.first + dx, c.second + dy};
-        if (count(e) == 0 && count({c.first + 2 * dx, c.second + 2 * dy}) > 0) ++gaps;  // each gap seen from both sides
+        // Keys are (x, y) biased, so a step in x is 2³², a step in y is 1 (within the bias's range, checked above).
+        const std::uint64_t d = dx ? (std::uint64_t(1) << 32) : 1;
+        const bool ahead = dx > 0 || dy > 0;
+        const std::uint64_t one = ahead ? c + d : c - d, two = ahead ? c + 2 * d : c - 2 * d;
+        if (!occupiedAt(one) && occupiedAt(two)) ++gaps;  // each gap seen from both sides
       }
-      it = end;
     }
-    const bool fewGaps = double(gaps) / 2.0 <= kMaxGapShare * double(occupied);
+    const bool fewGaps = double(gaps) / 2.0 <= kMaxGapShare * double(cells.size());
     if (fewGaps && double(solid) >= kSolidShare * double(pts.size())) return float(size);
   }
   return float(double(params.voxelM) * std::pow(2.0, 0.5 * kSteps));
