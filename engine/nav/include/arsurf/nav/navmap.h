@@ -56,7 +56,7 @@ Up chooseUp(const core::Cloud& cloud, const core::Segmentation* seg, const NavPa
 // occupied (a row of them cuts the walkable graph, which joins neighbouring voxels only); the agent's width when
 // none is. A depth frame's floor is solid at 5 cm; a lidar scan's, whose scan lines are 10–20 cm apart a few metres out,
 // at 14–20 cm (pcl_room_scan1). `floor` is the floor's label in `seg`; its points are taken in the plane across
-// `up`, every k-th of a floor of more than 2^17 (each standing for k): 14 ms on the 1.6 M floor points of a
+// `up`, every k-th of a floor of more than 2^17 (each standing for k): 13–14 ms on the 1.8 M floor points of a
 // 4 M-point model.
 float groundVoxel(const core::Cloud& cloud, const core::Segmentation& seg, std::uint32_t floor,
                   const Eigen::Vector3f& up, const NavParams& params);
