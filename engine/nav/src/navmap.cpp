@@ -69,8 +69,8 @@ float groundVoxel(const core::Cloud& cloud, const core::Segmentation& seg, std::
   // voxels only, and a row of gaps between two scan lines cuts it in two.
   constexpr double kMaxGapShare = 0.05;
   // The ladder stops at the agent's width (2 × its radius, at least voxelM): coarser voxels would hide the
-  // obstacles it must walk around.
-  const double largest = std::max(double(params.voxelM), 2.0 * double(params.agentRadiusM));
+  // obstacles it must walk around; and at the largest voxel validate allows (10 m).
+  const double largest = std::min(10.0, std::max(double(params.voxelM), 2.0 * double(params.agentRadiusM)));
   const int kSteps = int(std::floor(2.0 * std::log2(largest / double(params.voxelM)) + 1e-9));
   // The floor's points in the plane across up, as 2-D coordinates: every `stride`-th one of a floor of more than
   // kMaxSample points, each standing for `stride` (a dense floor is solid at the first size whichever are taken).
