@@ -49,12 +49,27 @@ Camera Camera::fit(const core::Cloud& cloud, float fovDeg) {
   if (lo.x() > hi.x()) return Camera({0, 0, -1}, {0, 0, 0}, {0, -1, 0}, fovDeg);  // no valid point
   const Eigen::Vector3f centre = 0.5f * (lo + hi);
   const float radius = std::max(0.5f * (hi - lo).norm(), kMinDistance);
-  // From the sensor's side of the cloud when there is a sensor, else from −z; up as the cloud says, else −y.
+  // From the sensor's side of the cloud when there is a sensor, up as the cloud says, else −y (a depth camera's).
+  // Without a sensor (a prebuilt model, a scan), up as the cloud says, else +z (as the detector takes it), looking
+  // down at 40° from the side of the first of −y, −z, −x that is not along up: a room's floor seen from above, not
+  // from under it.
   const auto origin = cloud.sensorOrigin();
-  Eigen::Vector3f back = origin ? Eigen::Vector3f(*origin - centre) : Eigen::Vector3f(0, 0, -1);
+  Eigen::Vector3f back(0, 0, -1), up(0, -1, 0);
+  if (origin) {
+    back = *origin - centre;
+    if (cloud.up) up = *cloud.up;
+  } else {
+    up = cloud.up ? cloud.up->normalized() : Eigen::Vector3f::UnitZ();
+    Eigen::Vector3f side = Eigen::Vector3f::Zero();
+    for (const Eigen::Vector3f& axis : {Eigen::Vector3f(0, -1, 0), Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(-1, 0, 0)}) {
+      side = axis - axis.dot(up) * up;
+      if (side.norm() > 0.5f) break;
+    }
+    const float elevation = static_cast<float>(core::degToRad(40.0));
+    back = std::cos(elevation) * side.normalized() + std::sin(elevation) * up;
+  }
   if (back.norm() < kMinDistance) back = {0, 0, -1};
   back.normalize();
-  const Eigen::Vector3f up = cloud.up ? *cloud.up : Eigen::Vector3f(0, -1, 0);
   const float dist = radius / std::sin(static_cast<float>(core::degToRad(0.5 * static_cast<double>(fovDeg))));
   return Camera(centre + dist * back, centre, up, fovDeg);
 }

@@ -23,8 +23,9 @@ class Camera {
   // the vertical field of view from the intrinsics (or Kinect's 525 px focal length at 480 rows).
   static Camera sensorView(const core::Cloud& cloud);
 
-  // Frames the valid points of `cloud`: looks at the centre of their bounding box from the sensor's side (or from
-  // the front, −z, when there is no sensor), far enough back for the bounding sphere to fit the field of view.
+  // Frames the valid points of `cloud`: looks at the centre of their bounding box from the sensor's side (or, when
+  // there is no sensor, down at 40° with the cloud's up, else +z, up), far enough back for the bounding sphere to
+  // fit the field of view.
   static Camera fit(const core::Cloud& cloud, float fovDeg = 50.0f);
 
   // "eye=x,y,z;target=x,y,z;up=x,y,z;fov=deg" (up and fov optional: 0,-1,0 and 50). Errors name the bad part.
