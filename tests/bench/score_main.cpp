@@ -82,13 +82,14 @@ std::vector<Set> sets(int seeds) {
 // The prebuilt models and scans of data/scenes/: a line each. Their truth, where they have one (the NavVis
 // offices), is object parts with the room's structure unlabelled: Hoover and F1 over those parts; the share of the
 // points on a surface and how many surfaces are curved say the rest (a wall that comes out curved or as noise is
-// what the scale and noise of a model decide).
+// what the scale and noise of a model decide). "On planes": of the points on a surface, the share on planes; of the
+// offices' unlabelled points (their structure: walls, cupboards, shelves) on a surface, the share on planes.
 constexpr const char* kScenes[] = {"scenes/bobkov_room1_gt_fine.pcd", "scenes/bobkov_room2_gt_fine.pcd",
                                    "scenes/open3d_redwood_livingroom1_fragment.pcd", "scenes/pcl_room_scan1.pcd"};
 
 void scoreScenes(const std::filesystem::path& data, const std::vector<std::string>& methods, float mu) {
-  std::printf("\n| scene | builder | valid points | surfaces (planes + curved) | on a surface | Hoover correct (T = 0.8) "
-              "| IoU F1 | ms |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("\n| scene | builder | valid points | surfaces (planes + curved) | on a surface | on planes | structure on "
+              "planes | Hoover correct (T = 0.8) | IoU F1 | ms |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const char* src : kScenes) {
     auto c = io::readCloud(data / src);
     if (!c) {
@@ -107,12 +108,20 @@ void scoreScenes(const std::filesystem::path& data, const std::vector<std::strin
         std::fprintf(stderr, "%s: %s\n", src, seg.error().message.c_str());
         continue;
       }
-      std::size_t planes = 0, labelled = 0;
+      std::size_t planes = 0, labelled = 0, onPlanes = 0, structure = 0, structureOnPlanes = 0;
       for (const auto& sf : seg->surfaces) planes += sf.type == core::SurfaceType::Plane ? 1 : 0;
-      for (std::size_t i = 0; i < cloud.size(); ++i) labelled += cloud.isValid(i) && seg->labels[i] != 0 ? 1 : 0;
-      std::printf("| %s | %s | %zu | %zu (%zu + %zu) | %.1f %% | ", std::filesystem::path(src).stem().c_str(),
+      for (std::size_t i = 0; i < cloud.size(); ++i) {
+        if (!cloud.isValid(i) || seg->labels[i] == 0) continue;
+        const bool plane = seg->surfaces[seg->labels[i] - 1].type == core::SurfaceType::Plane;
+        ++labelled, onPlanes += plane ? 1 : 0;
+        if (cloud.hasLabels() && cloud.labels[i] == 0) ++structure, structureOnPlanes += plane ? 1 : 0;
+      }
+      const auto share = [](std::size_t a, std::size_t b) { return 100.0 * double(a) / double(std::max<std::size_t>(b, 1)); };
+      std::printf("| %s | %s | %zu | %zu (%zu + %zu) | %.1f %% | %.1f %% | ", std::filesystem::path(src).stem().c_str(),
                   m.c_str(), cloud.validCount(), seg->surfaces.size(), planes, seg->surfaces.size() - planes,
-                  100.0 * double(labelled) / double(std::max<std::size_t>(cloud.validCount(), 1)));
+                  share(labelled, cloud.validCount()), share(onPlanes, labelled));
+      if (cloud.hasLabels()) std::printf("%.1f %% | ", share(structureOnPlanes, structure));
+      else std::printf("— | ");
       if (cloud.hasLabels()) {
         const eval::EvalReport r = eval::evaluate(cloud.labels, seg->labels, eval::EvalOptions{});
         std::printf("%d of %d | %.3f | %.0f |\n", r.hoover.correct, r.hoover.groundTruthRegions, r.match.f1, ms);
