@@ -170,9 +170,10 @@ class VccsBuilder final : public SupervoxelBuilder {
     std::vector<std::uint32_t> dense, sparse;
     if (!camera) {
       std::size_t count = 0;
+      // A cloud wider than the octree's keys reach at this seed resolution (which VCCS's own voxels may still
+      // reach) is taken at one resolution.
       auto marks = fast::sparsePoints(cloud, params, count);
-      if (!marks) return marks.error();
-      if (count > 0 && count < index.size())
+      if (marks && count > 0 && count < index.size())
         for (std::uint32_t i : index) ((*marks)[i] ? sparse : dense).push_back(i);
     }
     std::vector<std::int32_t> assignment(cloud.size(), -1);
