@@ -256,6 +256,14 @@ TEST(NavMap, OnAScanTheVoxelGrowsUntilTheFloorBetweenItsLinesIsSolid) {
   ASSERT_TRUE(fine.ok());
   EXPECT_EQ(fine->params.voxelM, 0.05f);
   EXPECT_LT(fine->graph.nodes(), map->graph.nodes() / 10) << "5 cm voxels leave the floor in holes";
+
+  // A floor sampled every centimetre is solid at 5 cm: the voxel stays.
+  const core::Cloud dense = floorWithBoxAndWall();
+  auto denseSeg = segment::detectSurfaces(dense, core::DetectParams{});
+  ASSERT_TRUE(denseSeg.ok());
+  auto denseMap = buildNavMap(dense, &denseSeg.value(), NavParams{});
+  ASSERT_TRUE(denseMap.ok());
+  EXPECT_EQ(denseMap->params.voxelM, 0.05f);
 }
 
 }  // namespace
