@@ -200,6 +200,7 @@ TEST(NavMap, OnTheBuiltinRoomTheGroundIsTheDetectedFloor) {
   auto map = buildNavMap(s->cloud, &seg.value(), NavParams{});
   ASSERT_TRUE(map.ok()) << map.error().message;
   ASSERT_EQ(map->up.source.rfind("floor (surface #", 0), 0u) << map->up.source;
+  EXPECT_EQ(map->params.voxelM, 0.05f) << "a frame's voxel is the one given (NavParams::adaptVoxel: models only)";
   const float upError = std::acos(std::min(1.0f, map->up.direction.dot(*s->cloud.up))) * 57.29578f;
   EXPECT_LT(upError, 2.0f);
   const std::uint32_t floor = static_cast<std::uint32_t>(std::stoul(map->up.source.substr(16)));
