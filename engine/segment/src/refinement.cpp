@@ -14,6 +14,7 @@
 namespace arsurf::segment {
 namespace {
 
+constexpr std::uint32_t kNoCandidate = 0xFFFFFFFFu;
 constexpr double kNoiseBlock = 0.32;  // m: for graphs that come without measured noise, 4 default seed cells
 
 // A surface under construction: its supervoxels and the merged moments of their points.
@@ -373,7 +374,44 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
     for (std::uint32_t sv : svs) count += graph.supervoxelCount(sv);
     return count < static_cast<double>(params.minSupervoxels) - 1e-9;
   };
+  // On a cloud without a sensor, a candidate too small to be a surface joins the neighbouring candidate it shares
+  // the most points' worth of edges with, if that one is large enough: there such fragments are the supervoxels
+  // straddling a crease, or a scan line alone in its cell, that the growth left to themselves, not a depth
+  // camera's stray measurements (frames keep the paper's rule: noise). Measured (arsurf_score, 2026-12-22): PCL's
+  // room scan 90.2 % → 93.1 % of its points on a surface; the NavVis offices' parts whole 5 → 8 of 44 and 8 → 10 of
+  // 48, F1 0.117 → 0.154 and 0.165 → 0.168; the generated laser models as before.
+  if (!cloud.sensorOrigin()) {
+    std::vector<std::uint8_t> small(nCand, 0);
+    for (std::size_t k = 0; k < nCand; ++k) small[k] = tooSmall(groups[k].supervoxels) ? 1 : 0;
+    std::vector<std::uint32_t> into(nCand, kNoCandidate);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> near;  // (neighbouring candidate, points)
+    for (std::size_t k = 0; k < nCand; ++k) {
+      if (!small[k]) continue;
+      near.clear();
+      for (std::uint32_t sv : groups[k].supervoxels)
+        for (std::uint32_t a : graph.neighbours(sv))
+          if (const std::uint32_t o = grown.candidateOf[a]; o != k && !small[o]) near.emplace_back(o, graph.pointCount(sv));
+      std::sort(near.begin(), near.end());
+      std::uint64_t best = 0;
+      for (std::size_t i = 0; i < near.size();) {
+        std::size_t j = i;
+        std::uint64_t w = 0;
+        for (; j < near.size() && near[j].first == near[i].first; ++j) w += near[j].second;
+        if (w > best) best = w, into[k] = near[i].first;
+        i = j;
+      }
+    }
+    for (std::size_t k = 0; k < nCand; ++k) {
+      if (into[k] == kNoCandidate) continue;
+      Group& to = groups[into[k]];
+      to.supervoxels.insert(to.supervoxels.end(), groups[k].supervoxels.begin(), groups[k].supervoxels.end());
+      to.moments.merge(groups[k].moments);
+      to.points += groups[k].points;
+      groups[k] = Group{};
+    }
+  }
   for (Group& g : groups) {
+    if (g.supervoxels.empty()) continue;  // mended into another
     if (tooSmall(g.supervoxels)) {
       ++out.noiseCandidates;
       continue;

@@ -1,8 +1,8 @@
 // Navigation on a laser scan: PCL's pcl_room_scan1.pcd (../shared/data/scenes), one terrestrial scan of a room
 // whose floor's scan lines fall 10–20 cm apart a few metres from the scanner. At the 5 cm voxels of a depth frame
-// that floor is in holes (29 walkable voxels); the voxel grows with the scan's spacing (NavParams::adaptVoxel,
+// that floor is in holes (39 walkable voxels on 2026-12-22); the voxel grows with the scan's spacing (NavParams::adaptVoxel,
 // groundVoxel) until the floor is solid. The ceiling is no ground, though its voxels' normals, turned up where
-// there is no sensor, face up (before that was known, 1,048 more voxels were walkable: 1,764, with 518 on the floor).
+// there is no sensor, face up (before that was known, 1,048 more voxels were walkable).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -28,8 +28,9 @@ void detect(const std::filesystem::path& path, core::Cloud& cloud, core::Segment
 
 // PCL's room scan: one terrestrial scan of a hall whose scan lines fall centimetres apart a few metres out. With
 // cells of one size (8 cm) its far floor and walls were lines of supervoxels that touched nothing, and 42.5 % of
-// the points ended on a surface; the octree's second level (cells of 32 cm where the first is too sparse) puts
-// 90.2 % on one (arsurf_score, the prebuilt models' table). The bar is the one set for such scans: 90 %.
+// the points ended on a surface; the octree's second level (cells of 32 cm where the first is too sparse) put
+// 90.2 % on one, and the fragments left between its lines joining their neighbour 93.1 % (arsurf_score, the prebuilt
+// models' table, 2026-12-22). The bar is the one set for such scans: 90 %.
 TEST(Models, AScanWhoseDensityFallsWithRangeIsSurfacesNotNoise) {
   ARSURF_REQUIRE_DATA(path, "scenes/pcl_room_scan1.pcd");
   core::Cloud cloud;
@@ -68,10 +69,10 @@ TEST(Models, AFusedReconstructionsWallIsOnePlane) {
 }
 
 // The same scan's floor is one plane, and its area is what its points span. The floor: the largest horizontal-up
-// plane. Of the points within 5 cm of its plane that are on a surface, at least 90 % on it (94.7 % on 2026-12-22:
+// plane. Of the points within 5 cm of its plane that are on a surface, at least 90 % on it (92.2 % on 2026-12-22:
 // the rest are the feet of furniture). Its area at least 70 % of the area of the 10 cm cells its points occupy, an
 // independent count (which itself misses the cells between the farthest scan lines): counted in 1 cm cells, as
-// before a sparse supervoxel's area was, it came to 0.6 m² of about 14.
+// before a sparse supervoxel's area was, it came to 0.6 m² of about 14 (12.2 m² now).
 TEST(Models, AScansFloorIsOnePlaneAndItsAreaIsWhatItsPointsSpan) {
   ARSURF_REQUIRE_DATA(path, "scenes/pcl_room_scan1.pcd");
   core::Cloud cloud;
