@@ -167,16 +167,14 @@ std::vector<double> supervoxelAreas(const core::Cloud& cloud, const SupervoxelGr
       covered += std::size_t(std::popcount(bits[sv * std::size_t(kSide) + r]));
     area[sv] = static_cast<double>(covered) * c2;
   }
-  std::vector<double> spread(m, 0.0);  // 12 √(λ₁λ₂)
-  for (std::size_t sv = 0; sv < m; ++sv) {
-    const double l2 = double(graph.inPlaneVariance[sv]);
-    const double l1 = graph.moments[sv].covariance().trace() - l2 - double(graph.planeVariance[sv]);
-    spread[sv] = 12.0 * std::sqrt(std::max(0.0, l1 * l2));
-  }
   std::sort(far.begin(), far.end());
   far.erase(std::unique(far.begin(), far.end()), far.end());
   for (std::uint64_t k : far) area[std::size_t(k >> (2 * kFarBits))] += c2;
-  for (std::size_t sv = 0; sv < m; ++sv) area[sv] = std::max(area[sv], spread[sv]);
+  for (std::size_t sv = 0; sv < m; ++sv) {  // at least the rectangle of the points' spread, 12 √(λ₁λ₂)
+    const double l2 = double(graph.inPlaneVariance[sv]);
+    const double l1 = graph.moments[sv].covariance().trace() - l2 - double(graph.planeVariance[sv]);
+    area[sv] = std::max(area[sv], 12.0 * std::sqrt(std::max(0.0, l1 * l2)));
+  }
   return area;
 }
 

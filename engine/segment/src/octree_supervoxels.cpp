@@ -515,10 +515,6 @@ class Build {
   Edges edges_;
 };
 
-}  // namespace
-
-namespace {
-
 // The valid points' lower bound and count, and whether cells of `cell` metres (subcubes of a quarter of that) can
 // key the cloud's extent.
 struct Bounds {

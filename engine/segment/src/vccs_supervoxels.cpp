@@ -23,14 +23,17 @@ constexpr float kMinCameraDepth = 0.001f;  // m
 // fit them: one point 9·10^7 m away, --voxel 1e-9, or a depth scale of 10^30 m. It builds them both in camera space
 // (x/z, y/z, ln z; when it uses the camera transform) and in the cloud's own metres (its search octree), so the
 // extent is bounded in both, by core::limits::kMaxGridCells voxels per axis.
-core::Status checkGridSize(const pcl::PointCloud<pcl::PointXYZRGBA>& points, bool camera, float voxel) {
+// The points checked are the cloud's `index`, the ones VCCS gets. (The coarse run's voxels, four times as wide,
+// fit whenever these do.)
+core::Status checkGridSize(const core::Cloud& cloud, const std::vector<std::uint32_t>& index, bool camera,
+                           float voxel) {
   const double inf = std::numeric_limits<double>::infinity();
   Eigen::Array3d lo = Eigen::Array3d::Constant(inf), hi = -lo, clo = lo, chi = -lo;
-  for (const auto& p : points) {
-    const Eigen::Array3d q(p.x, p.y, p.z);
+  for (std::uint32_t i : index) {
+    const Eigen::Array3d q = cloud.positions[i].cast<double>().array();
     lo = lo.min(q), hi = hi.max(q);
     if (camera) {
-      const Eigen::Array3d c(double(p.x) / double(p.z), double(p.y) / double(p.z), std::log(double(p.z)));
+      const Eigen::Array3d c(q.x() / q.z(), q.y() / q.z(), std::log(q.z()));
       clo = clo.min(c), chi = chi.max(c);
     }
   }
@@ -145,20 +148,14 @@ class VccsBuilder final : public SupervoxelBuilder {
     const bool camera = usesCameraTransform(cloud, params);
     std::vector<std::uint32_t> index;
     index.reserve(cloud.size());
-    auto probe = pcl::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-      if (!cloud.isValid(i) || (camera && !(cloud.positions[i].z() > kMinCameraDepth))) continue;
-      index.push_back(static_cast<std::uint32_t>(i));
-      pcl::PointXYZRGBA p;
-      p.getVector3fMap() = cloud.positions[i];
-      probe->push_back(p);
-    }
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (cloud.isValid(i) && (!camera || cloud.positions[i].z() > kMinCameraDepth))
+        index.push_back(static_cast<std::uint32_t>(i));
     if (index.empty())
       return core::makeError(camera ? "supervoxels: no valid point lies in front of the camera (z > 1 mm), which VCCS's "
                                       "camera transform needs (--camera-transform off treats the cloud as a model)"
                                     : "supervoxels: the cloud has no valid points");
-    if (auto s = checkGridSize(*probe, camera, params.voxelResolution); !s) return s.error();
-    probe.reset();
+    if (auto s = checkGridSize(cloud, index, camera, params.voxelResolution); !s) return s.error();
     if (progress.cancelled()) return core::makeError("cancelled");
     progress.report("supervoxels", 0.0f);
 
@@ -178,7 +175,6 @@ class VccsBuilder final : public SupervoxelBuilder {
     }
     std::vector<std::int32_t> assignment(cloud.size(), -1);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-    SupervoxelGraph g;
     if (sparse.empty()) {
       runVccs(cloud, index, {params.voxelResolution, params.seedResolution}, params, camera, 0, assignment, edges);
       progress.report("supervoxels", 1.0f);
@@ -192,7 +188,7 @@ class VccsBuilder final : public SupervoxelBuilder {
     runVccs(cloud, sparse, coarse, params, camera, last + 1, assignment, edges);
     linkRuns(cloud, dense, sparse, assignment, double(coarse.voxel), edges);
     progress.report("supervoxels", 1.0f);
-    g = buildSupervoxelGraph(cloud, std::move(assignment), edges);
+    SupervoxelGraph g = buildSupervoxelGraph(cloud, std::move(assignment), edges);
     std::uint32_t onFine = 0, onCoarse = 0;
     for (std::uint32_t i : dense) onFine += g.pointToSupervoxel[i] >= 0 ? 1 : 0;
     for (std::uint32_t i : sparse) onCoarse += g.pointToSupervoxel[i] >= 0 ? 1 : 0;
