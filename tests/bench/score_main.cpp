@@ -84,12 +84,16 @@ std::vector<Set> sets(int seeds) {
 // points on a surface and how many surfaces are curved say the rest (a wall that comes out curved or as noise is
 // what the scale and noise of a model decide). "On planes": of the points on a surface, the share on planes; of the
 // offices' unlabelled points (their structure: walls, cupboards, shelves) on a surface, the share on planes.
+// The growing's seeds are random (the method's), and on the offices the parts found whole depend on them: the last
+// column runs the growing seeds 1..kSceneSeeds (1 is the default, the row's own) and gives the range and the mean.
+constexpr int kSceneSeeds = 6;
 constexpr const char* kScenes[] = {"scenes/bobkov_room1_gt_fine.pcd", "scenes/bobkov_room2_gt_fine.pcd",
                                    "scenes/open3d_redwood_livingroom1_fragment.pcd", "scenes/pcl_room_scan1.pcd"};
 
 void scoreScenes(const std::filesystem::path& data, const std::vector<std::string>& methods, float mu) {
   std::printf("\n| scene | builder | valid points | surfaces (planes + curved) | on a surface | on planes | structure on "
-              "planes | Hoover correct (T = 0.8) | IoU F1 | ms |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+              "planes | Hoover correct (T = 0.8) | IoU F1 | ms | seeds 1–%d: Hoover correct, IoU F1 |\n"
+              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n", kSceneSeeds);
   for (const char* src : kScenes) {
     auto c = io::readCloud(data / src);
     if (!c) {
@@ -124,9 +128,22 @@ void scoreScenes(const std::filesystem::path& data, const std::vector<std::strin
       else std::printf("— | ");
       if (cloud.hasLabels()) {
         const eval::EvalReport r = eval::evaluate(cloud.labels, seg->labels, eval::EvalOptions{});
-        std::printf("%d of %d | %.3f | %.0f |\n", r.hoover.correct, r.hoover.groundTruthRegions, r.match.f1, ms);
+        std::printf("%d of %d | %.3f | %.0f | ", r.hoover.correct, r.hoover.groundTruthRegions, r.match.f1, ms);
+        int lo = r.hoover.correct, hi = lo, sum = lo;
+        double f1lo = r.match.f1, f1hi = f1lo, f1sum = f1lo;
+        for (int s = 2; s <= kSceneSeeds; ++s) {
+          core::DetectParams other = params;
+          other.growing.seed = static_cast<std::uint32_t>(s);
+          auto o = segment::detectSurfaces(cloud, other);
+          if (!o) continue;
+          const eval::EvalReport e = eval::evaluate(cloud.labels, o->labels, eval::EvalOptions{});
+          lo = std::min(lo, e.hoover.correct), hi = std::max(hi, e.hoover.correct), sum += e.hoover.correct;
+          f1lo = std::min(f1lo, e.match.f1), f1hi = std::max(f1hi, e.match.f1), f1sum += e.match.f1;
+        }
+        std::printf("%d–%d (mean %.1f), %.3f–%.3f (mean %.3f) |\n", lo, hi, double(sum) / kSceneSeeds, f1lo, f1hi,
+                    f1sum / kSceneSeeds);
       } else {
-        std::printf("— | — | %.0f |\n", ms);
+        std::printf("— | — | %.0f | — |\n", ms);
       }
       std::fflush(stdout);
     }
