@@ -61,7 +61,7 @@ Eigen::Vector3f floorPoint(const scene::GroundTruthSurface& floor) {
   return ray * (-floor.d / floor.normal.dot(ray));
 }
 
-// METHOD.md §6 / the issue: normal error < 1°, base height error below the depth noise at that distance.
+// docs/method.md §6 / the issue: normal error < 1°, base height error below the depth noise at that distance.
 TEST(Placement, OnTheFloorTheNormalIsWithinOneDegreeAndTheBaseWithinTheNoise) {
   const Room& r = room();
   const auto& floor = r.named("floor");

@@ -95,7 +95,7 @@ TEST_F(DescriptionTest, OrientationAgainstTheSensorsUp) {
 }
 
 TEST_F(DescriptionTest, FlatSurfacesReadZeroCurvature) {
-  // Noise-free planes: every supervoxel normal is exact, so every edge reads 0 (METHOD.md §5).
+  // Noise-free planes: every supervoxel normal is exact, so every edge reads 0 (docs/method.md §5).
   EXPECT_LT(wall_->curvature, 1e-3f);
   EXPECT_LT(floor_->curvature, 1e-3f);
 }

@@ -246,7 +246,7 @@ TEST(DetectBuiltin, GrowingWorkDoesNotDependOnMu) {
 }
 
 TEST(DetectBuiltin, SphereCurvatureIsOneOverRadius) {
-  // METHOD.md §5: a sphere of radius r reads ≈ 1/r. Issue: within 25 %.
+  // docs/method.md §5: a sphere of radius r reads ≈ 1/r. Issue: within 25 %.
   for (const char* spec : {"sphere", "sphere?radius=0.35"}) {
     const DetectRun r = detect(spec);
     const auto* gt = find(r.scene, "sphere");
@@ -270,7 +270,7 @@ TEST(DetectBuiltin, PlanesReadNearZeroCurvatureAndFitTheirGroundTruth) {
     EXPECT_EQ(s.type, core::SurfaceType::Plane) << name;
     // The normal of a least-squares fit to thousands of points: within 2° of the exact plane.
     EXPECT_GT(s.normal.dot(gt->normal), std::cos(2.0 * 3.14159265 / 180.0)) << name;
-    // A plane reads 0 up to the noise of its supervoxel normals (METHOD.md §5); a tenth of the room sphere's 1/r.
+    // A plane reads 0 up to the noise of its supervoxel normals (docs/method.md §5); a tenth of the room sphere's 1/r.
     EXPECT_LT(s.curvature, 0.5f) << name;
   }
   // The floor faces up.

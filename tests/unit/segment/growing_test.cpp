@@ -1,4 +1,4 @@
-// Growing (METHOD.md §2–3) on hand-made supervoxel graphs whose outcome follows from equations (1)–(3).
+// Growing (docs/method.md §2–3) on hand-made supervoxel graphs whose outcome follows from equations (1)–(3).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Augmenting the real cloud with a placed model (METHOD.md §6): (A) combine — the model's surface sampled into
+// Augmenting the real cloud with a placed model (docs/method.md §6): (A) combine — the model's surface sampled into
 // coloured points added to the cloud; (B) reprojection — each real point near the model takes the colour of the
 // nearest model sample (a k-d tree, with a distance limit), so the cloud keeps its layout and the model "paints" it.
 #pragma once

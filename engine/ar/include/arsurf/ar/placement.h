@@ -1,5 +1,5 @@
-// Placement: the pose at which an AR model stands on a detected surface (METHOD.md §6, paper §3.D) — a RANSAC plane
-// fit on the surface's own points, refined by least squares on the inliers, in ARCore's frame convention.
+// Placement: the pose at which an AR model stands on a detected surface (docs/method.md §6, paper §3.D) — a RANSAC
+// plane fit on the surface's own points, refined by least squares on the inliers, in ARCore's frame convention.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,8 +47,8 @@ core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Seg
 // The surface to stand things on: the largest facing up (Orientation::HorizontalUp), e.g. the floor; failing that
 // the largest plane whose normal is within `maxTiltDeg` of `up` (a tilted camera's "up" guess is off by its tilt:
 // a Kinect looking down at a table sees the table as sloped); 0 when there is none.
-std::uint32_t largestHorizontalSurface(const core::Segmentation& seg, const Eigen::Vector3f& up = Eigen::Vector3f::Zero(),
-                                       float maxTiltDeg = 45.0f);
+std::uint32_t largestHorizontalSurface(const core::Segmentation& seg,
+                                       const Eigen::Vector3f& up = Eigen::Vector3f::Zero(), float maxTiltDeg = 45.0f);
 
 // The model → cloud matrix that stands `model` on a placement: scaled uniformly to `heightM` metres tall (along its
 // +Y; 0 keeps its own size, glTF's units being metres), turned by `yawDeg` about the normal, its lowest point (its

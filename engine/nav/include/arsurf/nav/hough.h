@@ -1,6 +1,6 @@
-// Per-voxel normals by the randomized Hough transform of Boulch & Marlet (2012), as METHOD.md §7 gives it: T random
-// point triples of the voxel each vote their plane's normal into a spherical accumulator; the normal is the mean of
-// the votes in the most-voted bin. Cost O(T) per voxel, whatever its point count. Random rotations of the votes
+// Per-voxel normals by the randomized Hough transform of Boulch & Marlet (2012), as docs/method.md §7 gives it: T
+// random point triples of the voxel each vote their plane's normal into a spherical accumulator; the normal is the
+// mean of the votes in the most-voted bin. Cost O(T) per voxel, whatever its point count. Random rotations of the votes
 // (equivalent to rotating the points) reduce the binning effects; the estimate most rotations agree on wins.
 // Each voxel's triples come from a uniform sample of 64 points of its neighbourhood and are binned once per rotation.
 #pragma once

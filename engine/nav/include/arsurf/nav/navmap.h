@@ -1,5 +1,5 @@
-// The walkable map (METHOD.md §7): voxels whose Hough normal is within a slope of "up", with free space above them
-// for the agent and enough walkable ground around them for its radius, joined into a graph where neighbouring
+// The walkable map (docs/method.md §7): voxels whose Hough normal is within a slope of "up", with free space above
+// them for the agent and enough walkable ground around them for its radius, joined into a graph where neighbouring
 // voxels within a step height are edges. The paths of navigation.h run over it.
 #pragma once
 

@@ -1,5 +1,6 @@
-// The 3-D Szudzik pairing (METHOD.md §7, after Szudzik's "elegant pairing" extended to three numbers by D. Mauro):
-// integer voxel coordinates → one 64-bit key, a bijection, so the key alone identifies a voxel in a hash set.
+// The 3-D Szudzik pairing (docs/method.md §7, after Szudzik's "elegant pairing" extended to three numbers by
+// D. Mauro): integer voxel coordinates → one 64-bit key, a bijection, so the key alone identifies a voxel in a hash
+// set.
 //
 // Each signed coordinate is first folded onto the naturals, v ≥ 0 ? 2v : −2v − 1 (0, −1, 1, −2, … → 0, 1, 2, 3, …).
 // For folded (x, y, z) with m = max(x, y, z), the keys of the shell max = m are exactly [m³, (m + 1)³), so the key

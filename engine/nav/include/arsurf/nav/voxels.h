@@ -1,6 +1,6 @@
 // Voxelization: every valid point into the voxel floor(R·p / size), the non-empty voxels in a hash set keyed by the
-// Szudzik pairing of their coordinates (METHOD.md §7). R turns the cloud into the grid's frame, in which +z is "up",
-// so that a voxel's column (free space above it) and its horizontal neighbours are steps along the grid's axes.
+// Szudzik pairing of their coordinates (docs/method.md §7). R turns the cloud into the grid's frame, in which +z is
+// "up", so that a voxel's column (free space above it) and its horizontal neighbours are steps along the grid's axes.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,5 @@
-// Description: curvature per supervoxel and surface (1/m), and the per-surface record a user reads (METHOD.md §5).
+// Description: curvature per supervoxel and surface (1/m), and the per-surface record a user reads
+// (docs/method.md §5).
 #pragma once
 
 #include "arsurf/core/cloud.h"
@@ -11,7 +12,7 @@ namespace arsurf::segment {
 
 // Curvature of supervoxel i in 1/m: |mean over its neighbours j in the same surface (all its neighbours when it is
 // in none or has none there) of (n_j − n_i)·(c_j − c_i) / |c_j − c_i|²| — the normal curvature along each
-// adjacency edge. A sphere of radius r reads 1/r, a cylinder 1/(2r) on average, a plane 0 (METHOD.md §5).
+// adjacency edge. A sphere of radius r reads 1/r, a cylinder 1/(2r) on average, a plane 0 (docs/method.md §5).
 std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::vector<std::uint32_t>& labelOf);
 
 // "Up" for orientations: the parameter, else the cloud's own, else the sensor's −y for camera clouds, else +z

@@ -1,4 +1,5 @@
-// Non-duplicated random seeds and agglomerative surface growing with the curved weighting μ (METHOD.md §2–3).
+// Non-duplicated random seeds and agglomerative surface growing with the curved weighting μ
+// (docs/method.md §2–3).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Refinement: noise removal, plane/curved classification and planar recombination (METHOD.md §4).
+// Refinement: noise removal, plane/curved classification and planar recombination (docs/method.md §4).
 #pragma once
 
 #include <cstdint>
