@@ -1,5 +1,7 @@
-// Range checks for the detector's parameters.
+// Range checks for the detector's parameters: each one's from the table (param_table.h), then the checks across them.
 #include "arsurf/core/params.h"
+
+#include "arsurf/core/param_table.h"
 
 #include <cmath>
 #include <sstream>
@@ -24,28 +26,16 @@ std::optional<std::string> positive(const char* name, double v, double hi, const
 }  // namespace
 
 std::optional<std::string> validate(const DetectParams& p) {
-  const auto& sv = p.supervoxels;
-  const auto& g = p.growing;
-  const auto& r = p.refine;
-  for (auto check : {
-           range("voxel resolution", sv.voxelResolution, 1e-4, 10.0, " m"),
-           range("seed resolution", sv.seedResolution, 1e-4, 100.0, " m"),
-           range("colour weight", sv.colorWeight, 0.0, 1e6, ""),
-           range("spatial weight", sv.spatialWeight, 0.0, 1e6, ""),
-           range("normal weight", sv.normalWeight, 0.0, 1e6, ""),
-           range("mu", g.mu, 0.0, 1.0, ""),
-           range("angle", g.angleDeg, 0.0, 90.0, " degrees"),
-           range("min supervoxels", r.minSupervoxels, 1.0, 1e6, ""),
-           range("merge angle", r.mergeAngleDeg, 0.0, 90.0, " degrees"),
-           range("merge distance", r.mergeDistance, 0.0, 100.0, " m"),
-           positive("plane RMS sigmas", r.planeRmsSigmas, 1e3, ""),
-           range("plane normal spread", r.planeNormalSpreadDeg, 0.0, 90.0, " degrees"),
-           range("noise sigma", r.noiseSigma, 0.0, 10.0, " m"),
-           range("orientation tolerance", p.describe.orientationToleranceDeg, 0.0, 45.0, " degrees"),
-           range("threads", double(p.describe.threads), 1.0, 8.0, ""),
-       }) {
-    if (check) return check;
+  // Each number against its row's range (param_table.cpp); a seed is any count.
+  for (const ParamSpec& spec : detectParamTable()) {
+    if (!spec.isNumber() || spec.count) continue;
+    const std::string name(spec.name), unit(spec.unit);
+    const double v = spec.number(p);
+    if (auto bad = spec.openLow ? positive(name.c_str(), v, spec.hi, unit.c_str())
+                                : range(name.c_str(), v, spec.lo, spec.hi, unit.c_str()))
+      return bad;
   }
+  const auto& sv = p.supervoxels;
   if (sv.seedResolution < sv.voxelResolution)
     return "seed resolution (" + std::to_string(sv.seedResolution) + " m) must not be below the voxel resolution (" +
            std::to_string(sv.voxelResolution) + " m)";

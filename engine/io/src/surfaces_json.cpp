@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "arsurf/core/param_table.h"
 #include "arsurf/io/cloud_io.h"
 
 namespace arsurf::io {
@@ -33,35 +34,25 @@ json vec(const Eigen::Matrix<float, N, 1>& v) {
   return a;
 }
 
-std::string_view cameraTransformName(core::SupervoxelParams::CameraTransform t) {
-  switch (t) {
-    case core::SupervoxelParams::CameraTransform::On: return "on";
-    case core::SupervoxelParams::CameraTransform::Off: return "off";
-    case core::SupervoxelParams::CameraTransform::Auto: return "auto";
-  }
-  return "auto";
-}
-
+// The parameter block: one object per stage, its rows' JSON keys in the table's order (param_table.h).
 json paramsJson(const core::DetectParams& p) {
-  json up = p.describe.up ? vec<3>(*p.describe.up) : json(nullptr);
-  return {
-      {"supervoxels",
-       {{"voxel_resolution", num(p.supervoxels.voxelResolution)},
-        {"seed_resolution", num(p.supervoxels.seedResolution)},
-        {"color_weight", num(p.supervoxels.colorWeight)},
-        {"spatial_weight", num(p.supervoxels.spatialWeight)},
-        {"normal_weight", num(p.supervoxels.normalWeight)},
-        {"camera_transform", cameraTransformName(p.supervoxels.cameraTransform)}}},
-      {"growing", {{"mu", num(p.growing.mu)}, {"angle_deg", num(p.growing.angleDeg)}, {"seed", p.growing.seed}}},
-      {"refinement",
-       {{"min_supervoxels", p.refine.minSupervoxels},
-        {"merge_angle_deg", num(p.refine.mergeAngleDeg)},
-        {"merge_distance", num(p.refine.mergeDistance)},
-        {"plane_rms_sigmas", num(p.refine.planeRmsSigmas)},
-        {"plane_normal_spread_deg", num(p.refine.planeNormalSpreadDeg)},
-        {"noise_sigma", num(p.refine.noiseSigma)}}},
-      {"description", {{"up", up}, {"orientation_tolerance_deg", num(p.describe.orientationToleranceDeg)}}},
-  };
+  json out = json::object();
+  for (core::Stage stage : {core::Stage::Supervoxels, core::Stage::Growing, core::Stage::Refinement,
+                            core::Stage::Description}) {
+    json block = json::object();
+    for (const core::ParamSpec& spec : core::detectParamTable()) {
+      if (spec.stage != stage || spec.jsonKey.empty()) continue;
+      auto& q = const_cast<core::DetectParams&>(p);  // the accessors only read here
+      const std::string key(spec.jsonKey);
+      if (spec.real) block[key] = num(*spec.real(q));
+      else if (spec.integer) block[key] = *spec.integer(q);
+      else if (spec.count) block[key] = *spec.count(q);
+      else if (spec.vector) block[key] = *spec.vector(q) ? vec<3>(**spec.vector(q)) : json(nullptr);
+      else if (spec.word) block[key] = std::string(spec.word(p));
+    }
+    out[std::string(core::toString(stage))] = std::move(block);
+  }
+  return out;
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 
 namespace arsurf::core {
 
-// Stage 1, supervoxels (VCCS, Papon et al. 2013; METHOD.md §1).
+// Stage 1, supervoxels (VCCS, Papon et al. 2013; docs/method.md §1).
 struct SupervoxelParams {
   enum class CameraTransform { Auto, On, Off };
   // Fast (the default): image-space cells split where not planar for organized clouds, an octree of hashed cells
@@ -32,7 +32,7 @@ struct SupervoxelParams {
 // "vccs" or "fast", as --supervoxels and the JSON's supervoxel_builder name them.
 inline std::string_view toString(SupervoxelParams::Method m) { return m == SupervoxelParams::Method::Fast ? "fast" : "vccs"; }
 
-// Stage 2, non-duplicated random seeds and agglomerative growing (METHOD.md §2–3).
+// Stage 2, non-duplicated random seeds and agglomerative growing (docs/method.md §2–3).
 struct GrowingParams {
   float mu = 0.2f;          // curved weighting μ in [0, 1]: 0 = planar, larger lets surfaces bend
   // Threshold angle; t = cos(angle) in N·N_adj > t. Why so wide: with N_clus−edge the mean of the whole cluster,
@@ -45,7 +45,7 @@ struct GrowingParams {
   bool operator==(const GrowingParams&) const = default;
 };
 
-// Stage 3, noise removal, plane/curved classification, planar recombination (METHOD.md §4).
+// Stage 3, noise removal, plane/curved classification, planar recombination (docs/method.md §4).
 struct RefineParams {
   int minSupervoxels = 3;          // candidates with fewer supervoxels are noise (label 0); the paper's 3
   float mergeAngleDeg = 10.0f;     // planes are recombined when their normals are closer than this ...
@@ -67,7 +67,7 @@ struct RefineParams {
   bool operator==(const RefineParams&) const = default;
 };
 
-// Stage 4, per-surface description (METHOD.md §5 and the surface record).
+// Stage 4, per-surface description (docs/method.md §5 and the surface record).
 struct DescribeParams {
   std::optional<Eigen::Vector3f> up;  // overrides the cloud's "up" (default: its own, else the sensor's −y)
   float orientationToleranceDeg = 15.0f;  // horizontal / vertical within this many degrees
