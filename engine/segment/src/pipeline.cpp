@@ -1,10 +1,10 @@
-// The staged pipeline: version bookkeeping, timing, and the one-shot detect.
+// The staged pipeline: each stage refreshed by one helper (Stage::refresh: staleness, timing, versions), and the
+// one-shot detect.
 #include "arsurf/segment/pipeline.h"
 
+#include <chrono>
 #include <cmath>
 #include <new>
-
-#include <chrono>
 
 #include "arsurf/segment/description.h"
 #include "arsurf/segment/noise.h"
@@ -12,14 +12,54 @@
 namespace arsurf::segment {
 namespace {
 
-template <class F>
-double timed(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
+double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// A stage's output, made mutable and handed out const: takeResult() moves the description's back out.
+template <class O>
+core::Result<std::shared_ptr<const O>> shared(O&& out) {
+  return std::shared_ptr<const O>(std::make_shared<O>(std::move(out)));
+}
+
+// The supervoxel stage: the builder's graph, refused when it holds no surface to find, with the noise of a cloud
+// without a sensor measured once per graph (noise.h), in regions of four seed cells.
+core::Result<std::shared_ptr<const SupervoxelGraph>> buildGraph(SupervoxelBuilder& builder, const core::Cloud& cloud,
+                                                                const core::SupervoxelParams& params,
+                                                                const core::Progress& progress) {
+  core::Result<SupervoxelGraph> g = builder.build(cloud, params, progress);
+  if (!g) return g.error();
+  if (g->size() == 0) return core::makeError("supervoxels: no supervoxel could be formed from the valid points");
+  // A cloud whose points all lie within a voxel (one point, a thousand copies of one) has no surface to find,
+  // whichever builder made a supervoxel of it: said so, as VCCS says it (from the supervoxels' moments, cheap).
+  core::Moments all;
+  for (const auto& m : g->moments) all.merge(m);
+  const double spread = std::sqrt(all.covariance().diagonal().maxCoeff());
+  if (!(spread >= 0.25 * double(params.voxelResolution)))
+    return core::makeError("supervoxels: the valid points all lie within about " +
+                           std::to_string(int(std::lround(1000.0 * double(params.voxelResolution)))) +
+                           " mm, the voxel resolution: there is no surface to find");
+  if (!cloud.sensorOrigin()) g->measuredSigma = measureNoise(*g, 4.0 * double(params.seedResolution)).sigma;
+  return shared(std::move(g).value());
+}
+
 }  // namespace
+
+template <class P, class O>
+template <class F>
+core::Status Pipeline::Stage<P, O>::refresh(const P& p, std::uint64_t upstream, int& runs, F&& compute) {
+  if (!stale(p, upstream)) return {};
+  const auto t0 = std::chrono::steady_clock::now();
+  core::Result<std::shared_ptr<const O>> result = compute();
+  if (!result) return result.error();
+  ms = msSince(t0);
+  out = std::move(result).value();
+  params = p;
+  inputVersion = upstream;
+  ++version;
+  ++runs;
+  return {};
+}
 
 Pipeline::Pipeline(std::unique_ptr<SupervoxelBuilder> builder) : builder_(std::move(builder)) {}
 
@@ -48,78 +88,39 @@ core::Status Pipeline::updateStages(const core::Progress& progress) {
   const core::Error cancelled{"cancelled"};
   if (progress.cancelled()) return cancelled;
 
-  if (graph_.stale(params_.supervoxels, cloudVersion_)) {
-    core::Result<SupervoxelGraph> g = core::makeError("");
-    const double ms = timed([&] { g = builder_->build(cloud, params_.supervoxels, progress); });
-    if (!g) return g.error();
-    if (g->size() == 0) return core::makeError("supervoxels: no supervoxel could be formed from the valid points");
-    // A cloud whose points all lie within a voxel (one point, a thousand copies of one) has no surface to find,
-    // whichever builder made a supervoxel of it: said so, as VCCS says it (from the supervoxels' moments, cheap).
-    core::Moments all;
-    for (const auto& m : g->moments) all.merge(m);
-    const double spread = std::sqrt(all.covariance().diagonal().maxCoeff());
-    if (!(spread >= 0.25 * double(params_.supervoxels.voxelResolution)))
-      return core::makeError("supervoxels: the valid points all lie within about " +
-                             std::to_string(int(std::lround(1000.0 * double(params_.supervoxels.voxelResolution)))) +
-                             " mm, the voxel resolution: there is no surface to find");
-    // A cloud without a sensor model: its noise measured once per graph, from the supervoxels (noise.h), in
-    // regions of four seed cells.
-    const double noiseMs = cloud.sensorOrigin() ? 0.0 : timed([&] {
-      g->measuredSigma = measureNoise(*g, 4.0 * double(params_.supervoxels.seedResolution)).sigma;
-    });
-    graph_.out = std::make_shared<const SupervoxelGraph>(std::move(g).value());
-    graph_.params = params_.supervoxels;
-    graph_.inputVersion = cloudVersion_;
-    graph_.ms = ms + noiseMs;
-    ++graph_.version;
-    ++runs_.supervoxels;
-  }
+  auto st = graph_.refresh(params_.supervoxels, cloudVersion_, runs_.supervoxels,
+                           [&] { return buildGraph(*builder_, cloud, params_.supervoxels, progress); });
+  if (!st) return st;
   if (progress.cancelled()) return cancelled;
 
-  if (grow_.stale(params_.growing, graph_.version)) {
-    std::shared_ptr<const GrowingResult> out;
-    grow_.ms = timed([&] { out = std::make_shared<const GrowingResult>(growSurfaces(*graph_.out, params_.growing)); });
-    grow_.out = std::move(out);
-    grow_.params = params_.growing;
-    grow_.inputVersion = graph_.version;
-    ++grow_.version;
-    ++runs_.growing;
-  }
+  st = grow_.refresh(params_.growing, graph_.version, runs_.growing,
+                     [&] { return shared(growSurfaces(*graph_.out, params_.growing)); });
+  if (!st) return st;
   if (progress.cancelled()) return cancelled;
 
-  if (refine_.stale(params_.refine, grow_.version)) {
-    std::shared_ptr<const RefinementResult> out;
-    refine_.ms = timed([&] {
-      out = std::make_shared<const RefinementResult>(refineSurfaces(cloud, *graph_.out, *grow_.out, params_.refine));
-    });
-    refine_.out = std::move(out);
-    refine_.params = params_.refine;
-    refine_.inputVersion = grow_.version;
-    ++refine_.version;
-    ++runs_.refinement;
-  }
+  st = refine_.refresh(params_.refine, grow_.version, runs_.refinement,
+                       [&] { return shared(refineSurfaces(cloud, *graph_.out, *grow_.out, params_.refine)); });
+  if (!st) return st;
   if (progress.cancelled()) return cancelled;
 
-  if (describe_.stale(params_.describe, refine_.version)) {
-    auto seg = std::make_shared<core::Segmentation>();
-    describe_.ms = timed([&] { describeSurfaces(cloud, *graph_.out, *refine_.out, params_.describe, *seg); });
-    seg->stats.supervoxels = static_cast<std::uint32_t>(graph_.out->size());
-    seg->stats.adjacencyEdges = static_cast<std::uint32_t>(graph_.out->edgeCount());
-    seg->stats.seeds = static_cast<std::uint32_t>(grow_.out->seeds.size());
-    seg->stats.criterionTests = grow_.out->criterionTests;
-    seg->stats.noiseCandidates = refine_.out->noiseCandidates;
-    seg->stats.recombined = refine_.out->recombined;
-    seg->stats.noise = refine_.out->noise;
-    seg->stats.cells = graph_.out->levels;
-    seg->seed = grow_.params.seed;
-    seg->timings = {{"supervoxels", graph_.ms}, {"growing", grow_.ms}, {"refinement", refine_.ms},
-                    {"description", describe_.ms}};
-    describe_.out = std::move(seg);
-    describe_.params = params_.describe;
-    describe_.inputVersion = refine_.version;
-    ++describe_.version;
-    ++runs_.description;
-  }
+  st = describe_.refresh(params_.describe, refine_.version, runs_.description, [&] {
+    core::Segmentation seg;
+    const auto t0 = std::chrono::steady_clock::now();
+    describeSurfaces(cloud, *graph_.out, *refine_.out, params_.describe, seg);
+    seg.timings = {
+        {"supervoxels", graph_.ms}, {"growing", grow_.ms}, {"refinement", refine_.ms}, {"description", msSince(t0)}};
+    seg.stats.supervoxels = static_cast<std::uint32_t>(graph_.out->size());
+    seg.stats.adjacencyEdges = static_cast<std::uint32_t>(graph_.out->edgeCount());
+    seg.stats.seeds = static_cast<std::uint32_t>(grow_.out->seeds.size());
+    seg.stats.criterionTests = grow_.out->criterionTests;
+    seg.stats.noiseCandidates = refine_.out->noiseCandidates;
+    seg.stats.recombined = refine_.out->recombined;
+    seg.stats.noise = refine_.out->noise;
+    seg.stats.cells = graph_.out->levels;
+    seg.seed = grow_.params.seed;
+    return shared(std::move(seg));
+  });
+  if (!st) return st;
   published_ = {cloud_, graph_.out, grow_.out, refine_.out, describe_.out};
   return {};
 }

@@ -64,6 +64,10 @@ class Pipeline {
     std::uint64_t inputVersion = 0;  // the upstream version `out` was computed from
     double ms = 0.0;
     bool stale(const P& p, std::uint64_t upstream) const { return !out || !(p == params) || upstream != inputVersion; }
+    // Every stage's step: when stale, runs `compute` (a Result<shared_ptr<const O>>), times it, and on success
+    // records the output with the params and upstream version it came from. pipeline.cpp.
+    template <class F>
+    core::Status refresh(const P& p, std::uint64_t upstream, int& runs, F&& compute);
   };
 
   std::unique_ptr<SupervoxelBuilder> builder_;
