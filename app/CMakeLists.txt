@@ -11,17 +11,30 @@ target_compile_definitions(arsurf_imgui_gl PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUST
 target_compile_options(arsurf_imgui_gl PRIVATE -include glad/gl.h)
 target_link_libraries(arsurf_imgui_gl PUBLIC PkgConfig::IMGUI arsurf_glad)
 
-# The viewer without main(): the worker and panels, linked by the executable and by the viewer tests.
-add_library(arsurf_viewer STATIC input.cpp live/frame_source.cpp live/live_session.cpp viewer/detection_worker.cpp viewer/history.cpp viewer/model_loader.cpp
-                                 viewer/navigation.cpp viewer/viewer.cpp viewer/window.cpp)
-target_include_directories(arsurf_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(arsurf_viewer PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::scene arsurf::ar arsurf::nav arsurf::render
-                                    PRIVATE arsurf_imgui_gl PkgConfig::GLFW)
+# What the front ends share, each in the library of its own: opening an input (a built-in scene, a file, an AR
+# model), and following a live stream (recordings, the built-in walk, a depth camera). No GL in either.
+add_library(arsurf_input STATIC input.cpp)
+target_include_directories(arsurf_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arsurf_input PUBLIC arsurf::core arsurf::io arsurf::scene)
+arsurf_warnings(arsurf_input)
+
 find_package(Threads REQUIRED)
-target_link_libraries(arsurf_viewer PUBLIC Threads::Threads)
+add_library(arsurf_live STATIC live/frame_source.cpp live/live_session.cpp)
+target_link_libraries(arsurf_live PUBLIC arsurf_input arsurf::segment Threads::Threads)
+arsurf_warnings(arsurf_live)
+
+# The viewer without main(): the worker and panels, linked by the executable and by the viewer tests.
+add_library(arsurf_viewer STATIC viewer/detection_worker.cpp viewer/history.cpp viewer/model_loader.cpp
+                                 viewer/navigation.cpp viewer/viewer.cpp viewer/window.cpp)
+target_link_libraries(arsurf_viewer PUBLIC arsurf_input arsurf_live arsurf::core arsurf::io arsurf::segment
+                                           arsurf::scene arsurf::ar arsurf::nav arsurf::render
+                                    PRIVATE arsurf_imgui_gl PkgConfig::GLFW)
 arsurf_warnings(arsurf_viewer)
 
-add_executable(arsurf main.cpp detect_command.cpp eval_command.cpp render_command.cpp place_command.cpp
-                      path_command.cpp live_command.cpp)
-target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf::eval CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The command line: main.cpp dispatches to the commands, each in its own file registering its options
+# (cli/command_line.h). The viewer is a command too (no command given: viewer_command.cpp).
+add_executable(arsurf main.cpp cli/command_line.cpp viewer_command.cpp detect_command.cpp eval_command.cpp
+                      render_command.cpp place_command.cpp path_command.cpp live_command.cpp)
+target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf_live arsurf_input arsurf::eval CLI11::CLI11
+                                     nlohmann_json::nlohmann_json)
 arsurf_warnings(arsurf)

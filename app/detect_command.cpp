@@ -8,6 +8,7 @@
 #include "arsurf/io/outputs.h"
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/segment/pipeline.h"
+#include "cli/command_line.h"
 #include "commands.h"
 #include "input.h"
 
@@ -99,6 +100,25 @@ int runDetect(const DetectOptions& o) {
     if (!o.out.empty() || !o.json.empty()) std::printf("%-12s %10.2f\n", "write", writeMs);
   }
   return 0;
+}
+
+
+cli::Command cli::addDetectCommand(CLI::App& app) {
+  struct State {
+    DetectOptions o;
+    DetectArgs args;
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd = app.add_subcommand("detect", "detect the surfaces of a cloud and export them");
+  addDetectOptions(*cmd, st->o, st->args);
+  cmd->add_option("-o,--out", st->o.out, "labelled cloud: .ply (x y z rgb label curvature) or .pcd");
+  cmd->add_option("--json", st->o.json, "per-surface records, parameters and timings as JSON");
+  cmd->add_flag("--timings", st->o.timings, "print a per-stage timing table");
+  cmd->footer(builtinList());
+  return {cmd, [st] {
+            if (auto bad = applyDetectArgs(st->args, st->o)) return usage(*bad);
+            return runDetect(st->o);
+          }};
 }
 
 }  // namespace arsurf::app

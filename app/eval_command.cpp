@@ -4,6 +4,7 @@
 
 #include "arsurf/eval/metrics.h"
 #include "arsurf/eval/report_json.h"
+#include "cli/command_line.h"
 #include "commands.h"
 #include "input.h"
 
@@ -61,6 +62,25 @@ int runEval(const EvalOptions& o) {
   std::fputs(text.c_str(), stdout);
   if (!text.empty() && text.back() != '\n') std::fputc('\n', stdout);
   return 0;
+}
+
+
+cli::Command cli::addEvalCommand(CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand("eval", "score a labelled prediction against a labelled ground truth");
+  cmd->add_option("--gt", o->groundTruth, "ground truth: a cloud with a label field, or builtin:NAME")->required();
+  cmd->add_option("PRED", o->prediction, "prediction: a cloud with a label field (e.g. arsurf detect -o)")->required();
+  cmd->add_flag("--json", o->json, "print the scores as JSON");
+  cmd->add_flag("--gt-merge-parts", o->mergeParts, "mOSD: merge the parts of the table and of each object");
+  cmd->add_option("--tolerance", o->tolerance, "Hoover tolerance T in (0.5, 1]")->capture_default_str();
+  cmd->add_option("--iou", o->iou, "IoU threshold of a match, in (0.5, 1]")->capture_default_str();
+  cmd->add_option("--min-region-points", o->minRegionPoints, "ignore smaller ground-truth regions")
+      ->capture_default_str();
+  return {cmd, [o] {
+            if (!(o->tolerance > 0.5 && o->tolerance <= 1.0)) return usage("--tolerance must be in (0.5, 1]");
+            if (!(o->iou > 0.5 && o->iou <= 1.0)) return usage("--iou must be in (0.5, 1]");
+            return runEval(*o);
+          }};
 }
 
 }  // namespace arsurf::app

@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -13,8 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "arsurf/io/outputs.h"
+#include "cli/command_line.h"
 #include "commands.h"
 #include "live/live_session.h"
+#include "viewer/window.h"
 
 namespace arsurf::app {
 
@@ -162,6 +165,54 @@ int runLive(const LiveCommandOptions& o) {
     std::printf("wrote %s\n", o.json.c_str());
   }
   return 0;
+}
+
+
+cli::Command cli::addLiveCommand(CLI::App& app) {
+  struct State {
+    LiveCommandOptions o;
+    DetectArgs args;
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd = app.add_subcommand(
+      "live", "detect a recorded sequence, a built-in camera walk or a depth camera frame after frame, with stable "
+              "surface ids");
+  addDetectOptions(*cmd, st->o.detect, st->args,
+                   "a folder of frames (PCD/PLY files, NAME_depth images, or RGB-D pairs with rgbd.match / "
+                   "associations.txt), builtin:NAME (its camera walk), or openni2[:URI] (a depth camera)");
+  cmd->add_option("--frames", st->o.frames, "stop after N processed frames (default: at the end of the source)");
+  cmd->add_flag("--headless", st->o.headless, "no window: print the rates, write --json");
+  cmd->add_option("--record", st->o.record, "record every frame the source gives into this (new or empty) folder");
+  cmd->add_option("--json", st->o.json, "each processed frame's surface ids and timings, and the rates, as JSON");
+  cmd->add_option("--rate", st->o.rate, "realtime: play recordings at their own pace (the newest frame wins); "
+                                    "max: every frame, as fast as possible")
+      ->check(CLI::IsMember({"realtime", "max"}))
+      ->capture_default_str();
+  cmd->add_flag("--loop", st->o.loop, "play a recording over and over (the built-in walk always loops)");
+  cmd->add_option("--fps", st->o.fps, "the pace of recordings without times, frames per second")->capture_default_str();
+  cmd->footer(builtinList());
+  return {cmd, [st] {
+            LiveCommandOptions& o = st->o;
+            if (auto bad = applyDetectArgs(st->args, o.detect)) return usage(*bad);
+            if (o.frames < 0) return usage("--frames must be 0 (all) or more");
+            if (!(o.fps > 0.0 && o.fps <= 1000.0)) return usage("--fps must be in (0, 1000] frames per second");
+            if (o.headless) return runLive(o);
+            if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+              return usage("no display to open the viewer on: run 'arsurf live " + o.detect.input +
+                           " --headless' (add --frames N, --json FILE), or start it under xvfb-run");
+            // In the viewer: the stream followed in its window.
+            ViewerOptions vo;
+            vo.start.input = o.detect.input;
+            vo.start.params = o.detect.params;
+            vo.configDir = defaultConfigDir();
+            SourceOptions so;
+            so.rgbd = o.detect.rgbd;
+            so.fps = o.fps;
+            so.pace = o.rate == "max" ? SequencePlayer::Pace::AsFastAsPossible : SequencePlayer::Pace::RealTime;
+            so.loop = o.loop;
+            vo.live = ViewerOptions::Live{o.detect.input, so, o.record, false};
+            return runWindow(vo, ScreenshotOptions{});
+          }};
 }
 
 }  // namespace arsurf::app

@@ -8,6 +8,7 @@
 #include "arsurf/io/png.h"
 #include "arsurf/nav/display.h"
 #include "arsurf/scene/models.h"
+#include "cli/command_line.h"
 #include "commands.h"
 #include "input.h"
 
@@ -125,6 +126,52 @@ int runPath(const PathOptions& o) {
   for (const std::string& out : {o.json, o.screenshot})
     if (!out.empty()) std::printf("wrote %s\n", out.c_str());
   return path ? 0 : 1;
+}
+
+
+cli::Command cli::addPathCommand(CLI::App& app) {
+  struct State {
+    PathOptions o;
+    DetectArgs args;
+    CLI::Option* navVoxel = nullptr;
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd = app.add_subcommand(
+      "path", "detect, find the walkable ground and the path between two points around obstacles (A*)");
+  addDetectOptions(*cmd, st->o.detect, st->args);
+  cmd->add_option("--from", st->o.from, "start, x,y,z in metres in the cloud's frame")->required();
+  cmd->add_option("--to", st->o.to, "goal, x,y,z in metres")->required();
+  cmd->add_option("--obstacle", st->o.obstacles, "a tower at x,y,z blocking r metres around it: x,y,z,r (repeatable)");
+  cmd->add_option("--snap", st->o.snapM, "--from/--to must be within this of walkable ground, m")
+      ->capture_default_str();
+  st->navVoxel = cmd->add_option("--nav-voxel", st->o.nav.voxelM,
+                                 "navigation voxel size, m (by default, on a prebuilt model: enlarged until its "
+                                 "floor is solid; given: exactly this)")
+                     ->capture_default_str();
+  cmd->add_option("--max-slope", st->o.nav.maxSlopeDeg, "steepest walkable ground, degrees")->capture_default_str();
+  cmd->add_option("--agent-height", st->o.nav.agentHeightM, "free space the walker needs above the ground, m")
+      ->capture_default_str();
+  cmd->add_option("--agent-radius", st->o.nav.agentRadiusM, "clearance the walker needs around it, m")
+      ->capture_default_str();
+  cmd->add_option("--step-height", st->o.nav.stepHeightM, "largest step up or down between neighbours, m")
+      ->capture_default_str();
+  cmd->add_option("--slope-penalty", st->o.nav.slopePenalty, "extra cost of climbing: length × (1 + k·sin slope)")
+      ->capture_default_str();
+  cmd->add_option("--json", st->o.json, "the path as JSON: points, length, obstacles, parameters");
+  cmd->add_option("--screenshot", st->o.screenshot, "draw the walkable ground, the path and the obstacles (PNG)");
+  cmd->add_option("--camera", st->o.camera, "as for render")->capture_default_str();
+  cmd->add_option("--width", st->o.width, "screenshot pixels")->capture_default_str();
+  cmd->add_option("--height", st->o.height, "screenshot pixels")->capture_default_str();
+  cmd->footer(builtinList());
+  return {cmd, [st] {
+            PathOptions& o = st->o;
+            if (auto bad = applyDetectArgs(st->args, o.detect)) return usage(*bad);
+            if (auto bad = sizeError(o.width, o.height, 1)) return usage(*bad);
+            if (!(o.snapM > 0.0f && o.snapM <= 100.0f)) return usage("--snap must be in (0, 100] m");
+            o.nav.adaptVoxel = st->navVoxel->count() == 0;
+            if (auto v = nav::validate(o.nav); !v) return usage(v.error().message);
+            return runPath(o);
+          }};
 }
 
 }  // namespace arsurf::app

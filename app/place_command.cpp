@@ -10,6 +10,7 @@
 #include "arsurf/io/outputs.h"
 #include "arsurf/io/png.h"
 #include "arsurf/segment/description.h"
+#include "cli/command_line.h"
 #include "commands.h"
 #include "input.h"
 
@@ -69,7 +70,7 @@ int runPlace(const PlaceOptions& o) {
     wrote.push_back(o.out + " (the cloud with its labels and the placed model)");
   }
   if (!o.cloudOut.empty()) {
-    // The paper's advice (METHOD.md §6): add points to sparse clouds, reproject RGB on dense (organized) ones.
+    // The paper's advice (docs/method.md §6): add points to sparse clouds, reproject RGB on dense (organized) ones.
     const bool combineMode = o.mode == "combine" || (o.mode == "auto" && !cloud->organized());
     const ar::ModelSamples samples = ar::sampleModel(*model, pose);
     char note[160] = "";
@@ -111,6 +112,40 @@ int runPlace(const PlaceOptions& o) {
   if (auto st = outputs.commit(); !st) return fail(st.error().message);
   for (const auto& w : wrote) std::printf("wrote %s\n", w.c_str());
   return 0;
+}
+
+
+cli::Command cli::addPlaceCommand(CLI::App& app) {
+  struct State {
+    PlaceOptions o;
+    DetectArgs args;
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd = app.add_subcommand("place", "detect, then stand a glTF model on a surface and report the fit");
+  addDetectOptions(*cmd, st->o.detect, st->args);
+  cmd->add_option("MODEL", st->o.model, "a .gltf/.glb model, or builtin:tower, builtin:walker")->capture_default_str();
+  cmd->add_option("--surface", st->o.surface, "surface id, or largest-horizontal (the floor)")->capture_default_str();
+  cmd->add_option("--at", st->o.at, "x,y,z on the surface, metres in the cloud's frame (default: its centre)");
+  cmd->add_option("--scale", st->o.heightM, "the model's height in metres (default: its own size)");
+  cmd->add_option("--yaw", st->o.yawDeg, "turn about the surface normal, degrees")->capture_default_str();
+  cmd->add_option("--screenshot", st->o.screenshot, "draw the placed model over the cloud into this PNG");
+  cmd->add_option("--out", st->o.out, "the AR scene as glTF binary (.glb): the cloud with labels, the model");
+  cmd->add_option("--cloud-out", st->o.cloudOut, "the augmented cloud (.ply or .pcd)");
+  cmd->add_option("--mode", st->o.mode, "augmentation: combine (add model points), reproject (recolour real points "
+                                    "within 2 cm), auto (reproject organized clouds, else combine)")
+      ->check(CLI::IsMember({"auto", "combine", "reproject"}))
+      ->capture_default_str();
+  cmd->add_option("--camera", st->o.camera, "as for render")->capture_default_str();
+  cmd->add_option("--width", st->o.width, "screenshot pixels")->capture_default_str();
+  cmd->add_option("--height", st->o.height, "screenshot pixels")->capture_default_str();
+  cmd->footer(builtinList());
+  return {cmd, [st] {
+            PlaceOptions& o = st->o;
+            if (auto bad = applyDetectArgs(st->args, o.detect)) return usage(*bad);
+            if (!(o.heightM >= 0.0f && o.heightM <= 100.0f)) return usage("--scale must be a height in (0, 100] m");
+            if (auto bad = sizeError(o.width, o.height, 1)) return usage(*bad);
+            return runPlace(o);
+          }};
 }
 
 }  // namespace arsurf::app

@@ -7,6 +7,7 @@
 #include "arsurf/render/headless_context.h"
 #include "arsurf/render/renderer.h"
 #include "arsurf/segment/pipeline.h"
+#include "cli/command_line.h"
 #include "commands.h"
 #include "input.h"
 
@@ -100,6 +101,38 @@ int runRender(const RenderOptions& o) {
   if (auto s = outputs.commit(); !s) return fail(s.error().message);
   std::printf("wrote %s (%dx%d, camera %s)\n", o.out.c_str(), o.width, o.height, camera->toString().c_str());
   return 0;
+}
+
+
+cli::Command cli::addRenderCommand(CLI::App& app) {
+  struct State {
+    RenderOptions o;
+    DetectArgs args;
+  };
+  auto st = std::make_shared<State>();
+  CLI::App* cmd =
+      app.add_subcommand("render", "detect, then draw a view off screen (no display needed) and write it as PNG");
+  addDetectOptions(*cmd, st->o.detect, st->args);
+  cmd->add_option("--view", st->o.view, "what to draw: " + render::viewHelp())->capture_default_str();
+  cmd->add_option("--out", st->o.out, "the picture, .png")->capture_default_str();
+  cmd->add_option("--width", st->o.width, "pixels")->capture_default_str();
+  cmd->add_option("--height", st->o.height, "pixels")->capture_default_str();
+  cmd->add_option("--camera", st->o.camera,
+                  "auto (the sensor's view for organized clouds, else fit), sensor, fit, or "
+                  "\"eye=x,y,z;target=x,y,z;up=x,y,z;fov=deg\"")
+      ->capture_default_str();
+  cmd->add_option("--point-size", st->o.pointSize, "point diameter, pixels")->capture_default_str();
+  cmd->footer(builtinList());
+  return {cmd, [st] {
+            RenderOptions& o = st->o;
+            if (auto bad = applyDetectArgs(st->args, o.detect)) return usage(*bad);
+            if (auto bad = sizeError(o.width, o.height, 1)) return usage(*bad);
+            if (!(o.pointSize > 0.0f && o.pointSize <= 64.0f)) return usage("--point-size must be in (0, 64] pixels");
+            if (auto v = render::parseViews(o.view); !v) return usage("--view: " + v.error().message);
+            if (o.camera != "auto" && o.camera != "sensor" && o.camera != "fit")
+              if (auto c = render::Camera::parse(o.camera); !c) return usage("--camera: " + c.error().message);
+            return runRender(o);
+          }};
 }
 
 }  // namespace arsurf::app
