@@ -1,5 +1,7 @@
-# Tests: unit/ (no GL, no files outside the repo), render/ (OpenGL: golden images, the window), data/ (real clouds
-# from ARSURF_DATA_DIR), bench/ (not tests).
+# Tests, grouped by what they need, each group a label: unit/ (`unit`: no GL, no files outside the repo), cli/
+# (`cli`: the arsurf executable run end to end; those that draw are `render` too), render/ (`render`: OpenGL, golden
+# images; `window`: a display), data/ (`data`: real clouds from ARSURF_DATA_DIR), bench/ (not tests).
+# Without GL and the shared data: ctest -LE 'render|window|data'.
 include(GoogleTest)
 
 add_library(arsurf_test_support INTERFACE)
@@ -11,6 +13,8 @@ target_compile_definitions(arsurf_test_support INTERFACE
 target_link_libraries(arsurf_test_support INTERFACE GTest::gtest GTest::gtest_main arsurf::core)
 
 # arsurf_test(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s]): one gtest executable, its tests discovered.
+# Its tests carry LABELS and the labels in ARSURF_TEST_LABELS, which a folder's CMakeLists.txt sets for all of its
+# tests (unit/: unit, cli/: cli).
 function(arsurf_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -20,8 +24,10 @@ function(arsurf_test name)
     set(T_TIMEOUT 600)
   endif()
   set(props TIMEOUT ${T_TIMEOUT})
-  if(T_LABELS)
-    list(APPEND props LABELS "${T_LABELS}")
+  set(labels ${ARSURF_TEST_LABELS} ${T_LABELS})
+  list(REMOVE_DUPLICATES labels)
+  if(labels)
+    list(APPEND props LABELS "${labels}")
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
@@ -32,7 +38,7 @@ target_link_libraries(arsurf_golden_support PUBLIC arsurf_test_support arsurf::i
 target_compile_definitions(arsurf_golden_support PUBLIC ARSURF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 arsurf_warnings(arsurf_golden_support)
 
-foreach(dir unit render data bench)
+foreach(dir unit cli render data bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the corpus of bad inputs (tests/corpus/<kind>/), each made here byte by byte. Every file must be refused
 by `arsurf detect` (clouds and depth images) or `arsurf place` (models) with exit 1 and a message naming it, and
-leave no output behind (tests/unit/app/corpus_test.cpp). A file's name says what is wrong with it; the word the
+leave no output behind (tests/cli/hostile_test.cpp). A file's name says what is wrong with it; the word the
 error message must contain follows the last "--" (e.g. "points_lie--POINTS.pcd"). Run it again after changing it;
 the files are committed. Inputs that cannot be files in a repository (a missing path, a folder, an unreadable file,
 ten million points) are made by the test itself."""

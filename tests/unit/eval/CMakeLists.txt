@@ -1,5 +1,4 @@
 # eval_tests: Hoover / IoU / covering metrics on hand-built and seeded random labellings, and the report writers.
 arsurf_test(eval_tests
   SOURCES metrics_test.cpp metrics_property_test.cpp report_json_test.cpp
-  LIBS arsurf::eval nlohmann_json::nlohmann_json
-  LABELS unit)
+  LIBS arsurf::eval nlohmann_json::nlohmann_json)

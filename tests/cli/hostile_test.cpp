@@ -2,7 +2,8 @@
 // (tests/corpus/), values that pass a parameter's type but not its sense, outputs that are folders, devices or
 // FIFOs, recordings and models that name files outside their folder. The standard each is held to: exit 1 (2 for
 // a usage error) with an "arsurf: error:" that names the input and the fault, nothing written, in a few seconds
-// and under 2 GB — or, for a legitimate input, read and written as asked.
+// and under 2 GB — or, for a legitimate input, read and written as asked. (The fixture and the standard are in
+// hostile_fixture.h; the one test whose runs draw, outputs written all or nothing, is in hostile_gl_test.cpp.)
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -22,95 +23,11 @@
 
 #include "arsurf/io/sequence.h"
 #include "arsurf_test/corpus.h"
-#include "arsurf_test/data.h"
-#include "cli_run.h"
+#include "hostile_fixture.h"
 
-namespace fs = std::filesystem;
-using arsurf::test::CliRun;
-using arsurf::test::contains;
-using arsurf::test::listFolder;
-using arsurf::test::lower;
-using arsurf::test::writeFile;
+using namespace arsurf::test::hostile;  // Hostile, kRoom, planePcd, depthPgm, colourPpm, ... (hostile_fixture.h)
 
 namespace {
-
-// The standard's "a few seconds" and "under 2 GB". Under AddressSanitizer a run is several times slower and its
-// shadow memory counts in its resident size, so there the time bound is widened and the memory bound not applied.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr double kMaxSeconds = 30.0;
-constexpr bool kCheckMemory = false;
-#else
-constexpr double kMaxSeconds = 10.0;
-constexpr bool kCheckMemory = true;
-#endif
-constexpr double kMaxPeakMb = 2048.0;
-
-// The product's default room, small enough to detect in well under a second.
-const std::string kRoom = "builtin:room?width=160&height=120";
-
-// An ascii PCD of a 20 x 20 patch of the plane z = 1.5 m, 1 cm apart, plus the points in `extra` (one per line).
-std::string planePcd(const std::vector<std::string>& extra = {}) {
-  std::string body;
-  for (int v = 0; v < 20; ++v)
-    for (int u = 0; u < 20; ++u) body += std::to_string(0.01 * u) + " " + std::to_string(0.01 * v) + " 1.5\n";
-  for (const auto& e : extra) body += e + "\n";
-  const std::size_t n = 400 + extra.size();
-  return "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH " + std::to_string(n) +
-         "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(n) + "\nDATA ascii\n" + body;
-}
-
-// A 16-bit binary PGM depth image (big-endian samples, as Netpbm defines), every pixel `mm`.
-std::string depthPgm(int w, int h, std::uint16_t mm) {
-  std::string s = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n65535\n";
-  for (int i = 0; i < w * h; ++i) s += char(mm >> 8), s += char(mm & 0xff);
-  return s;
-}
-
-std::string colourPpm(int w, int h) {
-  std::string s = "P6\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
-  for (int i = 0; i < w * h; ++i) s += "\xc8\x64\x32";
-  return s;
-}
-
-class Hostile : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = arsurf::test::scratchDir(std::string("hostile_") + info->name());
-    in_ = root_ / "in", out_ = root_ / "out", log_ = root_ / "log";
-    fs::create_directories(in_);
-    fs::create_directories(out_);
-  }
-
-  CliRun run(const std::vector<std::string>& args, const arsurf::test::RunOptions& o = {}) {
-    CliRun r = arsurf::test::runArsurf(args, log_, o);
-    std::printf("%-60.60s exit %d, %.2f s, %.0f MB\n", args.empty() ? "" : (args[0] + " " + (args.size() > 1 ? args[1] : "")).c_str(),
-                r.exitCode, r.seconds, r.peakMb);
-    return r;
-  }
-
-  // The standard for a refused run: this exit code, an "arsurf: error:" holding each of `words` (case-insensitive),
-  // within the time and memory bounds.
-  // (A stream's warnings about skipped frames may come before the error: the error is the line that starts so.)
-  void expectRefused(const CliRun& r, int code, const std::vector<std::string>& words) {
-    EXPECT_FALSE(r.timedOut) << "hung";
-    EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal << ": " << r.err;
-    EXPECT_EQ(r.exitCode, code) << r.err;
-    const std::size_t at = r.err.rfind("arsurf: error:", 0) == 0 ? 0 : r.err.find("\narsurf: error:");
-    ASSERT_NE(at, std::string::npos) << "no \"arsurf: error:\" line: " << r.err.substr(0, 2000);
-    const std::string error = r.err.substr(at, r.err.find('\n', at + 1) - at);
-    for (const auto& w : words) EXPECT_TRUE(contains(lower(error), lower(w))) << "says '" << w << "': " << error;
-    expectBounded(r);
-  }
-  void expectBounded(const CliRun& r) {
-    EXPECT_LT(r.seconds, kMaxSeconds) << r.err;
-    if (kCheckMemory) {
-      EXPECT_LT(r.peakMb, kMaxPeakMb) << r.err;
-    }
-  }
-
-  fs::path root_, in_, out_, log_;
-};
 
 // ---- The corpus (tests/corpus/, written by make_corpus.py) ----------------------------------------------------
 
@@ -214,27 +131,6 @@ TEST_F(Hostile, AHugeAgentEndsQuickly) {
 }
 
 // ---- Outputs: all or nothing, never renamed over what is not a regular file ------------------------------------
-
-TEST_F(Hostile, OutputsAreWrittenAllOrNothing) {
-  const fs::path ply = out_ / "out.ply", glb = out_ / "scene.glb", json = out_ / "path.json";
-  fs::create_directory(out_ / "folder.json");
-  // An output that is a folder: refused before any work, and the other output not written.
-  expectRefused(run({"detect", kRoom, "-o", ply.string(), "--json", (out_ / "folder.json").string()}), 1,
-                {"folder.json", "directory"});
-  // An output in a folder that does not exist.
-  expectRefused(run({"place", kRoom, "--out", glb.string(), "--screenshot", (out_ / "no" / "s.png").string()}), 1,
-                {"does not exist"});
-  // A screenshot that fails as it is written (/dev/full: every write is ENOSPC), after the .glb was made.
-  expectRefused(run({"place", kRoom, "--out", glb.string(), "--screenshot", "/dev/full"}), 1, {"/dev/full"});
-  expectRefused(run({"path", "builtin:room", "--from", "0.88,0.578,2.03", "--to", "-0.89,-0.015,3.10", "--json",
-                     json.string(), "--screenshot", "/dev/full"}),
-                1, {"/dev/full"});
-  // A live report that cannot be written stops the run before anything is recorded.
-  expectRefused(run({"live", kRoom, "--headless", "--frames", "2", "--record", (out_ / "rec").string(), "--json",
-                     (out_ / "folder.json").string()}),
-                1, {"directory"});
-  EXPECT_EQ(listFolder(out_), std::set<std::string>{"folder.json"}) << "no output, no temporary file, no recording";
-}
 
 // Ctrl-C (or SIGTERM, or a closing terminal) while a run works: its outputs were claimed, so their temporary files
 // exist, and they go with the run; no output appears and no ".arsurf-XXXXXX" is left in the user's folder.

@@ -1,0 +1,30 @@
+// End-to-end tests of `arsurf` with no command (the viewer) that need no GL: without a display it says how to run
+// headless, and its options out of range are usage errors. The ones that draw (--screenshot, --click,
+// --shift-drag) are in viewer_gl_test.cpp.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cli_fixture.h"
+
+using namespace arsurf::test::cli;  // CliTest, kRoomInput, runArsurf, ... (cli_fixture.h)
+
+namespace {
+
+// Without a command arsurf is the viewer; without a display it says how to run it headless.
+TEST_F(CliTest, NoCommandWithoutADisplaySaysHowToRunHeadless) {
+  const CliRun r = run({});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err.rfind("arsurf: error:", 0), 0u) << r.err;
+  EXPECT_TRUE(contains(r.err, "xvfb-run")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--screenshot")) << r.err;
+}
+
+TEST_F(CliTest, ViewerOptionsOutOfRangeAreUsageErrors) {
+  EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--frames", "0"}).exitCode, 2);
+  EXPECT_EQ(run({"--offscreen"}).exitCode, 2);
+  EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--width", "10"}).exitCode, 2);
+  EXPECT_FALSE(fs::exists(out_ / "a.png"));
+}
+
+}  // namespace
