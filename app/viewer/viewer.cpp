@@ -22,6 +22,7 @@
 
 #include "arsurf/ar/placement.h"
 #include "arsurf/core/mesh.h"
+#include "arsurf/core/param_table.h"
 #include "arsurf/nav/navmap.h"
 #include "arsurf/core/parse.h"
 #include "arsurf/io/cloud_io.h"
@@ -582,53 +583,43 @@ struct Viewer::State {
     if (!ImGui::CollapsingHeader("Detect", ImGuiTreeNodeFlags_DefaultOpen)) return;
     auto& p = wanted.params;
     bool cheap = false, heavy = false;
-    // Cheap stages (growing, refinement) re-run while a slider is dragged; the supervoxels only on release.
-    auto edited = [&](bool& flag) { flag = flag || ImGui::IsItemEdited(); };
-    auto released = [&] { heavy = heavy || ImGui::IsItemDeactivatedAfterEdit(); };
-    ImGui::SliderFloat("mu", &p.growing.mu, 0.0f, 1.0f, "%.2f");
-    edited(cheap);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("curved weighting: 0 planar, higher lets surfaces bend");
-    ImGui::SliderFloat("angle (deg)", &p.growing.angleDeg, 1.0f, 89.0f, "%.1f");
-    edited(cheap);
-    int seed = static_cast<int>(p.growing.seed);
-    if (ImGui::InputInt("seed", &seed) && seed >= 0) p.growing.seed = static_cast<std::uint64_t>(seed), cheap = true;
-    int minSv = static_cast<int>(p.refine.minSupervoxels);
-    if (ImGui::SliderInt("min supervoxels", &minSv, 1, 50)) p.refine.minSupervoxels = static_cast<std::uint32_t>(minSv);
-    edited(cheap);
-    ImGui::SliderFloat("merge angle (deg)", &p.refine.mergeAngleDeg, 0.0f, 45.0f, "%.1f");
-    edited(cheap);
-    ImGui::SliderFloat("merge distance (m)", &p.refine.mergeDistance, 0.0f, 0.3f, "%.3f");
-    edited(cheap);
+    // The controls come from the parameter table (core/param_table.h), in its order: first the cheap stages'
+    // (growing, refinement: re-run while a slider moves), then the supervoxels' (re-run when it is released).
+    const auto control = [&](const core::ParamSpec& spec) {
+      const auto& c = spec.control;
+      const std::string label(c.label), format(c.format);
+      bool& flag = spec.stage == core::Stage::Supervoxels ? heavy : cheap;
+      if (spec.real) {
+        ImGui::SliderFloat(label.c_str(), spec.real(p), c.lo, c.hi, format.c_str(),
+                           c.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+      } else if (spec.integer) {
+        ImGui::SliderInt(label.c_str(), spec.integer(p), int(c.lo), int(c.hi));
+      } else if (spec.count) {
+        int v = static_cast<int>(*spec.count(p));
+        if (ImGui::InputInt(label.c_str(), &v) && v >= 0) *spec.count(p) = static_cast<std::uint64_t>(v), flag = true;
+      } else if (spec.setWord) {
+        // A builder that cannot take the cloud says so and the last result stays.
+        for (std::size_t k = 0; k < spec.words.size(); ++k) {
+          if (k > 0) ImGui::SameLine();
+          const std::string wordLabel(k < c.wordLabels.size() ? c.wordLabels[k] : spec.words[k]);
+          if (ImGui::RadioButton(wordLabel.c_str(), spec.word(p) == spec.words[k]))
+            spec.setWord(p, spec.words[k]), flag = true;
+        }
+      }
+      if (!c.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(c.tooltip).c_str());
+      if (spec.real || spec.integer) {
+        if (spec.stage == core::Stage::Supervoxels)
+          heavy = heavy || ImGui::IsItemDeactivatedAfterEdit();
+        else
+          cheap = cheap || ImGui::IsItemEdited();
+      }
+    };
+    for (const core::ParamSpec& spec : core::detectParamTable())
+      if (!spec.control.label.empty() && spec.stage != core::Stage::Supervoxels) control(spec);
     ImGui::Separator();
     ImGui::TextDisabled("supervoxels (re-run when the slider is released)");
-    {
-      // The builder: the fast one (the default: image-space cells for depth-camera frames, an octree of cells for
-      // other clouds) or VCCS (the paper's, 10-30x slower). A builder that cannot take the cloud says so and the
-      // last result stays.
-      using M = core::SupervoxelParams::Method;
-      int method = p.supervoxels.method == M::Vccs ? 1 : 0;
-      const bool fast = ImGui::RadioButton("fast", &method, 0);
-      ImGui::SameLine();
-      const bool vccs = ImGui::RadioButton("VCCS", &method, 1);
-      if (vccs || fast) {
-        p.supervoxels.method = method == 1 ? M::Vccs : M::Fast;
-        heavy = true;
-      }
-      if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("the paper's supervoxels (PCL's VCCS): the reference, 10-30x slower than fast");
-    }
-    ImGui::SliderFloat("voxel (m)", &p.supervoxels.voxelResolution, 0.004f, 0.1f, "%.3f",
-                       ImGuiSliderFlags_Logarithmic);
-    released();
-    ImGui::SliderFloat("seed resolution (m)", &p.supervoxels.seedResolution, 0.02f, 0.6f, "%.3f",
-                       ImGuiSliderFlags_Logarithmic);
-    released();
-    ImGui::SliderFloat("spatial weight", &p.supervoxels.spatialWeight, 0.0f, 4.0f, "%.2f");
-    released();
-    ImGui::SliderFloat("normal weight", &p.supervoxels.normalWeight, 0.0f, 8.0f, "%.2f");
-    released();
-    ImGui::SliderFloat("colour weight", &p.supervoxels.colorWeight, 0.0f, 4.0f, "%.2f");
-    released();
+    for (const core::ParamSpec& spec : core::detectParamTable())
+      if (!spec.control.label.empty() && spec.stage == core::Stage::Supervoxels) control(spec);
     if (ImGui::Button("Reset to defaults")) {
       p = core::DetectParams{};
       history.setParams(p, "reset to defaults");
