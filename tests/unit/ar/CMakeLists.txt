@@ -1,1 +1,1 @@
-arsurf_test(ar_tests SOURCES placement_test.cpp augment_test.cpp LIBS arsurf::ar arsurf::scene)
+arsurf_test(ar_tests SOURCES placement_test.cpp spots_test.cpp augment_test.cpp LIBS arsurf::ar arsurf::scene)
