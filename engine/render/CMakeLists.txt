@@ -17,7 +17,8 @@ endif()
 
 arsurf_module(render
   SOURCES src/camera.cpp src/palette.cpp src/view.cpp src/layers.cpp src/font.cpp src/font_data.cpp
-          src/picking.cpp src/gl_util.cpp src/renderer.cpp src/headless_context.cpp ${_shaders_cpp}
+          src/picking.cpp src/gl_util.cpp src/renderer.cpp src/renderer_sync.cpp src/renderer_overlay.cpp
+          src/headless_context.cpp ${_shaders_cpp}
   PUBLIC arsurf::core arsurf::segment
   PRIVATE arsurf_glad PkgConfig::OSMESA stb)
 target_include_directories(arsurf_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
