@@ -12,11 +12,12 @@ target_compile_definitions(arsurf_test_support INTERFACE
   ARSURF_CLI_PATH="$<TARGET_FILE:arsurf>")
 target_link_libraries(arsurf_test_support INTERFACE GTest::gtest GTest::gtest_main arsurf::core)
 
-# arsurf_test(NAME SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s]): one gtest executable, its tests discovered.
-# Its tests carry LABELS and the labels in ARSURF_TEST_LABELS, which a folder's CMakeLists.txt sets for all of its
-# tests (unit/: unit, cli/: cli).
+# arsurf_test(NAME SOURCES ... LIBS ... [LABELS label] [TIMEOUT s]): one gtest executable, its tests discovered,
+# with at most one label of its own. A folder's label is its directory property LABELS (unit/: unit, cli/: cli,
+# render/: render, data/: data), which ctest gives every test of the folder and its subfolders: gtest_discover_tests
+# cannot pass a property holding a list (it splits "cli;render" into a label and a property name).
 function(arsurf_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;LABELS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE arsurf_test_support ${T_LIBS})
   arsurf_warnings(${name})
@@ -24,10 +25,8 @@ function(arsurf_test name)
     set(T_TIMEOUT 600)
   endif()
   set(props TIMEOUT ${T_TIMEOUT})
-  set(labels ${ARSURF_TEST_LABELS} ${T_LABELS})
-  list(REMOVE_DUPLICATES labels)
-  if(labels)
-    list(APPEND props LABELS "${labels}")
+  if(T_LABELS)
+    list(APPEND props LABELS ${T_LABELS})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()

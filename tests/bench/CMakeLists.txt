@@ -37,7 +37,7 @@ arsurf_warnings(arsurf_nav_bench)
 # arsurf_live_bench: sustained frame rates on 640×480 sequences, ours (detection + tracking) against PCL's
 # OrganizedMultiPlane and VCCS+LCCP per frame, and the live session end to end. Not a test.
 add_executable(arsurf_live_bench live_bench.cpp)
-target_link_libraries(arsurf_live_bench PRIVATE arsurf_bench_methods arsurf_viewer CLI11::CLI11)
+target_link_libraries(arsurf_live_bench PRIVATE arsurf_bench_methods arsurf_live CLI11::CLI11)
 target_compile_definitions(arsurf_live_bench PRIVATE ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}")
 arsurf_warnings(arsurf_live_bench)
 

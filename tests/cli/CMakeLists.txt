@@ -3,7 +3,7 @@
 # with OpenGL (off screen, OSMesa: render, screenshots, clicks) are in the *_gl_test.cpp files, built into their own
 # executables and labelled `render` too, so that `ctest -LE 'render|window|data'` needs no GL. None reads the shared
 # data folder (a test that did would go in an executable labelled `data`).
-set(ARSURF_TEST_LABELS cli)
+set_property(DIRECTORY PROPERTY LABELS cli)
 set(_cli_libs arsurf::io arsurf::segment arsurf::scene arsurf::eval nlohmann_json::nlohmann_json)
 
 # The commands: viewer (no command), detect, inputs (reading and refusing files), eval, render, place, path, live.

@@ -1,8 +1,9 @@
 # Render tests: OpenGL through OSMesa (off screen) and a GLFW window under Xvfb. `ctest -L golden` runs the goldens.
+set_property(DIRECTORY PROPERTY LABELS render)
 set(_render_libs arsurf::render arsurf::scene arsurf::segment arsurf::io arsurf::ar arsurf::nav arsurf_golden_support)
 
-arsurf_test(render_golden_tests SOURCES golden_test.cpp LIBS ${_render_libs} LABELS golden render)
-arsurf_test(render_gl_tests SOURCES renderer_test.cpp LIBS ${_render_libs} LABELS render)
+arsurf_test(render_golden_tests SOURCES golden_test.cpp LIBS ${_render_libs} LABELS golden)
+arsurf_test(render_gl_tests SOURCES renderer_test.cpp LIBS ${_render_libs})
 
 # The whole app (panels included): the off-screen golden, and the real window under Xvfb.
 add_executable(render_app_tests app_test.cpp)
