@@ -23,12 +23,24 @@ add_library(arsurf_live STATIC live/frame_source.cpp live/live_session.cpp)
 target_link_libraries(arsurf_live PUBLIC arsurf_input arsurf::segment Threads::Threads)
 arsurf_warnings(arsurf_live)
 
-# The viewer without main(): the worker and panels, linked by the executable and by the viewer tests.
-add_library(arsurf_viewer STATIC viewer/detection_worker.cpp viewer/history.cpp viewer/model_loader.cpp
-                                 viewer/navigation.cpp viewer/viewer.cpp viewer/window.cpp)
-target_link_libraries(arsurf_viewer PUBLIC arsurf_input arsurf_live arsurf::core arsurf::io arsurf::segment
-                                           arsurf::scene arsurf::ar arsurf::nav arsurf::render
-                                    PRIVATE arsurf_imgui_gl PkgConfig::GLFW)
+# The viewer's document, without a window, ImGui or GL calls: the detection worker, the undo history, the model
+# loader, the navigation and the document that holds them (viewer/document.h), unit-tested without a display.
+add_library(arsurf_document STATIC viewer/document.cpp viewer/detection_worker.cpp viewer/history.cpp
+                                   viewer/model_loader.cpp viewer/navigation.cpp)
+target_link_libraries(arsurf_document PUBLIC arsurf_input arsurf_live arsurf::core arsurf::io arsurf::segment
+                                             arsurf::scene arsurf::ar arsurf::nav arsurf::render)
+arsurf_warnings(arsurf_document)
+
+# The viewer: the document's views — the panels (viewer/panels/, one file each), the mouse and keys
+# (viewer/interaction.cpp), the frame (viewer/viewer.cpp) and the GLFW window (viewer/window.cpp).
+add_library(arsurf_viewer STATIC viewer/viewer.cpp viewer/interaction.cpp viewer/window.cpp
+                                 viewer/panels/status_line.cpp viewer/panels/live_panel.cpp
+                                 viewer/panels/open_panel.cpp viewer/panels/detect_panel.cpp
+                                 viewer/panels/view_panel.cpp viewer/panels/surfaces_panel.cpp
+                                 viewer/panels/ar_panel.cpp viewer/panels/navigation_panel.cpp
+                                 viewer/panels/export_panel.cpp viewer/panels/help_window.cpp)
+target_include_directories(arsurf_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+target_link_libraries(arsurf_viewer PUBLIC arsurf_document PRIVATE arsurf_imgui_gl PkgConfig::GLFW)
 arsurf_warnings(arsurf_viewer)
 
 # The command line: main.cpp dispatches to the commands, each in its own file registering its options

@@ -26,7 +26,8 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
                                    "the viewer opens this cloud, depth image or builtin:NAME (without one: "
                                    "the AR demo, builtin:room with a tower and a walker placed)")
                         ->capture_default_str();
-  app.add_option("--screenshot", st->shot.path, "draw the whole app (panels included) and write it as PNG, then exit");
+  app.add_option("--screenshot", st->shot.path,
+                 "draw the whole app (panels included) and write it as PNG, then exit (wall-clock values drawn as -)");
   app.add_option("--frames", st->shot.frames, "frames drawn before the screenshot")->capture_default_str();
   app.add_option("--width", st->shot.width, "window width, pixels")->capture_default_str();
   app.add_option("--height", st->shot.height, "window height, pixels")->capture_default_str();
@@ -64,6 +65,7 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
             // Screenshots are for documentation and tests: the same picture whatever the user's saved layout.
             vo.configDir = shot.path.empty() ? defaultConfigDir() : std::string();
             vo.ignoreMouse = !shot.path.empty() && !scripted;
+            vo.stillClocks = !shot.path.empty();
             vo.placeModel = st->placeModel;
             vo.demo = st->inputOption->count() == 0 && st->placeModel.empty();
             vo.walkable = st->walkable;

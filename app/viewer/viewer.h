@@ -1,6 +1,7 @@
-// Viewer: the application a user opens — the scene drawn by the renderer, Dear ImGui panels to open, tune, look
-// and export, and the camera under the mouse. Platform-free: a GLFW window (window.cpp) or an off-screen context
-// feeds it frames, so the full app can be drawn and tested without a display.
+// Viewer: the application a user opens — its document (document.h: the scene, detection, edits, models,
+// navigation, a live stream) drawn by the renderer, with the Dear ImGui panels (panels/) and the mouse and keys
+// (interaction.cpp) over it. Platform-free: a GLFW window (window.cpp) or an off-screen context feeds it frames,
+// so the full app can be drawn and tested without a display. The methods below are what scripts and tests drive.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,9 +14,7 @@
 #include "arsurf/render/renderer.h"
 #include "arsurf/segment/edits.h"
 #include "arsurf/ar/placement.h"
-#include "detection_worker.h"
-#include "live/live_session.h"
-#include "navigation.h"
+#include "document.h"
 
 namespace arsurf::app {
 
@@ -23,6 +22,8 @@ struct ViewerOptions {
   DetectRequest start;    // what to open first (builtin:room by default)
   std::string configDir;  // where the layout (imgui.ini) and recent files persist; empty = nothing persisted
   bool ignoreMouse = false;  // screenshots: the pointer's position (e.g. Xvfb's, mid-screen) must not hover
+  bool stillClocks = false;  // screenshots: wall-clock values (the stages' times, a stream's rates and latency) are
+                             // drawn as "-", so the same input gives the same picture every run
   std::string placeModel;    // start in place mode with this model (builtin:tower, a .glb): the first click places it
   bool walkable = false;     // start with the navigation on: the walkable ground shown
   std::optional<Eigen::Vector3f> spawn, goal;  // start with these enemy spawn and goal points (navigation on)
@@ -30,12 +31,7 @@ struct ViewerOptions {
                              // raised horizontal surface (the table) and the walker on the floor (Viewer::placeDemo)
   // A live source to open instead of `start.input` (`arsurf live SOURCE`): detected frame after frame with
   // `start.params`, the models and paths following their surfaces.
-  struct Live {
-    std::string source;     // a folder of frames, builtin:NAME (its camera walk), openni2[:URI]
-    SourceOptions options;  // pace, loop, RGB-D options, the rate of untimed recordings
-    std::string record;     // record every frame into this folder from the start; empty = not
-    bool paused = false;    // a recording starts paused on its first frame
-  };
+  using Live = LiveRequest;
   std::optional<Live> live;
 };
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "arsurf/core/param_table.h"
 #include "arsurf/eval/metrics.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/scene/builtin.h"
@@ -57,6 +58,26 @@ TEST_F(CliTest, HelpExitsZeroAndListsTheOptions) {
        {"--mu", "--angle", "--seed", "--voxel", "--seed-resolution", "--min-supervoxels", "--merge-angle",
         "--merge-distance", "--timings", "-o,", "--json"})  // "-o,": "--out" alone holds "-o"
     EXPECT_TRUE(contains(detect.out, opt)) << "detect --help does not mention " << opt << ":\n" << detect.out;
+}
+
+// The options come from the parameter table (core/param_table.h): every parameter the command line takes is in
+// `detect --help` with its help text, and a number past its range is a usage error (exit 2) naming the option and
+// the parameter.
+TEST_F(CliTest, DetectHelpListsEveryParameterOfTheTableAndItsRangeIsEnforced) {
+  const CliRun help = run({"detect", "--help"});
+  ASSERT_EQ(help.exitCode, 0) << help.err;
+  for (const arsurf::core::ParamSpec& spec : arsurf::core::detectParamTable()) {
+    if (spec.option.empty()) continue;
+    const std::string option(spec.option);
+    EXPECT_TRUE(contains(help.out, option + " ")) << option << " is not in detect --help:\n" << help.out;
+    const std::string helpText(spec.help.substr(0, 30));
+    EXPECT_TRUE(contains(help.out, helpText)) << option << "'s help '" << helpText << "' is not in detect --help";
+    if (!(spec.real || spec.integer) || spec.hi >= 1e6) continue;  // counts (the seed) and open-ended weights
+    const std::string past = std::to_string(int(spec.hi) + 1);
+    const CliRun r = run({"detect", kRoomInput, option, past});
+    EXPECT_EQ(r.exitCode, 2) << option << " " << past << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, option + ": " + std::string(spec.name) + " must be in")) << r.err;
+  }
 }
 
 TEST_F(CliTest, UnknownOptionIsAUsageError) {

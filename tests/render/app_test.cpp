@@ -34,6 +34,7 @@ app::ViewerOptions roomViewer() {
   app::ViewerOptions o;
   o.start.input = "builtin:room";
   o.ignoreMouse = true;
+  o.stillClocks = true;  // as --screenshot draws: no wall-clock values, the same picture every run
   return o;  // configDir empty: no ini file, no recent files
 }
 
@@ -51,8 +52,8 @@ core::Image offscreenApp(const std::filesystem::path& png) {
   return img.ok() ? img.value() : core::Image{};
 }
 
-// The stage times in the panel are wall-clock numbers: their digits differ between runs by a few hundred pixels,
-// well inside the 0.2 % budget (2048 pixels of 1280×800); everything else is deterministic.
+// The whole app as `arsurf --screenshot` draws it: no wall-clock value on it (ViewerOptions::stillClocks), so every
+// pixel is deterministic and the 0.2 % budget is left for the GL driver's rounding.
 TEST(AppGolden, FullAppOffscreenMatchesGolden) {
   const auto dir = scratchDir("app-golden");
   EXPECT_TRUE(matchesGolden(offscreenApp(dir / "app.png"), "app", "viewer_room"));
@@ -70,7 +71,7 @@ void recordWalk(const std::filesystem::path& dir, int frames, int step) {
 }
 
 // The viewer on a live stream, paused on its first frame (the built-in walk: the same frame every run): the Live
-// panel, the stream's surfaces in their tracked colours. The latency and the stage times are wall-clock numbers.
+// panel, the stream's surfaces in their tracked colours; the rates, latency and stage times drawn as "-".
 TEST(AppGolden, LiveStreamOffscreenMatchesGolden) {
   const auto dir = scratchDir("app-live-golden");
   app::ScreenshotOptions shot;
