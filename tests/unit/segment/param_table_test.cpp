@@ -1,6 +1,7 @@
 // The parameter table (core/param_table.h) is the one description of the detector's parameters: these tests prove
 // that validation, the pipeline's staleness, the JSON's parameter block and the viewer's controls agree with it.
-// (The command line's options are checked against it by the cli tests: DetectHelpListsEveryParameterOfTheTable.)
+// (The command line's options are checked against it by tests/cli/detect_test.cpp:
+// DetectHelpListsEveryParameterOfTheTableAndItsRangeIsEnforced.)
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
