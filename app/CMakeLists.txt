@@ -18,6 +18,12 @@ target_include_directories(arsurf_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arsurf_input PUBLIC arsurf::core arsurf::io arsurf::scene)
 arsurf_warnings(arsurf_input)
 
+# The AR scene as the front ends export it: the .glb in glTF's frame (ar_scene.h).
+add_library(arsurf_ar_scene STATIC ar_scene.cpp)
+target_include_directories(arsurf_ar_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(arsurf_ar_scene PUBLIC arsurf::core arsurf::io arsurf::segment arsurf::ar)
+arsurf_warnings(arsurf_ar_scene)
+
 find_package(Threads REQUIRED)
 add_library(arsurf_live STATIC live/frame_source.cpp live/live_session.cpp)
 target_link_libraries(arsurf_live PUBLIC arsurf_input arsurf::segment Threads::Threads)
@@ -27,8 +33,8 @@ arsurf_warnings(arsurf_live)
 # loader, the navigation and the document that holds them (viewer/document.h), unit-tested without a display.
 add_library(arsurf_document STATIC viewer/document.cpp viewer/detection_worker.cpp viewer/history.cpp
                                    viewer/model_loader.cpp viewer/navigation.cpp)
-target_link_libraries(arsurf_document PUBLIC arsurf_input arsurf_live arsurf::core arsurf::io arsurf::segment
-                                             arsurf::scene arsurf::ar arsurf::nav arsurf::render)
+target_link_libraries(arsurf_document PUBLIC arsurf_input arsurf_live arsurf_ar_scene arsurf::core arsurf::io
+                                             arsurf::segment arsurf::scene arsurf::ar arsurf::nav arsurf::render)
 arsurf_warnings(arsurf_document)
 
 # The viewer: the document's views — the panels (viewer/panels/, one file each), the mouse and keys

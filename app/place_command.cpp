@@ -10,6 +10,7 @@
 #include "arsurf/io/outputs.h"
 #include "arsurf/io/png.h"
 #include "arsurf/segment/description.h"
+#include "ar_scene.h"
 #include "cli/command_line.h"
 #include "commands.h"
 #include "input.h"
@@ -64,10 +65,10 @@ int runPlace(const PlaceOptions& o) {
 
   const Eigen::Matrix4f pose = ar::modelPose(*model, p, o.heightM, o.yawDeg);
   std::vector<std::string> wrote;
-  const io::GlbScene glb{cloud.get(), seg.get(), {{&model.value(), pose}}};
+  const io::GlbScene glb = arScene(*cloud, *seg, o.detect.params.describe, {{&model.value(), pose}});
   if (!o.out.empty()) {
     if (auto st = outputs.write(o.out, io::glbWriter(glb)); !st) return fail(st.error().message);
-    wrote.push_back(o.out + " (the cloud with its labels and the placed model)");
+    wrote.push_back(o.out + " (the cloud with its labels and the placed model, +Y up)");
   }
   if (!o.cloudOut.empty()) {
     // The paper's advice (docs/method.md §6): add points to sparse clouds, reproject RGB on dense (organized) ones.

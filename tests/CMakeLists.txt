@@ -37,7 +37,7 @@ target_link_libraries(arsurf_golden_support PUBLIC arsurf_test_support arsurf::i
 target_compile_definitions(arsurf_golden_support PUBLIC ARSURF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 arsurf_warnings(arsurf_golden_support)
 
-foreach(dir unit cli render data bench)
+foreach(dir unit cli clients render data bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

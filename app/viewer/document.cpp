@@ -10,12 +10,14 @@
 
 #include "arsurf/ar/spots.h"
 #include "arsurf/io/cloud_io.h"
+#include "arsurf/io/gltf_writer.h"
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/io/text_file.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/scene/models.h"
 #include "arsurf/segment/description.h"
 #include "arsurf/segment/tracking.h"
+#include "ar_scene.h"
 #include "input.h"
 
 namespace arsurf::app {
@@ -508,8 +510,14 @@ core::Status Document::exportAs(const std::string& stem, const std::string& form
     io::DetectionInfo info{shown_.request.input, std::string(core::toString(shown_.request.params.supervoxels.method)),
                            scene_.cloud->size(), scene_.cloud->validCount()};
     st = io::writeSurfacesJson(file, info, shown_.request.params, *scene_.segmentation);
+  } else if (format == "glb") {  // the AR scene, as `arsurf place --out` writes it
+    std::vector<io::PlacedModel> models;
+    for (const PlacedModel& p : placed_)
+      models.push_back({p.model.get(), ar::modelPose(*p.model, p.placement, p.heightM, p.yawDeg)});
+    st = io::writeGlb(file, arScene(*scene_.cloud, *scene_.segmentation, shown_.request.params.describe,
+                                    std::move(models)));
   } else {
-    st = core::makeError("no export format '" + format + "' (ply, pcd, json)");
+    st = core::makeError("no export format '" + format + "' (ply, pcd, json, glb)");
   }
   say(st ? "wrote " + file : st.error().message, !st);
   return st;

@@ -156,8 +156,8 @@ class Document {
 
   // --- files ------------------------------------------------------------------------------------------------
   const std::vector<std::string>& recent() const { return recent_; }  // newest first
-  // Writes the shown scene as `<stem>.ply`, `.pcd` or `.json` ("ply", "pcd", "json"); the message says what was
-  // written or what failed.
+  // Writes the shown scene as `<stem>.ply`, `.pcd`, `.json` or, with the placed models, the AR scene as `.glb`
+  // ("ply", "pcd", "json", "glb"; docs/formats.md); the message says what was written or what failed.
   core::Status exportAs(const std::string& stem, const std::string& format);
 
  private:

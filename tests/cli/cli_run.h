@@ -31,6 +31,7 @@ struct CliRun {
 };
 
 struct RunOptions {
+  std::string program;              // what runs; empty: the arsurf executable (ARSURF_CLI_PATH)
   std::vector<std::string> asUser;  // a command and its arguments that run it as another user (setpriv's)
   std::filesystem::path cwd;        // the working directory (default: the test's)
   double timeoutSeconds = 300.0;
@@ -88,7 +89,7 @@ inline Spawned spawnArsurf(const std::vector<std::string>& args, const std::file
   s.errFile = logDir / ("run" + std::to_string(counter) + ".err");
   ++counter;
   std::vector<std::string> argv = options.asUser;
-  argv.push_back(ARSURF_CLI_PATH);
+  argv.push_back(options.program.empty() ? std::string(ARSURF_CLI_PATH) : options.program);
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargs;
   for (auto& a : argv) cargs.push_back(a.data());

@@ -25,6 +25,17 @@ class Document {
     m_.defaultScene = 0;
   }
 
+  // A scene with a cloud: every node goes under one root, "sensor", whose matrix takes the cloud's frame to glTF's
+  // world. (A model alone, an asset, is in glTF's frame already: its nodes stay at the top.)
+  void addSensor(const Eigen::Matrix4f& worldFromCloud) {
+    tinygltf::Node sensor;
+    sensor.name = "sensor";
+    if (!worldFromCloud.isIdentity()) sensor.matrix = matrix(worldFromCloud);
+    m_.nodes.push_back(sensor);
+    root_ = static_cast<int>(m_.nodes.size()) - 1;
+    m_.scenes[0].nodes.push_back(root_);
+  }
+
   // Appends bytes (4-byte aligned) as a buffer view; returns its index.
   int view(const void* data, std::size_t bytes, int target) {
     auto& buf = m_.buffers[0].data;
@@ -64,11 +75,15 @@ class Document {
     return k;
   }
 
+  // A node under `parent`, or with parent -1 under the sensor (at the top without one).
   int node(tinygltf::Node n, int parent) {
     m_.nodes.push_back(std::move(n));
     const int k = static_cast<int>(m_.nodes.size()) - 1;
-    if (parent < 0) m_.scenes[0].nodes.push_back(k);
-    else m_.nodes[static_cast<std::size_t>(parent)].children.push_back(k);
+    if (parent < 0) parent = root_;
+    if (parent < 0)
+      m_.scenes[0].nodes.push_back(k);
+    else
+      m_.nodes[static_cast<std::size_t>(parent)].children.push_back(k);
     return k;
   }
 
@@ -182,6 +197,7 @@ class Document {
 
  private:
   tinygltf::Model m_;
+  int root_ = -1;  // the sensor node
 };
 
 }  // namespace
@@ -192,6 +208,7 @@ Writer glbWriter(const GlbScene& scene) {
     if (scene.segmentation && scene.cloud && scene.segmentation->labels.size() != scene.cloud->size())
       return core::makeError(name + ": the segmentation is not of this cloud");
     Document doc;
+    if (scene.cloud) doc.addSensor(scene.worldFromCloud);
     if (scene.cloud)
       if (auto s = doc.addCloud(*scene.cloud, scene.segmentation); !s) return core::makeError(name + ": " + s.error().message);
     for (const PlacedModel& pm : scene.models)
@@ -203,6 +220,27 @@ Writer glbWriter(const GlbScene& scene) {
       return core::makeError(name + ": tinygltf could not write the scene");
     return {};
   };
+}
+
+Eigen::Matrix4f gltfWorldFromCloud(const Eigen::Vector3f& up, const std::optional<Eigen::Vector4f>& floor) {
+  Eigen::Vector3f y = up.normalized();
+  float height = 0.0f;  // of the cloud's origin above the floor
+  if (floor && floor->head<3>().norm() > 0.0f) {
+    Eigen::Vector4f plane = *floor / floor->head<3>().norm();
+    if (plane.head<3>().dot(y) < 0.0f) plane = -plane;
+    y = plane.head<3>();
+    height = plane.w();
+  }
+  if (!(y.squaredNorm() > 0.5f)) y = Eigen::Vector3f::UnitY();  // no up at all: the cloud's own axes
+  Eigen::Vector3f x = Eigen::Vector3f::UnitX() - y.x() * y;
+  if (x.norm() < 1e-3f) x = Eigen::Vector3f::UnitZ() - y.z() * y;
+  x.normalize();
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = x.transpose();
+  m.block<1, 3>(1, 0) = y.transpose();
+  m.block<1, 3>(2, 0) = x.cross(y).transpose();
+  m(1, 3) = height;
+  return m;
 }
 
 core::Status writeGlb(const std::filesystem::path& path, const GlbScene& scene) {

@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <map>
 
+#include "arsurf/io/gltf.h"
 #include "arsurf/scene/builtin.h"
+#include "arsurf/scene/models.h"
 #include "arsurf_test/data.h"
 #include "viewer/document.h"
 
@@ -193,11 +195,18 @@ TEST_F(DocumentTest, RemembersTheFilesItOpenedAcrossSessions) {
 TEST_F(DocumentTest, ExportsWriteTheShownSceneAndAnUnknownFormatIsRefused) {
   const fs::path dir = test::scratchDir("document-export");
   const std::string stem = (dir / "room").string();
-  for (const char* format : {"ply", "pcd", "json"}) {
+  const core::Cloud& cloud = *doc.scene().cloud;
+  doc.placeDemo(Eigen::Vector3f::Zero(), cloud.positions[cloud.width * (cloud.height / 2) + cloud.width / 2]);
+  ASSERT_EQ(doc.placed().size(), 2u);
+  for (const char* format : {"ply", "pcd", "json", "glb"}) {
     ASSERT_TRUE(doc.exportAs(stem, format)) << doc.message();
     EXPECT_TRUE(fs::is_regular_file(stem + "." + format)) << format;
     EXPECT_EQ(doc.message(), "wrote " + stem + "." + format);
   }
+  // The AR scene holds the placed models: the tower's and the walker's parts, read back.
+  const auto back = io::readGltf(stem + ".glb");
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->parts.size(), scene::builtinModel("tower")->parts.size() + scene::builtinModel("walker")->parts.size());
   EXPECT_FALSE(doc.exportAs(stem, "obj"));
   EXPECT_FALSE(fs::exists(stem + ".obj"));
   EXPECT_TRUE(doc.messageIsError());

@@ -147,6 +147,58 @@ TEST(GltfWriter, AssimpOpensTheSceneWithTheModelWhereItWasPlaced) {
   EXPECT_TRUE(assimpVector(info, node, "S").isApprox(Eigen::Vector3f::Constant(0.5f), 1e-5f)) << info;
 }
 
+// glTF's frame (the specification, §3.4: +Y up, metres, right-handed) from the cloud's: a depth camera's (+y down,
+// +z ahead) turns into +Y up with the view along −Z, as glTF's own cameras look; a floor puts the ground at y = 0.
+TEST(GltfWriter, TheCloudsFrameBecomesGltfsYUpFrame) {
+  const auto world = [](const Eigen::Matrix4f& m, const Eigen::Vector3f& p) {
+    return Eigen::Vector3f((m * p.homogeneous()).head<3>());
+  };
+  const Eigen::Matrix4f camera = gltfWorldFromCloud({0.0f, -1.0f, 0.0f});
+  EXPECT_TRUE(world(camera, {0, -1, 0}).isApprox(Eigen::Vector3f::UnitY())) << "up is +Y";
+  EXPECT_TRUE(world(camera, {0, 0, 1}).isApprox(-Eigen::Vector3f::UnitZ())) << "ahead is -Z";
+  EXPECT_TRUE(world(camera, {1, 0, 0}).isApprox(Eigen::Vector3f::UnitX()));
+  EXPECT_NEAR((camera.topLeftCorner<3, 3>().determinant()), 1.0f, 1e-6f) << "right-handed, no scale";
+
+  // The floor 1.2 m below a camera tilted 20° down: -y·p + 1.2 = 0 turned by the tilt. It becomes level at y = 0,
+  // the camera 1.2 m above it.
+  const Eigen::Matrix3f tilt = Eigen::AngleAxisf(0.349f, Eigen::Vector3f::UnitX()).toRotationMatrix();
+  const Eigen::Vector3f n = tilt * Eigen::Vector3f(0, -1, 0);
+  const Eigen::Matrix4f level = gltfWorldFromCloud({0.0f, -1.0f, 0.0f}, Eigen::Vector4f(n.x(), n.y(), n.z(), 1.2f));
+  for (const Eigen::Vector3f& onFloor : {Eigen::Vector3f(tilt * Eigen::Vector3f(0, 1.2f, 2)),
+                                         Eigen::Vector3f(tilt * Eigen::Vector3f(-1, 1.2f, 4))})
+    EXPECT_NEAR(world(level, onFloor).y(), 0.0f, 1e-5f);
+  EXPECT_TRUE(world(level, Eigen::Vector3f::Zero()).isApprox(Eigen::Vector3f(0, 1.2f, 0))) << "the sensor's height";
+  const Eigen::Vector4f flipped(-n.x(), -n.y(), -n.z(), -1.2f);  // the same plane, its normal facing down
+  EXPECT_TRUE(gltfWorldFromCloud({0.0f, -1.0f, 0.0f}, flipped).isApprox(level, 1e-6f));
+
+  // A model with +z up; and an up along x, where the x axis cannot give X.
+  EXPECT_TRUE(world(gltfWorldFromCloud({0, 0, 1}), {0, 0, 1}).isApprox(Eigen::Vector3f::UnitY()));
+  const Eigen::Matrix4f sideways = gltfWorldFromCloud({1, 0, 0});
+  EXPECT_TRUE(world(sideways, {1, 0, 0}).isApprox(Eigen::Vector3f::UnitY()));
+  EXPECT_NEAR((sideways.topLeftCorner<3, 3>().determinant()), 1.0f, 1e-6f);
+}
+
+TEST(GltfWriter, ACloudsSceneHangsFromOneSensorNodeHoldingTheFrame) {
+  const auto dir = test::scratchDir("gltf-writer-sensor");
+  core::Cloud c;
+  c.positions = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
+  const core::Model quad = texturedQuad();
+  GlbScene scene{&c, nullptr, {{&quad, Eigen::Matrix4f::Identity()}}, gltfWorldFromCloud({0, -1, 0})};
+  ASSERT_TRUE(writeGlb(dir / "scene.glb", scene).ok());
+  const auto j = glbJson(dir / "scene.glb");
+  ASSERT_EQ(j["scenes"][0]["nodes"].size(), 1u);
+  const auto& sensor = j["nodes"][j["scenes"][0]["nodes"][0].get<int>()];
+  EXPECT_EQ(sensor["name"], "sensor");
+  EXPECT_EQ(sensor["children"].size(), 2u) << "the cloud and the model";
+  ASSERT_EQ(sensor["matrix"].size(), 16u);
+  for (int k = 0; k < 16; ++k)
+    EXPECT_NEAR(sensor["matrix"][k].get<double>(), scene.worldFromCloud(k % 4, k / 4), 1e-7) << k;
+  // A model's transforms compose under it: arsurf's reader sees the quad in glTF's frame.
+  auto back = readGltf(dir / "scene.glb");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_TRUE(back->parts[0].transform.isApprox(scene.worldFromCloud * quad.parts[0].transform, 1e-6f));
+}
+
 TEST(GltfWriter, RefusesAnEmptySceneOtherExtensionsAndMissingFolders) {
   const auto dir = test::scratchDir("gltf-writer-bad");
   EXPECT_FALSE(writeGlb(dir / "empty.glb", GlbScene{}).ok());

@@ -21,9 +21,10 @@ namespace {
 void changeWithinRange(const ParamSpec& spec, DetectParams& p) {
   if (spec.real) {
     float& v = *spec.real(p);
-    const double lo = spec.control.label.empty() ? spec.lo : spec.control.lo;
-    const double hi = spec.control.label.empty() ? spec.hi : spec.control.hi;
-    v = static_cast<float>(v + 0.1 * (hi - v) > lo ? v + 0.1 * (hi - v) : (lo + hi) / 2);
+    const double lo = spec.control.label.empty() ? spec.lo : double(spec.control.lo);
+    const double hi = spec.control.label.empty() ? spec.hi : double(spec.control.hi);
+    const double now = double(v), next = now + 0.1 * (hi - now);
+    v = static_cast<float>(next > lo ? next : (lo + hi) / 2);
   } else if (spec.integer) {
     int& v = *spec.integer(p);
     v = v + 1 <= spec.hi ? v + 1 : v - 1;
@@ -53,8 +54,12 @@ TEST(ParamTable, EachRowIsOneFieldWithUniqueNamesAndADefaultItsRangeTakes) {
     EXPECT_EQ(spec.word != nullptr, !spec.words.empty());
     EXPECT_FALSE(spec.help.empty());
     EXPECT_TRUE(names.insert(spec.name).second);
-    if (!spec.option.empty()) EXPECT_TRUE(options.insert(spec.option).second);
-    if (!spec.jsonKey.empty()) EXPECT_TRUE(keys.insert(spec.jsonKey).second);
+    if (!spec.option.empty()) {
+      EXPECT_TRUE(options.insert(spec.option).second);
+    }
+    if (!spec.jsonKey.empty()) {
+      EXPECT_TRUE(keys.insert(spec.jsonKey).second);
+    }
     EXPECT_EQ(findParam(spec.name), &spec);
     if (spec.isNumber()) {
       const double v = spec.number(defaults);
@@ -160,10 +165,11 @@ TEST(ParamTable, TheViewersSlidersStayInsideTheValidRange) {
   for (const ParamSpec& spec : detectParamTable()) {
     if (spec.control.label.empty() || !(spec.real || spec.integer)) continue;
     SCOPED_TRACE(std::string(spec.name));
-    EXPECT_TRUE(spec.openLow ? spec.control.lo > spec.lo : spec.control.lo >= spec.lo);
-    EXPECT_LE(spec.control.hi, spec.hi);
-    EXPECT_GE(spec.number(defaults), spec.control.lo);
-    EXPECT_LE(spec.number(defaults), spec.control.hi);
+    const double lo = spec.control.lo, hi = spec.control.hi;
+    EXPECT_TRUE(spec.openLow ? lo > spec.lo : lo >= spec.lo);
+    EXPECT_LE(hi, spec.hi);
+    EXPECT_GE(spec.number(defaults), lo);
+    EXPECT_LE(spec.number(defaults), hi);
   }
 }
 

@@ -1,0 +1,21 @@
+// The AR scene in glTF's frame (ar_scene.h).
+#include "ar_scene.h"
+
+#include "arsurf/ar/placement.h"
+#include "arsurf/segment/description.h"
+
+namespace arsurf::app {
+
+Eigen::Matrix4f gltfFrame(const core::Cloud& cloud, const core::Segmentation& seg, const core::DescribeParams& params) {
+  const Eigen::Vector3f up = segment::upDirection(cloud, params);
+  const std::uint32_t floor = ar::largestHorizontalSurface(seg, up);
+  if (floor == 0) return io::gltfWorldFromCloud(up);
+  return io::gltfWorldFromCloud(up, seg.surfaces[floor - 1].plane);
+}
+
+io::GlbScene arScene(const core::Cloud& cloud, const core::Segmentation& seg, const core::DescribeParams& params,
+                     std::vector<io::PlacedModel> models) {
+  return {&cloud, &seg, std::move(models), gltfFrame(cloud, seg, params)};
+}
+
+}  // namespace arsurf::app
