@@ -41,8 +41,8 @@ Eigen::Matrix4f gltfWorldFromCloud(const Eigen::Vector3f& up, const std::optiona
 // The scene as one .glb (buffers and textures embedded, textures as PNG), for an OutputSet (the scene and what it
 // points to must outlive the write). A scene with a cloud hangs from one root node, "sensor" (worldFromCloud): the
 // cloud's points, whose primitive carries COLOR_0 (when it has colours) and _LABEL (a float per point, the surface
-// id, 0 = none: exact for ids below 2^24); each model a node with its pose as its matrix and its parts as children with their own
-// transforms, so a viewer (or readGltf) sees the models where they were placed.
+// id, 0 = none: exact for ids below 2^24); each model a node with its pose as its matrix and its parts as children
+// with their own transforms, so a viewer (or readGltf) sees the models where they were placed.
 Writer glbWriter(const GlbScene& scene);
 // The same written on its own, atomically; `path` must end in .glb.
 core::Status writeGlb(const std::filesystem::path& path, const GlbScene& scene);
