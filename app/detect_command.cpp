@@ -111,7 +111,8 @@ cli::Command cli::addDetectCommand(CLI::App& app) {
   auto st = std::make_shared<State>();
   CLI::App* cmd = app.add_subcommand("detect", "detect the surfaces of a cloud and export them");
   addDetectOptions(*cmd, st->o, st->args);
-  cmd->add_option("-o,--out", st->o.out, "labelled cloud: .ply (x y z rgb label curvature) or .pcd");
+  cmd->add_option("-o,--out", st->o.out,
+                  "labelled cloud: .ply or .pcd (x y z, colour, normals, label, curvature in 1/m: docs/formats.md)");
   cmd->add_option("--json", st->o.json, "per-surface records, parameters and timings as JSON");
   cmd->add_flag("--timings", st->o.timings, "print a per-stage timing table");
   cmd->footer(builtinList());

@@ -154,7 +154,7 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
     EXPECT_TRUE(contains(r.out, stage)) << "summary lacks the time of " << stage << ":\n" << r.out;
 
   // The PLY header: binary, one vertex per valid point, exactly the documented properties in order
-  // (io/cloud_io.h: "x y z red green blue label curvature").
+  // (docs/formats.md: x y z red green blue label scalar_label scalar_curvature_per_m).
   const std::string plyBytes = readAll(ply);
   const std::string header = headerText(plyBytes, "end_header\n");
   ASSERT_FALSE(header.empty()) << "no end_header in " << ply;
@@ -179,7 +179,9 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
     }
   }
   EXPECT_TRUE(binaryLe) << header;
-  EXPECT_EQ(props, (std::vector<std::string>{"x", "y", "z", "red", "green", "blue", "label", "curvature"})) << header;
+  EXPECT_EQ(props, (std::vector<std::string>{"x", "y", "z", "red", "green", "blue", "label", "scalar_label",
+                                             "scalar_curvature_per_m"}))
+      << header;
   EXPECT_EQ(vertexCount, cloud.validCount());
 
   // Read back: the scene's frame again (the PLY records its camera, so readCloud puts the points back on their
@@ -264,7 +266,8 @@ TEST_F(CliTest, DetectPcdKeepsTheGridAndMissingPoints) {
       for (std::string f; ls >> f;) fields.push_back(f);
     }
   EXPECT_NE(std::find(fields.begin(), fields.end(), "label"), fields.end()) << header;
-  EXPECT_NE(std::find(fields.begin(), fields.end(), "curvature"), fields.end()) << header;
+  EXPECT_NE(std::find(fields.begin(), fields.end(), "curvature_per_m"), fields.end()) << header;
+  EXPECT_EQ(std::find(fields.begin(), fields.end(), "curvature"), fields.end()) << "PCL's curvature is no unit's";
   EXPECT_TRUE(contains(header, "\nWIDTH 160\n")) << header;
   EXPECT_TRUE(contains(header, "\nHEIGHT 120\n")) << header;
 

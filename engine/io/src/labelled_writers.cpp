@@ -79,10 +79,17 @@ Writer labelledPly(const core::Cloud& cloud, const core::Segmentation& seg) {
       header << "comment arsurf camera " << cloud.width << ' ' << cloud.height << ' ' << k.fx << ' ' << k.fy << ' '
              << k.cx << ' ' << k.cy << "\n";
     }
+    // The label twice: as `label` (uint) for PCL's and Open3D's readers, and as `scalar_label` (float, exact below
+    // 2^24) with the curvature as `scalar_curvature_per_m`, which CloudCompare loads as scalar fields ("label",
+    // "curvature_per_m"); it skips properties not named scalar_*. The input's normals stay (nx ny nz). See
+    // docs/formats.md, "PLY".
+    const bool normals = cloud.normals.size() == cloud.size() && !cloud.normals.empty();
     header << "element vertex " << valid
            << "\nproperty float x\nproperty float y\nproperty float z\n"
               "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-              "property uint label\nproperty float curvature\nend_header\n";
+           << (normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "")
+           << "property uint label\nproperty float scalar_label\nproperty float scalar_curvature_per_m\n"
+              "end_header\n";
     Chunks out(os);
     out.bytes = header.str();
     for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -95,7 +102,10 @@ Writer labelledPly(const core::Cloud& cloud, const core::Segmentation& seg) {
       out.bytes.push_back(static_cast<char>(c.r));
       out.bytes.push_back(static_cast<char>(c.g));
       out.bytes.push_back(static_cast<char>(c.b));
+      if (normals)
+        for (int k = 0; k < 3; ++k) putLe(out.bytes, cloud.normals[i][k]);
       putLe(out.bytes, seg.labels[i]);
+      putLe(out.bytes, static_cast<float>(seg.labels[i]));
       putLe(out.bytes, seg.curvature[i]);
       out.pass();
     }
@@ -129,8 +139,12 @@ core::Status writePcd(std::ostream& os, const std::string& name, const core::Clo
   const auto field = [&](const char* f, const char* type) {
     fields += std::string(" ") + f, sizes += " 4", types += std::string(" ") + type, counts += " 1";
   };
+  // The input's normals stay, under PCL's names. arsurf's curvature is in 1/m, so it is not PCL's `curvature` (a
+  // surface variation, no unit): it has a name of its own (docs/formats.md, "PCD").
+  const bool normals = cloud.normals.size() == cloud.size() && !cloud.normals.empty();
   if (rgb) field("rgb", "U");
-  if (seg) field("label", "U"), field("curvature", "F");
+  if (normals) field("normal_x", "F"), field("normal_y", "F"), field("normal_z", "F");
+  if (seg) field("label", "U"), field("curvature_per_m", "F");
 
   std::ostringstream header;
   header.imbue(std::locale::classic());
@@ -157,6 +171,8 @@ core::Status writePcd(std::ostream& os, const std::string& name, const core::Clo
       const core::Rgb& c = cloud.colors[i];
       putLe(out, static_cast<std::uint32_t>((std::uint32_t{c.r} << 16) | (std::uint32_t{c.g} << 8) | c.b));
     }
+    if (normals)
+      for (int k = 0; k < 3; ++k) putLe(out, valid ? cloud.normals[i][k] : std::numeric_limits<float>::quiet_NaN());
     if (seg) {
       putLe(out, valid ? seg->labels[i] : 0u);
       putLe(out, valid ? seg->curvature[i] : std::numeric_limits<float>::quiet_NaN());

@@ -65,14 +65,42 @@ TEST(LabelledWriters, PlyRoundTripValidPointsInOrder) {
     EXPECT_EQ(r->labels.at(j), s.labels[i]) << i;
     ++j;
   }
-  // The header is the documented one: binary little-endian, x y z red green blue label curvature.
+  // The header is the documented one (docs/formats.md): binary little-endian, x y z red green blue label, the label
+  // again as a float scalar field and the curvature in 1/m.
   const std::string bytes = test::readFile(dir / "out.ply");
   EXPECT_EQ(bytes.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   EXPECT_NE(bytes.find("element vertex 5\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
-                       "property uchar green\nproperty uchar blue\nproperty uint label\nproperty float curvature\n"
-                       "end_header\n"),
+                       "property uchar green\nproperty uchar blue\nproperty uint label\nproperty float scalar_label\n"
+                       "property float scalar_curvature_per_m\nend_header\n"),
             std::string::npos);
-  EXPECT_EQ(bytes.size(), bytes.find("end_header\n") + 11 + 5 * 23);  // 3 floats + 3 bytes + uint + float
+  EXPECT_EQ(bytes.size(), bytes.find("end_header\n") + 11 + 5 * 27);  // 3 floats + 3 bytes + uint + 2 floats
+}
+
+// The input's normals are kept, in both formats, and read back.
+TEST(LabelledWriters, BothFormatsKeepTheInputsNormals) {
+  const auto dir = test::scratchDir("io_write_normals");
+  core::Cloud c = organizedCloud();
+  for (std::size_t i = 0; i < c.size(); ++i)
+    c.normals.push_back(Eigen::Vector3f(0.0f, 0.6f, 0.8f) * (i % 2 ? 1.0f : -1.0f));
+  const core::Segmentation s = segmentationFor(c);
+  ASSERT_TRUE(writeLabelledPly(dir / "out.ply", c, s).ok());
+  ASSERT_TRUE(writeLabelledPcd(dir / "out.pcd", c, s).ok());
+  EXPECT_NE(test::readFile(dir / "out.ply").find("property float nx\nproperty float ny\nproperty float nz\n"),
+            std::string::npos);
+  EXPECT_NE(test::readFile(dir / "out.pcd").find("FIELDS x y z rgb normal_x normal_y normal_z label curvature_per_m\n"),
+            std::string::npos);
+  for (const char* file : {"out.ply", "out.pcd"}) {
+    SCOPED_TRACE(file);
+    auto r = readCloud(dir / file);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->normals.size(), r->size());
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (!c.isValid(i)) continue;
+      const std::size_t k = r->organized() ? i : j++;
+      EXPECT_EQ(r->normals[k], c.normals[i]) << i;
+    }
+  }
 }
 
 TEST(LabelledWriters, PlyWithoutColoursIsGrey) {
@@ -106,7 +134,8 @@ TEST(LabelledWriters, PcdRoundTripKeepsGridAndNan) {
     EXPECT_EQ(r->labels.at(i), s.labels[i]) << i;
   }
   const std::string bytes = test::readFile(dir / "out.pcd");
-  EXPECT_NE(bytes.find("FIELDS x y z rgb label curvature\nSIZE 4 4 4 4 4 4\nTYPE F F F U U F\n"), std::string::npos);
+  EXPECT_NE(bytes.find("FIELDS x y z rgb label curvature_per_m\nSIZE 4 4 4 4 4 4\nTYPE F F F U U F\n"),
+            std::string::npos);
   EXPECT_NE(bytes.find("DATA binary\n"), std::string::npos);
 }
 
@@ -115,7 +144,7 @@ TEST(LabelledWriters, PcdWithoutColoursHasNoRgbField) {
   core::Cloud c = organizedCloud();
   c.colors.clear();
   ASSERT_TRUE(writeLabelledPcd(dir / "out.pcd", c, segmentationFor(c)).ok());
-  EXPECT_NE(test::readFile(dir / "out.pcd").find("FIELDS x y z label curvature\n"), std::string::npos);
+  EXPECT_NE(test::readFile(dir / "out.pcd").find("FIELDS x y z label curvature_per_m\n"), std::string::npos);
   auto r = readCloud(dir / "out.pcd");
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_FALSE(r->hasColors());

@@ -83,11 +83,14 @@ core::Cloud onImageGrid(core::Cloud cloud, const std::optional<CameraGrid>& reco
 core::Result<core::Cloud> readRgbd(const std::filesystem::path& depth, const RgbdOptions& options = {});
 
 // The labelled cloud's content for an OutputSet (the cloud and the segmentation must outlive the write).
-// PLY, binary little-endian: `x y z red green blue label curvature` per valid point, in the input's order. An
+// PLY, binary little-endian, per valid point in the input's order: `x y z red green blue [nx ny nz] label
+// scalar_label scalar_curvature_per_m` (the label also as a float scalar field, which CloudCompare loads; the
+// curvature in 1/m; the input's normals when it has them: docs/formats.md). An
 // organized cloud with intrinsics records its grid in a comment, `comment arsurf camera WIDTH HEIGHT fx fy cx cy`,
 // so that readCloud puts the points back on it exactly (other readers skip comments).
 Writer labelledPly(const core::Cloud& cloud, const core::Segmentation& seg);
-// PCD, binary: the input's points (organized structure and NaNs kept) with x y z [rgb] label curvature.
+// PCD, binary: the input's points (organized structure and NaNs kept) with x y z [rgb] [normal_x normal_y normal_z]
+// label curvature_per_m (1/m; not PCL's unitless `curvature`).
 Writer labelledPcd(const core::Cloud& cloud, const core::Segmentation& seg);
 // PLY or PCD by the extension of `path`; any other extension is an error naming it.
 core::Result<Writer> labelledCloud(const std::filesystem::path& path, const core::Cloud& cloud,

@@ -1,0 +1,120 @@
+// arsurf's labelled PLY and PCD opened by the tools its users open them with: Debian's CloudCompare (command-line
+// mode under Xvfb) and PCL's own converter (pcl-tools). The truth is the file arsurf wrote, read byte by byte as
+// docs/formats.md lays it out.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arsurf/io/cloud_io.h"
+#include "arsurf_test/data.h"
+#include "cli_run.h"
+
+namespace arsurf::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kRoom = "builtin:room?width=160&height=120";
+
+// The labelled PLY's records (docs/formats.md, "PLY"): label and curvature per valid point, in order.
+struct PlyRecords {
+  std::vector<std::uint32_t> labels;
+  std::vector<float> curvatures;
+};
+PlyRecords readRecords(const fs::path& ply) {
+  const std::string bytes = readAll(ply);
+  PlyRecords r;
+  const std::size_t body = bytes.find("end_header\n");
+  if (body == std::string::npos) return r;
+  constexpr std::size_t kRecord = 3 * 4 + 3 + 4 + 4 + 4;  // x y z, r g b, label, scalar_label, curvature
+  for (std::size_t at = body + 11; at + kRecord <= bytes.size(); at += kRecord) {
+    std::uint32_t label = 0;
+    float curvature = 0.0f;
+    std::memcpy(&label, bytes.data() + at + 15, 4);
+    std::memcpy(&curvature, bytes.data() + at + 23, 4);
+    r.labels.push_back(label);
+    r.curvatures.push_back(curvature);
+  }
+  return r;
+}
+
+fs::path detectRoom(const fs::path& dir) {
+  const fs::path ply = dir / "room.ply";
+  const CliRun r = runArsurf({"detect", kRoom, "-o", ply.string()}, dir / "logs");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return ply;
+}
+
+// CloudCompare 2.11 loads properties named scalar_* as scalar fields and skips the rest: the label and the
+// curvature must arrive as "label" and "curvature_per_m", point for point.
+TEST(CloudClients, CloudCompareLoadsTheLabelAndCurvatureAsScalarFields) {
+  if (std::string(ARSURF_CLOUDCOMPARE).empty() || std::string(ARSURF_XVFB_RUN).empty())
+    GTEST_SKIP() << "CloudCompare and xvfb-run (Debian's cloudcompare and xvfb, installed by scripts/install-deps) "
+                    "were not found when the tests were configured";
+  const fs::path dir = scratchDir("clients-cloudcompare");
+  const fs::path ply = detectRoom(dir);
+  const PlyRecords written = readRecords(ply);
+  ASSERT_FALSE(written.labels.empty());
+
+  RunOptions o;
+  o.program = ARSURF_XVFB_RUN;
+  o.cwd = dir;
+  o.timeoutSeconds = 120.0;
+  const CliRun cc = runArsurf({"-a", ARSURF_CLOUDCOMPARE, "-SILENT", "-O", ply.filename().string(), "-C_EXPORT_FMT",
+                               "ASC", "-ADD_HEADER", "-SAVE_CLOUDS"},
+                              dir / "logs", o);
+  ASSERT_EQ(cc.exitCode, 0) << cc.out << cc.err;
+  fs::path asc;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".asc") asc = e.path();
+  ASSERT_FALSE(asc.empty()) << "CloudCompare saved nothing:\n" << cc.out;
+
+  std::istringstream in(readAll(asc));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "//X Y Z R G B label curvature_per_m");
+  std::size_t row = 0, wrongLabels = 0, wrongCurvatures = 0;
+  double x, y, z, r, g, b, label, curvature;
+  while (in >> x >> y >> z >> r >> g >> b >> label >> curvature) {
+    if (row < written.labels.size()) {
+      wrongLabels += label != double(written.labels[row]);
+      wrongCurvatures += std::abs(curvature - double(written.curvatures[row])) > 1e-6 * (1.0 + std::abs(curvature));
+    }
+    ++row;
+  }
+  EXPECT_EQ(row, written.labels.size()) << "a row per point";
+  EXPECT_EQ(wrongLabels, 0u);
+  EXPECT_EQ(wrongCurvatures, 0u);
+}
+
+// PCL's own converter reads the PLY, and the PCD it writes still has every point's label.
+TEST(CloudClients, PclReadsTheLabelOfEveryPoint) {
+  if (std::string(ARSURF_PCL_PLY2PCD).empty())
+    GTEST_SKIP() << "pcl_ply2pcd (Debian's pcl-tools, installed by scripts/install-deps) was not found when the tests "
+                    "were configured";
+  const fs::path dir = scratchDir("clients-pcl");
+  const fs::path ply = detectRoom(dir);
+  RunOptions o;
+  o.program = ARSURF_PCL_PLY2PCD;
+  const CliRun conv = runArsurf({ply.string(), (dir / "pcl.pcd").string()}, dir / "logs", o);
+  ASSERT_EQ(conv.exitCode, 0) << conv.out << conv.err;
+  auto mine = io::readCloud(ply);
+  auto theirs = io::readCloud(dir / "pcl.pcd");
+  ASSERT_TRUE(mine.ok()) << mine.error().message;
+  ASSERT_TRUE(theirs.ok()) << theirs.error().message;
+  std::vector<std::uint32_t> a, b;
+  for (std::size_t i = 0; i < mine->size(); ++i)
+    if (mine->isValid(i)) a.push_back(mine->labels.at(i));
+  for (std::size_t i = 0; i < theirs->size(); ++i)
+    if (theirs->isValid(i)) b.push_back(theirs->labels.at(i));
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace
+}  // namespace arsurf::test
