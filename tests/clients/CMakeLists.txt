@@ -3,7 +3,7 @@
 # ARSURF_CLIENTS, by default ~/.cache/arsurf-clients, outside the repository); Debian's CloudCompare (under Xvfb)
 # and pcl-tools. Each test skips, saying so, when its client is missing. Labelled `clients`.
 set_property(DIRECTORY PROPERTY LABELS clients)
-foreach(tool NODE:node CLOUDCOMPARE:CloudCompare XVFB_RUN:xvfb-run PCL_PLY2PCD:pcl_ply2pcd)
+foreach(tool NODE:node CLOUDCOMPARE:CloudCompare XVFB_RUN:xvfb-run PCL_PLY2PCD:pcl_ply2pcd PCL_PCD2PLY:pcl_pcd2ply)
   string(REPLACE ":" ";" pair ${tool})
   list(GET pair 0 var)
   list(GET pair 1 program)
@@ -19,6 +19,7 @@ target_compile_definitions(clients_tests PRIVATE ARSURF_NODE="${ARSURF_NODE}"
                                                  ARSURF_CLOUDCOMPARE="${ARSURF_CLOUDCOMPARE}"
                                                  ARSURF_XVFB_RUN="${ARSURF_XVFB_RUN}"
                                                  ARSURF_PCL_PLY2PCD="${ARSURF_PCL_PLY2PCD}"
+                                                 ARSURF_PCL_PCD2PLY="${ARSURF_PCL_PCD2PLY}"
                                                  ARSURF_CLIENT_SCRIPTS="${CMAKE_CURRENT_SOURCE_DIR}"
                                                  ARSURF_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 add_dependencies(clients_tests arsurf)

@@ -116,5 +116,25 @@ TEST(CloudClients, PclReadsTheLabelOfEveryPoint) {
   EXPECT_EQ(a, b);
 }
 
+// PCL's own converter makes a PLY of an organized PCD with an `element camera` (its viewport the grid): arsurf
+// reads it onto that grid, and PCL's reader, which does not handle all of that element, prints nothing.
+TEST(CloudClients, PclsOrganizedPlyIsReadOnItsGridWithoutPclsWarnings) {
+  if (std::string(ARSURF_PCL_PCD2PLY).empty())
+    GTEST_SKIP() << "pcl_pcd2ply (Debian's pcl-tools, installed by scripts/install-deps) was not found when the tests "
+                    "were configured";
+  const fs::path dir = scratchDir("clients-pcl-camera");
+  const CliRun detect = runArsurf({"detect", kRoom, "-o", (dir / "room.pcd").string()}, dir / "logs");
+  ASSERT_EQ(detect.exitCode, 0) << detect.err;
+  RunOptions o;
+  o.program = ARSURF_PCL_PCD2PLY;
+  const CliRun conv = runArsurf({(dir / "room.pcd").string(), (dir / "pcl.ply").string()}, dir / "logs", o);
+  ASSERT_EQ(conv.exitCode, 0) << conv.out << conv.err;
+  ASSERT_TRUE(readAll(dir / "pcl.ply").find("element camera 1") != std::string::npos) << "PCL wrote its camera";
+  const CliRun back = runArsurf({"detect", (dir / "pcl.ply").string()}, dir / "logs");
+  EXPECT_EQ(back.exitCode, 0) << back.err;
+  EXPECT_NE(back.out.find("160x120"), std::string::npos) << "back on its grid:\n" << back.out;
+  EXPECT_EQ(back.err.find("[pcl::"), std::string::npos) << "PCL spoke:\n" << back.err;
+}
+
 }  // namespace
 }  // namespace arsurf::test

@@ -142,7 +142,9 @@ core::Status writePcd(std::ostream& os, const std::string& name, const core::Clo
   // The input's normals stay, under PCL's names. arsurf's curvature is in 1/m, so it is not PCL's `curvature` (a
   // surface variation, no unit): it has a name of its own (docs/formats.md, "PCD").
   const bool normals = cloud.normals.size() == cloud.size() && !cloud.normals.empty();
-  if (rgb) field("rgb", "U");
+  // rgb as PCL stores it: the packed 0x00RRGGBB bits under TYPE F (PCL's tools take a TYPE U rgb for something
+  // else: pcl_pcd2ply then writes four bytes under three declared).
+  if (rgb) field("rgb", "F");
   if (normals) field("normal_x", "F"), field("normal_y", "F"), field("normal_z", "F");
   if (seg) field("label", "U"), field("curvature_per_m", "F");
 

@@ -2,6 +2,7 @@
 #include "pcl_readers.h"
 
 #include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
@@ -44,6 +45,13 @@ core::Result<core::Cloud> readChecked(const std::filesystem::path& path, std::ui
                                      name + ": reading " + std::to_string(points) + " points");
       !s)
     return s.error();
+  // PCL's warnings (a PLY camera element's properties it does not handle, extra data it skips) are not the user's
+  // business: arsurf checked the file itself and names what is wrong; PCL's errors still print.
+  static const bool quiet = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+    return true;
+  }();
+  (void)quiet;
   try {
     pcl::PCLPointCloud2 blob;
     Eigen::Vector4f origin = Eigen::Vector4f::Zero();

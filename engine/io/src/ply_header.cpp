@@ -442,6 +442,17 @@ core::Status checkPlyBody(const std::filesystem::path& path, const PlyHeader& h)
       return core::makeError(name + ": header says " + elementsOf(h) + " but the file holds only " +
                              std::to_string(available) + " bytes of data (needs " + (exact ? "" : "at least ") +
                              (least ? std::to_string(*least) : std::string("more than 2^64")) + ")");
+    // The same few bytes more for every vertex than the header names: a writer that wrote a field the header does
+    // not declare, so every vertex after the first would be read from the wrong bytes (PCL's reader would read it
+    // so, and its camera element from the vertices' data). PCL's pcl_pcd2ply writes so for a PCD whose rgb field is
+    // an unsigned integer (the PLY's red, green, blue and a fourth byte).
+    const std::uint64_t surplus = available - *least;
+    if (exact && vertex.count > 0 && surplus > 0 && surplus % vertex.count == 0 && surplus / vertex.count <= 8)
+      return core::makeError(name + ": the file holds " + std::to_string(surplus / vertex.count) +
+                             " byte(s) per vertex more than its header declares (" + std::to_string(*least) +
+                             " bytes of data, found " + std::to_string(available) +
+                             "): its writer wrote a field the header does not name, so its points cannot be read "
+                             "(pcl_pcd2ply does this for a PCD whose rgb is an unsigned integer; open the PCD)");
   } else if (!least || *least > available / 2 + 1) {
     // A value takes at least 2 bytes, a digit and a separator (the file's last value may end it without one).
     return core::makeError(name + ": header says " + elementsOf(h) + ", " +

@@ -140,6 +140,23 @@ TEST(PlyReaderErrors, TruncatedBinary) {
   EXPECT_NE(msg.find("needs 36"), std::string::npos) << msg;
 }
 
+// A byte more per vertex than the header names (what pcl_pcd2ply writes for a PCD whose rgb is an unsigned
+// integer: four bytes under red, green, blue): every vertex after the first would be read from the wrong bytes.
+TEST(PlyReaderErrors, AFieldTheHeaderDoesNotNameIsRefusedNotMisread) {
+  std::string body;
+  for (int v = 0; v < 4; ++v) {
+    for (float c : {1.f, 2.f, 3.f}) append(body, c);
+    body += std::string("\x10\x20\x30\x00", 4);  // red green blue and the byte the header does not declare
+  }
+  const std::string msg = readError("surplus",
+                                    "ply\nformat binary_little_endian 1.0\nelement vertex 4\n"
+                                    "property float x\nproperty float y\nproperty float z\n"
+                                    "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n" +
+                                        body);
+  EXPECT_NE(msg.find("1 byte(s) per vertex more than its header declares"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("60 bytes of data, found 64"), std::string::npos) << msg;
+}
+
 // Long numbers, so that the body's bytes could hold the 9 values of 3 vertices: its lines are counted.
 TEST(PlyReaderErrors, AsciiTooFewLines) {
   const std::string msg = readError("few",

@@ -134,7 +134,7 @@ TEST(LabelledWriters, PcdRoundTripKeepsGridAndNan) {
     EXPECT_EQ(r->labels.at(i), s.labels[i]) << i;
   }
   const std::string bytes = test::readFile(dir / "out.pcd");
-  EXPECT_NE(bytes.find("FIELDS x y z rgb label curvature_per_m\nSIZE 4 4 4 4 4 4\nTYPE F F F U U F\n"),
+  EXPECT_NE(bytes.find("FIELDS x y z rgb label curvature_per_m\nSIZE 4 4 4 4 4 4\nTYPE F F F F U F\n"),
             std::string::npos);
   EXPECT_NE(bytes.find("DATA binary\n"), std::string::npos);
 }
