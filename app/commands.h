@@ -89,7 +89,13 @@ struct LiveCommandOptions {
 // Exit 0 when frames were processed; 1 on an error (no device, a bad folder) or when none could be.
 int runLive(const LiveCommandOptions& o);
 
-// Prints "arsurf: error: <message>" to stderr and returns 1.
+// The exit codes of every command, as `arsurf --help` and the README list them.
+inline constexpr int kExitDone = 0;    // done
+inline constexpr int kExitError = 1;   // an error: a bad input, a failed write, ... (the message names it)
+inline constexpr int kExitUsage = 2;   // a usage error: an unknown option or command, a value out of range
+inline constexpr int kExitNoPath = 3;  // arsurf path: the ground holds no path between the two points
+
+// Prints "arsurf: error: <message>" to stderr and returns kExitError.
 int fail(const std::string& message);
 
 // The extension of `path` in lower case with its dot (".ply"), "" when there is none.

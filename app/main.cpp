@@ -26,6 +26,10 @@ int runCommandLine(int argc, char** argv) {
                                               cli::addRenderCommand(app), cli::addPlaceCommand(app),
                                               cli::addPathCommand(app),   cli::addLiveCommand(app)};
   cli::refuseSilentNumbers(app);
+  if (argc > 1)
+    if (const auto command = cli::mistypedCommand(app, argv[1]))
+      return cli::usage("'" + std::string(argv[1]) + "' is not a command; did you mean '" + *command +
+                        "'? (arsurf --help lists them)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,7 +40,7 @@ int runCommandLine(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "arsurf: error: %s\nRun 'arsurf --help' (or 'arsurf COMMAND --help') for usage.\n", e.what());
-    return 2;
+    return arsurf::app::kExitUsage;
   }
   for (const cli::Command& c : commands)
     if (c.subcommand->parsed()) return c.run();

@@ -125,7 +125,7 @@ int runPath(const PathOptions& o) {
   if (auto st = outputs.commit(); !st) return fail(st.error().message);
   for (const std::string& out : {o.json, o.screenshot})
     if (!out.empty()) std::printf("wrote %s\n", out.c_str());
-  return path ? 0 : 1;
+  return path ? kExitDone : kExitNoPath;
 }
 
 

@@ -1,10 +1,14 @@
 // The command line's shared pieces (command_line.h).
 #include "cli/command_line.h"
 
+#include <algorithm>
+#include <filesystem>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -35,7 +39,43 @@ std::string withOption(const std::string& message) {
 std::string builtinList() {
   std::string s = "Built-in scenes (INPUT = builtin:NAME[?seed=N&noise=0|1&laser=SIGMA_M]):\n";
   for (const auto& b : scene::builtinScenes()) s += "  builtin:" + b.name + "  " + b.description + "\n";
+  s += "\nExit codes: " + std::to_string(kExitDone) + " done, " + std::to_string(kExitError) + " error, " +
+       std::to_string(kExitUsage) + " usage error, " + std::to_string(kExitNoPath) + " no path (arsurf path).\n";
   return s;
+}
+
+namespace {
+
+// Levenshtein's distance between two short words.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::optional<std::string> mistypedCommand(const CLI::App& app, const std::string& word) {
+  // A word that could name an input is one: a built-in scene, a path, a file that is there.
+  if (word.empty() || word[0] == '-' || word.find_first_of("./:") != std::string::npos) return std::nullopt;
+  std::error_code ec;
+  if (std::filesystem::exists(word, ec)) return std::nullopt;
+  std::optional<std::string> best;
+  std::size_t bestDistance = 3;  // at most two letters wrong, missing or extra
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    const std::size_t d = editDistance(word, sub->get_name());
+    if (d > 0 && d < bestDistance) best = sub->get_name(), bestDistance = d;
+  }
+  return best;
 }
 
 void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args, const char* inputHelp) {
@@ -128,7 +168,7 @@ void refuseSilentNumbers(CLI::App& cmd) {
 
 int usage(const std::string& message) {
   std::fprintf(stderr, "arsurf: error: %s\n", message.c_str());
-  return 2;
+  return kExitUsage;
 }
 
 }  // namespace arsurf::app::cli

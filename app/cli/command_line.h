@@ -47,8 +47,12 @@ std::optional<std::string> applyDetectArgs(const DetectArgs& args, DetectOptions
 // --width/--height of a picture: each in min..16384 pixels, and 2^25 pixels in all (core::limits).
 std::optional<std::string> sizeError(int width, int height, int min);
 
-// The footer listing the built-in scenes.
+// The footer listing the built-in scenes and the exit codes.
 std::string builtinList();
+
+// The command `word` (the first argument, which is no command) is most likely a mistyping of: within two letters
+// of one, and not a name an input could have (a built-in scene, a path, a file that exists); none otherwise.
+std::optional<std::string> mistypedCommand(const CLI::App& app, const std::string& word);
 
 // Every number option of `cmd` and its subcommands refuses what its type would silently take: NaN and infinities
 // for the real ones, a minus sign for the unsigned ones.

@@ -99,6 +99,17 @@ std::string defaultConfigDir() {
   return {};
 }
 
+namespace {
+
+// A screenshot of an input that could not be opened is no picture of it: the input's error is the run's (exit 1,
+// nothing written), not a message inside an image of the empty viewer.
+int nothingToShow(const Viewer& viewer) {
+  if (viewer.shown() || viewer.message().empty()) return 0;
+  return fail(viewer.message());
+}
+
+}  // namespace
+
 int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
   closeAsked.store(false);
   struct Handlers {  // from the start, so that a signal while the window opens closes it too
@@ -143,6 +154,7 @@ int runWindow(const ViewerOptions& options, const ScreenshotOptions& shot) {
         if (count > 0) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->open(paths[0]);
       });
       if (!shot.path.empty() && !viewer.settle(600.0)) code = fail("detection did not finish in 10 minutes");
+      if (!shot.path.empty() && code == 0) code = nothingToShow(viewer);
       for (int frame = 0; code == 0 && !glfwWindowShouldClose(window); ++frame) {
         glfwPollEvents();
         if (closeAsked.load()) break;
@@ -187,6 +199,7 @@ int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
       code = fail("Dear ImGui's OpenGL backend did not start");
     } else {
       if (!viewer.settle(600.0)) code = fail("detection did not finish in 10 minutes");
+      if (code == 0) code = nothingToShow(viewer);
       // Each scripted click takes two frames (press, release) after a first frame that lays the panels out.
       const int clickFrames = 2 * static_cast<int>(shot.clicks.size());
       const int frames = std::max({1, shot.frames, 2 + clickFrames + 6 * static_cast<int>(shot.shiftDrags.size())});

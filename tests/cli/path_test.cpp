@@ -67,12 +67,13 @@ TEST_F(CliTest, PathStaysOnTheFloorGoesAroundATowerAndSaysNoPath) {
     EXPECT_GE(across.norm(), 0.12f + 0.10f - 1e-3f) << p;
   }
 
-  // A tower standing on the goal: no path, said plainly, exit 1, and the JSON says so too.
+  // A tower standing on the goal: no path, said plainly, with its own exit code (3: `arsurf --help`), and the JSON
+  // says so too.
   const fs::path none = out_ / "none.json";
   args = ends;
   args.insert(args.end(), {"--json", none.string(), "--obstacle", "-0.89,-0.015,3.10,0.3"});
   const CliRun blocked = run(args);
-  EXPECT_EQ(blocked.exitCode, 1);
+  EXPECT_EQ(blocked.exitCode, 3) << "not 1, an error's";
   EXPECT_TRUE(contains(blocked.out, "no path")) << blocked.out;
   EXPECT_FALSE(readPath(none)["found"].get<bool>());
 }

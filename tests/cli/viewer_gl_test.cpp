@@ -81,4 +81,13 @@ TEST_F(CliTest, ShiftDraggingSlidesThePlacedModelAlongTheFloor) {
   EXPECT_EQ(run({"--screenshot", slid.string(), "--shift-drag", "1,2,3"}).exitCode, 2);
 }
 
+// A screenshot of an input that cannot be opened is no picture: the input's error, exit 1, nothing written.
+TEST_F(CliTest, AScreenshotOfABadInputIsAnErrorAndWritesNothing) {
+  const fs::path png = out_ / "missing.png";
+  const CliRun r = run({(out_ / "missing.pcd").string(), "--screenshot", png.string()});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "missing.pcd: no such file")) << r.err;
+  EXPECT_FALSE(fs::exists(png));
+}
+
 }  // namespace

@@ -27,4 +27,17 @@ TEST_F(CliTest, ViewerOptionsOutOfRangeAreUsageErrors) {
   EXPECT_FALSE(fs::exists(out_ / "a.png"));
 }
 
+// A command one or two letters off is a usage error naming the command meant, not an input the viewer cannot open;
+// a word that could be an input (a path, a file that is there) is still one.
+TEST_F(CliTest, AMistypedCommandIsAUsageErrorNamingTheNearestCommand) {
+  const CliRun r = run({"detcet", "x.pcd"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "'detcet' is not a command; did you mean 'detect'?")) << r.err;
+  EXPECT_TRUE(contains(run({"plcae"}).err, "did you mean 'place'?"));
+  EXPECT_TRUE(contains(run({"--help"}).out, "Exit codes: 0 done, 1 error, 2 usage error, 3 no path"));
+  writeFile(out_ / "detcet", "not a cloud");
+  const CliRun file = run({(out_ / "detcet").string(), "--screenshot", (out_ / "a.png").string(), "--offscreen"});
+  EXPECT_FALSE(contains(file.err, "not a command")) << "a path is an input: " << file.err;
+}
+
 }  // namespace
