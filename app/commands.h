@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "arsurf/core/params.h"
+#include "arsurf/core/progress.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/nav/navmap.h"
 #include "arsurf/render/camera.h"
@@ -110,7 +111,8 @@ core::Result<render::Camera> chooseCamera(const std::string& spec, const core::C
 
 // Runs the staged pipeline on `cloud` with `o`'s parameters: the scene's cloud, supervoxels and surfaces. Errors
 // name o.input.
-core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud, const DetectOptions& o);
+core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud, const DetectOptions& o,
+                                        const core::Progress& progress = core::Progress());
 
 // Loads o.input, picks the camera `cameraSpec` names for it and detects its surfaces: what `place` and `path` start
 // from. Errors name the input.

@@ -9,6 +9,7 @@
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/segment/pipeline.h"
 #include "cli/command_line.h"
+#include "cli/progress.h"
 #include "commands.h"
 #include "input.h"
 
@@ -46,13 +47,16 @@ int runDetect(const DetectOptions& o) {
   for (const std::string& out : {o.out, o.json})
     if (auto s = outputs.claim(out); !s) return fail(s.error().message);
 
+  cli::TerminalProgress bar(o.input);  // on a terminal, for work over a second
+  bar.report("loading");
   auto t0 = std::chrono::steady_clock::now();
   auto cloud = loadInput(o.input, o.rgbd);
-  if (!cloud) return fail(cloud.error().message);
+  if (!cloud) return bar.done(), fail(cloud.error().message);
   const double loadMs = msSince(t0);
   const core::Cloud& c = cloud.value();
 
-  auto detected = segment::detectSurfaces(c, o.params);
+  auto detected = segment::detectSurfaces(c, o.params, core::Progress(bar.callback()));
+  bar.done();
   if (!detected) return fail(o.input + ": " + detected.error().message);
   const core::Segmentation& seg = detected.value();
 

@@ -9,6 +9,7 @@
 #include "arsurf/nav/display.h"
 #include "arsurf/scene/models.h"
 #include "cli/command_line.h"
+#include "cli/progress.h"
 #include "commands.h"
 #include "input.h"
 
@@ -48,7 +49,10 @@ int runPath(const PathOptions& o) {
   const auto cloud = loaded->scene.cloud;
   const render::Camera& camera = loaded->camera;
   const render::Scene& detected = loaded->scene;
+  cli::TerminalProgress bar(o.detect.input);  // on a terminal, for work over a second
+  bar.report("walkable map (voxels, normals, graph)");
   auto built = nav::buildNavMap(*cloud, detected.segmentation.get(), params);
+  bar.done();
   if (!built) return fail(o.detect.input + ": " + built.error().message);
   const nav::NavMap& map = built.value();
   const nav::NavStats& counts = map.stats;

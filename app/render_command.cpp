@@ -8,6 +8,7 @@
 #include "arsurf/render/renderer.h"
 #include "arsurf/segment/pipeline.h"
 #include "cli/command_line.h"
+#include "cli/progress.h"
 #include "commands.h"
 #include "input.h"
 
@@ -29,12 +30,14 @@ core::Result<render::Camera> chooseCamera(const std::string& spec, const core::C
 }
 
 core::Result<LoadedScene> loadAndDetect(const DetectOptions& o, const std::string& cameraSpec) {
+  cli::TerminalProgress bar(o.input);  // on a terminal, for work over a second
+  bar.report("loading");
   auto loaded = loadInput(o.input, o.rgbd);
   if (!loaded) return loaded.error();
   auto cloud = std::make_shared<const core::Cloud>(std::move(loaded.value()));
   auto camera = chooseCamera(cameraSpec, *cloud);
   if (!camera) return camera.error();
-  auto detected = detectScene(cloud, o);
+  auto detected = detectScene(cloud, o, core::Progress(bar.callback()));
   if (!detected) return detected.error();
   return LoadedScene{std::move(detected.value()), camera.value()};
 }
@@ -60,13 +63,14 @@ core::Result<core::Image> drawOffscreen(const render::Scene& scene, const render
   return renderer.value()->readPixels();
 }
 
-core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud, const DetectOptions& o) {
+core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud, const DetectOptions& o,
+                                        const core::Progress& progress) {
   render::Scene scene;
   scene.cloud = std::move(cloud);
   segment::Pipeline pipeline;
   pipeline.setCloud(scene.cloud);
   pipeline.setParams(o.params);
-  if (auto s = pipeline.update(); !s) return core::makeError(o.input + ": " + s.error().message);
+  if (auto s = pipeline.update(progress); !s) return core::makeError(o.input + ": " + s.error().message);
   scene.supervoxels = pipeline.snapshot().supervoxels;
   scene.segmentation = pipeline.snapshot().result;
   return scene;
@@ -79,21 +83,25 @@ int runRender(const RenderOptions& o) {
   io::OutputSet outputs;
   if (auto s = outputs.claim(o.out); !s) return fail(s.error().message);
 
+  cli::TerminalProgress bar(o.detect.input);  // on a terminal, for work over a second
+  bar.report("loading");
   auto loaded = loadInput(o.detect.input, o.detect.rgbd);
-  if (!loaded) return fail(loaded.error().message);
+  if (!loaded) return bar.done(), fail(loaded.error().message);
   auto cloud = std::make_shared<const core::Cloud>(std::move(loaded.value()));
   auto camera = chooseCamera(o.camera, *cloud);
-  if (!camera) return fail(camera.error().message);
+  if (!camera) return bar.done(), fail(camera.error().message);
 
   render::Scene scene;
   scene.cloud = cloud;
   if (render::needsDetection(view.value())) {
-    auto detected = detectScene(cloud, o.detect);
+    auto detected = detectScene(cloud, o.detect, core::Progress(bar.callback()));
+    bar.done();
     if (!detected) return fail(detected.error().message);
     scene = std::move(detected.value());
     std::printf("%s: %zu surfaces, %zu supervoxels (detection %.0f ms)\n", o.detect.input.c_str(),
                 scene.segmentation->surfaces.size(), scene.supervoxels->size(), scene.segmentation->totalMs());
   }
+  bar.done();
 
   auto picture = drawOffscreen(scene, camera.value(), view.value(), o.width, o.height);
   if (!picture) return fail(picture.error().message);

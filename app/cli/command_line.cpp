@@ -1,5 +1,6 @@
 // The command line's shared pieces (command_line.h).
 #include "cli/command_line.h"
+#include "cli/progress.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -80,6 +81,9 @@ std::optional<std::string> mistypedCommand(const CLI::App& app, const std::strin
 
 void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args, const char* inputHelp) {
   cmd.add_option("INPUT", o.input, inputHelp)->capture_default_str();
+  cmd.add_flag_callback(
+      "--quiet", [] { setQuiet(true); },
+      "no progress bar (shown on a terminal's stderr for work over a second: the stage, the time left)");
   // The detector's parameters, from the table: numbers bound to their field, words and vectors read as text and
   // applied by applyDetectArgs.
   for (const core::ParamSpec& spec : core::detectParamTable()) {

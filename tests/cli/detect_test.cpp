@@ -80,6 +80,26 @@ TEST_F(CliTest, DetectHelpListsEveryParameterOfTheTableAndItsRangeIsEnforced) {
   }
 }
 
+// Work over a second shows its progress on a terminal (here a pseudo-terminal made by util-linux's `script`), then
+// clears the line before the results; --quiet shows none, and a run whose stderr is no terminal never does (every
+// other test here). The input: a 2560 x 1920 room with VCCS, several seconds of work.
+TEST_F(CliTest, ATerminalSeesTheProgressOfLongWorkAndQuietSilencesIt) {
+  const std::string command = std::string(ARSURF_CLI_PATH) + " detect 'builtin:room?width=2560&height=1920' " +
+                              "--supervoxels vccs";
+  arsurf::test::RunOptions o;
+  o.program = "script";
+  const CliRun shown = arsurf::test::runArsurf({"-q", "-e", "-c", command, "/dev/null"}, out_ / "logs", o);
+  ASSERT_EQ(shown.exitCode, 0) << shown.out << shown.err;
+  EXPECT_TRUE(contains(shown.out, "\r\x1b[Karsurf: builtin:room?width=2560&height=1920: ")) << shown.out;
+  EXPECT_TRUE(contains(shown.out, "supervoxels")) << shown.out;
+  EXPECT_TRUE(contains(shown.out, "\r\x1b[Kbuiltin:room?width=2560&height=1920: 4915200 points"))
+      << "the bar's line is cleared before the results:\n" << shown.out;
+  const CliRun quiet = arsurf::test::runArsurf({"-q", "-e", "-c", command + " --quiet", "/dev/null"}, out_ / "logs", o);
+  ASSERT_EQ(quiet.exitCode, 0) << quiet.out << quiet.err;
+  EXPECT_FALSE(contains(quiet.out, "\x1b[K")) << quiet.out;
+  EXPECT_TRUE(contains(quiet.out, "4915200 points")) << quiet.out;
+}
+
 TEST_F(CliTest, UnknownOptionIsAUsageError) {
   const CliRun r = run({"detect", "--no-such-option"});
   EXPECT_EQ(r.exitCode, 2);

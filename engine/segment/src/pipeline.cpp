@@ -88,21 +88,25 @@ core::Status Pipeline::updateStages(const core::Progress& progress) {
   const core::Error cancelled{"cancelled"};
   if (progress.cancelled()) return cancelled;
 
+  progress.report("supervoxels", -1.0f);  // the stage now (its builder may report how far it is)
   auto st = graph_.refresh(params_.supervoxels, cloudVersion_, runs_.supervoxels,
                            [&] { return buildGraph(*builder_, cloud, params_.supervoxels, progress); });
   if (!st) return st;
   if (progress.cancelled()) return cancelled;
 
+  progress.report("growing", -1.0f);
   st = grow_.refresh(params_.growing, graph_.version, runs_.growing,
                      [&] { return shared(growSurfaces(*graph_.out, params_.growing)); });
   if (!st) return st;
   if (progress.cancelled()) return cancelled;
 
+  progress.report("refinement", -1.0f);
   st = refine_.refresh(params_.refine, grow_.version, runs_.refinement,
                        [&] { return shared(refineSurfaces(cloud, *graph_.out, *grow_.out, params_.refine)); });
   if (!st) return st;
   if (progress.cancelled()) return cancelled;
 
+  progress.report("description", -1.0f);
   st = describe_.refresh(params_.describe, refine_.version, runs_.description, [&] {
     core::Segmentation seg;
     const auto t0 = std::chrono::steady_clock::now();
