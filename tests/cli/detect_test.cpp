@@ -3,6 +3,9 @@
 // (Inputs it must refuse are in inputs_test.cpp.)
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -80,10 +83,24 @@ TEST_F(CliTest, DetectHelpListsEveryParameterOfTheTableAndItsRangeIsEnforced) {
   }
 }
 
+// Why this machine cannot give a pseudo-terminal (a chroot without /dev/pts, say), or "" when it can.
+std::string noPseudoTerminal() {
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  if (master < 0) return "no pseudo-terminal here: posix_openpt failed";
+  std::string why;
+  const char* slave = ::grantpt(master) == 0 && ::unlockpt(master) == 0 ? ::ptsname(master) : nullptr;
+  const int fd = slave ? ::open(slave, O_RDWR | O_NOCTTY) : -1;
+  if (fd < 0) why = std::string("no pseudo-terminal here: cannot open ") + (slave ? slave : "its slave side");
+  if (fd >= 0) ::close(fd);
+  ::close(master);
+  return why;
+}
+
 // Work over a second shows its progress on a terminal (here a pseudo-terminal made by util-linux's `script`), then
 // clears the line before the results; --quiet shows none, and a run whose stderr is no terminal never does (every
 // other test here). The input: a 2560 x 1920 room with VCCS, several seconds of work.
 TEST_F(CliTest, ATerminalSeesTheProgressOfLongWorkAndQuietSilencesIt) {
+  if (const std::string why = noPseudoTerminal(); !why.empty()) GTEST_SKIP() << why;
   const std::string command = std::string(ARSURF_CLI_PATH) + " detect 'builtin:room?width=2560&height=1920' " +
                               "--supervoxels vccs";
   arsurf::test::RunOptions o;
