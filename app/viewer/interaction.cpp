@@ -35,7 +35,8 @@ void slideSelected(Document& doc, Ui& ui, const ImVec2& m) {
   PlacedModel& p = *doc.selectedPlaced();
   if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) ui.slideStart = p, ui.sliding = false;
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f)) {
-    const Eigen::Matrix4f inv = (ui.camera.projection(float(ui.sceneW) / float(ui.sceneH)) * ui.camera.view()).inverse();
+    const float aspect = float(ui.sceneW) / float(ui.sceneH);
+    const Eigen::Matrix4f inv = (ui.camera.projection(aspect) * ui.camera.view()).inverse();
     const float x = 2.0f * (m.x - float(ui.sceneX)) / float(ui.sceneW) - 1.0f, y = 1.0f - 2.0f * m.y / float(ui.sceneH);
     const Eigen::Vector3f a = (inv * Eigen::Vector4f(x, y, -1, 1)).hnormalized();
     const Eigen::Vector3f b = (inv * Eigen::Vector4f(x, y, 1, 1)).hnormalized();

@@ -28,7 +28,8 @@ void control(const core::ParamSpec& spec, core::DetectParams& p, bool& cheap, bo
     for (std::size_t k = 0; k < spec.words.size(); ++k) {
       if (k > 0) ImGui::SameLine();
       const std::string wordLabel(k < c.wordLabels.size() ? c.wordLabels[k] : spec.words[k]);
-      if (ImGui::RadioButton(wordLabel.c_str(), spec.word(p) == spec.words[k])) spec.setWord(p, spec.words[k]), flag = true;
+      if (ImGui::RadioButton(wordLabel.c_str(), spec.word(p) == spec.words[k]))
+        spec.setWord(p, spec.words[k]), flag = true;
     }
   }
   if (!c.tooltip.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(c.tooltip).c_str());

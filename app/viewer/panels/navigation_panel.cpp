@@ -20,8 +20,8 @@ void mapState(const Navigation::Status& st) {
       ImGui::Text("path %.2f m (%.2f m pulled straight); %zu re-plans", st.path->lengthM,
                   st.walked ? st.walked->lengthM : st.path->lengthM, st.replans);
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%zu voxels on the graph's path; D* Lite has expanded %zu nodes in all", st.path->nodes.size(),
-                          st.expansions);
+        ImGui::SetTooltip("%zu voxels on the graph's path; D* Lite has expanded %zu nodes in all",
+                          st.path->nodes.size(), st.expansions);
     } else {
       ImGui::TextColored(ImVec4(1.0f, 0.25f, 0.2f, 1.0f), "NO PATH: the towers block every way to the goal");
     }

@@ -85,7 +85,8 @@ void surfacesPanel(Document& doc, Ui& ui) {
                                 ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("surfaces", 8, flags, ImVec2(0, 240))) return;
   ImGui::TableSetupScrollFreeze(1, 1);
-  for (const char* h : {"id", "type", "points", "m²", "1/m", "orientation", "normal", "kind"}) ImGui::TableSetupColumn(h);
+  for (const char* h : {"id", "type", "points", "m²", "1/m", "orientation", "normal", "kind"})
+    ImGui::TableSetupColumn(h);
   ImGui::TableHeadersRow();
   for (const auto& s : seg->surfaces) {
     ImGui::TableNextRow();

@@ -208,9 +208,11 @@ Writer glbWriter(const GlbScene& scene) {
     if (scene.segmentation && scene.cloud && scene.segmentation->labels.size() != scene.cloud->size())
       return core::makeError(name + ": the segmentation is not of this cloud");
     Document doc;
-    if (scene.cloud) doc.addSensor(scene.worldFromCloud);
-    if (scene.cloud)
-      if (auto s = doc.addCloud(*scene.cloud, scene.segmentation); !s) return core::makeError(name + ": " + s.error().message);
+    if (scene.cloud) {
+      doc.addSensor(scene.worldFromCloud);
+      if (auto s = doc.addCloud(*scene.cloud, scene.segmentation); !s)
+        return core::makeError(name + ": " + s.error().message);
+    }
     for (const PlacedModel& pm : scene.models)
       if (pm.model)
         if (auto s = doc.addModel(*pm.model, pm.pose); !s) return core::makeError(name + ": " + s.error().message);

@@ -62,6 +62,9 @@ struct Chunks {
   std::string bytes;
 };
 
+// Both writers keep the input's normals: when it has one for every point.
+bool writesNormals(const core::Cloud& cloud) { return !cloud.normals.empty() && cloud.normals.size() == cloud.size(); }
+
 }  // namespace
 
 Writer labelledPly(const core::Cloud& cloud, const core::Segmentation& seg) {
@@ -83,7 +86,7 @@ Writer labelledPly(const core::Cloud& cloud, const core::Segmentation& seg) {
     // 2^24) with the curvature as `scalar_curvature_per_m`, which CloudCompare loads as scalar fields ("label",
     // "curvature_per_m"); it skips properties not named scalar_*. The input's normals stay (nx ny nz). See
     // docs/formats.md, "PLY".
-    const bool normals = cloud.normals.size() == cloud.size() && !cloud.normals.empty();
+    const bool normals = writesNormals(cloud);
     header << "element vertex " << valid
            << "\nproperty float x\nproperty float y\nproperty float z\n"
               "property uchar red\nproperty uchar green\nproperty uchar blue\n"
@@ -141,7 +144,7 @@ core::Status writePcd(std::ostream& os, const std::string& name, const core::Clo
   };
   // The input's normals stay, under PCL's names. arsurf's curvature is in 1/m, so it is not PCL's `curvature` (a
   // surface variation, no unit): it has a name of its own (docs/formats.md, "PCD").
-  const bool normals = cloud.normals.size() == cloud.size() && !cloud.normals.empty();
+  const bool normals = writesNormals(cloud);
   // rgb as PCL stores it: the packed 0x00RRGGBB bits under TYPE F (PCL's tools take a TYPE U rgb for something
   // else: pcl_pcd2ply then writes four bytes under three declared).
   if (rgb) field("rgb", "F");
