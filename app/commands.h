@@ -29,7 +29,7 @@ int runDetect(const DetectOptions& o);
 struct EvalOptions {
   std::string groundTruth;
   std::string prediction;
-  bool json = false;
+  std::string json;  // the scores as JSON; "-" = standard output; empty = none
   bool mergeParts = false;
   double tolerance = 0.8;
   double iou = 0.75;
@@ -57,6 +57,7 @@ struct PlaceOptions {
   std::string screenshot;               // PNG of the placed model over the cloud; empty = none
   std::string out;                      // .glb of the AR scene (cloud with labels + the placed model); empty = none
   std::string cloudOut;                 // .ply/.pcd of the augmented cloud; empty = none
+  std::string json;                     // the placement as JSON; "-" = standard output; empty = none
   std::string mode = "auto";            // combine | reproject | auto (reproject organized clouds, else combine)
   std::string camera = "auto";
   int width = 1024, height = 768;
@@ -74,7 +75,7 @@ struct PathOptions {
   std::string camera = "auto";
   int width = 1024, height = 768;
 };
-// Exit 0 with a path, 1 when there is none (or on an error).
+// Exit 0 with a path, kExitNoPath when there is none, 1 on an error.
 int runPath(const PathOptions& o);
 
 struct LiveCommandOptions {
@@ -98,6 +99,9 @@ inline constexpr int kExitNoPath = 3;  // arsurf path: the ground holds no path 
 
 // Prints "arsurf: error: <message>" to stderr and returns kExitError.
 int fail(const std::string& message);
+
+// Prints "wrote <path>" for an output the run wrote: not for none (empty) or standard output ("-").
+void printWrote(const std::string& path);
 
 // The extension of `path` in lower case with its dot (".ply"), "" when there is none.
 std::string lowerExtension(const std::string& path);

@@ -34,6 +34,10 @@ std::optional<std::string> cloudOutputError(const std::string& path) {
   return path + ": unknown output format '" + ext + "' (use .ply or .pcd)";
 }
 
+void printWrote(const std::string& path) {
+  if (!path.empty() && path != "-") std::printf("wrote %s\n", path.c_str());
+}
+
 int fail(const std::string& message) {
   std::fprintf(stderr, "arsurf: error: %s\n", message.c_str());
   return 1;
@@ -94,8 +98,7 @@ int runDetect(const DetectOptions& o) {
   }
   if (auto s = outputs.commit(); !s) return fail(s.error().message);
   const double writeMs = msSince(t0);
-  for (const std::string& out : {o.out, o.json})
-    if (!out.empty()) std::printf("wrote %s\n", out.c_str());
+  for (const std::string& out : {o.out, o.json}) printWrote(out);
   if (o.timings) {
     std::printf("%-12s %10s\n", "stage", "ms");
     std::printf("%-12s %10.2f\n", "load", loadMs);
@@ -117,7 +120,8 @@ cli::Command cli::addDetectCommand(CLI::App& app) {
   addDetectOptions(*cmd, st->o, st->args);
   cmd->add_option("-o,--out", st->o.out,
                   "labelled cloud: .ply or .pcd (x y z, colour, normals, label, curvature in 1/m: docs/formats.md)");
-  cmd->add_option("--json", st->o.json, "per-surface records, parameters and timings as JSON");
+  cmd->add_option("--json", st->o.json,
+                  "per-surface records, parameters and timings as JSON (docs/json.md); - for standard output");
   cmd->add_flag("--timings", st->o.timings, "print a per-stage timing table");
   cmd->footer(builtinList());
   return {cmd, [st] {

@@ -4,6 +4,7 @@
 
 #include "arsurf/eval/metrics.h"
 #include "arsurf/eval/report_json.h"
+#include "arsurf/io/outputs.h"
 #include "cli/command_line.h"
 #include "commands.h"
 #include "input.h"
@@ -41,6 +42,8 @@ core::Result<std::vector<std::uint32_t>> alignedGroundTruth(const core::Cloud& g
 }  // namespace
 
 int runEval(const EvalOptions& o) {
+  io::OutputSet outputs;
+  if (auto st = outputs.claim(o.json); !st) return fail(st.error().message);
   auto gt = loadInput(o.groundTruth);
   if (!gt) return fail(gt.error().message);
   if (!gt->hasLabels()) return fail(o.groundTruth + ": no label field: not a ground truth");
@@ -58,10 +61,19 @@ int runEval(const EvalOptions& o) {
   opt.iouThreshold = o.iou;
   opt.minRegionPoints = o.minRegionPoints;
   const eval::EvalReport report = eval::evaluate(truth, pred->labels, opt);
-  const std::string text = o.json ? eval::toJsonString(report) : eval::toText(report);
-  std::fputs(text.c_str(), stdout);
-  if (!text.empty() && text.back() != '\n') std::fputc('\n', stdout);
-  return 0;
+  std::fputs(eval::toText(report).c_str(), stdout);
+  if (!o.json.empty()) {
+    io::Json j = io::jsonHeader("eval", o.prediction);
+    j["ground_truth"] = o.groundTruth;
+    j["ground_truth_parts_merged"] = o.mergeParts;
+    j["min_region_points"] = o.minRegionPoints;
+    const io::Json scores = eval::reportJson(report);
+    for (auto it = scores.begin(); it != scores.end(); ++it) j[it.key()] = *it;
+    if (auto st = outputs.write(o.json, io::textWriter(io::jsonText(j))); !st) return fail(st.error().message);
+  }
+  if (auto st = outputs.commit(); !st) return fail(st.error().message);
+  printWrote(o.json);
+  return kExitDone;
 }
 
 
@@ -70,7 +82,7 @@ cli::Command cli::addEvalCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "score a labelled prediction against a labelled ground truth");
   cmd->add_option("--gt", o->groundTruth, "ground truth: a cloud with a label field, or builtin:NAME")->required();
   cmd->add_option("PRED", o->prediction, "prediction: a cloud with a label field (e.g. arsurf detect -o)")->required();
-  cmd->add_flag("--json", o->json, "print the scores as JSON");
+  cmd->add_option("--json", o->json, "the scores as JSON (docs/json.md); - for standard output");
   cmd->add_flag("--gt-merge-parts", o->mergeParts, "mOSD: merge the parts of the table and of each object");
   cmd->add_option("--tolerance", o->tolerance, "Hoover tolerance T in (0.5, 1]")->capture_default_str();
   cmd->add_option("--iou", o->iou, "IoU threshold of a match, in (0.5, 1]")->capture_default_str();

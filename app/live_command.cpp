@@ -11,9 +11,9 @@
 #include <optional>
 #include <set>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "arsurf/io/outputs.h"
+#include "arsurf/io/surfaces_json.h"
 #include "cli/command_line.h"
 #include "commands.h"
 #include "live/live_session.h"
@@ -33,16 +33,21 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5))];
 }
 
-nlohmann::json frameJson(const LiveFrame& f) {
-  nlohmann::json surfaces = nlohmann::json::array();
-  for (const auto& s : f.snapshot.result->surfaces)
-    surfaces.push_back({{"id", s.key},
-                        {"label", s.id},
-                        {"type", std::string(core::toString(s.type))},
-                        {"orientation", std::string(core::toString(s.orientation))},
-                        {"points", s.pointCount}});
-  return {{"index", f.frame.index},     {"name", f.frame.name},         {"time", f.frame.time},
-          {"latency_ms", f.latencyMs}, {"detect_ms", f.detectMs},      {"surfaces", std::move(surfaces)}};
+// A processed frame: its place in the stream, its times and its surfaces as `detect` writes them, each with the
+// "track" that stays the same from frame to frame while "id" is the frame's own label.
+io::Json frameJson(const LiveFrame& f) {
+  io::Json surfaces = io::Json::array();
+  for (const auto& s : f.snapshot.result->surfaces) {
+    io::Json j = io::surfaceJson(s);
+    j["track"] = s.key;
+    surfaces.push_back(std::move(j));
+  }
+  return {{"index", f.frame.index},
+          {"name", f.frame.name},
+          {"time_s", io::jsonNumber(f.frame.time)},
+          {"latency_ms", io::jsonNumber(f.latencyMs)},
+          {"detect_ms", io::jsonNumber(f.detectMs)},
+          {"surfaces", std::move(surfaces)}};
 }
 
 // The folder --record made, when this run made it and recorded nothing into it.
@@ -73,7 +78,8 @@ int runLive(const LiveCommandOptions& o) {
   // Every processed frame is kept (as JSON) for the report; the main thread is told when --frames are done.
   std::mutex mutex;
   std::condition_variable done;
-  std::vector<nlohmann::json> frames;
+  std::vector<io::Json> frames;
+  core::Segmentation lastFrame;  // its up and the side its normals face, for the report's frame
   std::vector<double> latencies, detects;
   std::uint64_t count = 0;
   std::set<std::uint32_t> keys;
@@ -91,6 +97,8 @@ int runLive(const LiveCommandOptions& o) {
     detects.push_back(f.detectMs);
     for (const auto& s : f.snapshot.result->surfaces) keys.insert(s.key);
     if (!o.json.empty()) frames.push_back(frameJson(f));
+    const core::Segmentation& seg = *f.snapshot.result;
+    lastFrame.up = seg.up, lastFrame.upSource = seg.upSource, lastFrame.normalsFace = seg.normalsFace;
     const auto now = std::chrono::steady_clock::now();
     if (!firstAnswer) firstAnswer = now;
     lastAnswer = now;
@@ -145,24 +153,24 @@ int runLive(const LiveCommandOptions& o) {
   }
 
   if (!o.json.empty()) {
-    nlohmann::json j = {{"source", o.detect.input},
-                        {"described", described},
-                        {"frames", frames},
-                        {"stats",
-                         {{"received", st.received},
-                          {"processed", count},
-                          {"dropped", st.dropped},
-                          {"skipped", st.skipped},
-                          {"input_fps", inputFps},
-                          {"processed_fps", processedFps},
-                          {"latency_ms_median", percentile(latencies, 0.5)},
-                          {"latency_ms_p95", percentile(latencies, 0.95)},
-                          {"detect_ms_median", percentile(detects, 0.5)},
-                          {"surface_ids", keys.size()}}},
-                        {"errors", st.errors}};
-    if (auto s = outputs.write(o.json, io::textWriter(j.dump(1) + "\n")); !s) return fail(s.error().message);
+    io::Json j = io::jsonHeader("live", o.detect.input);
+    io::addJsonFrame(j, lastFrame.up, lastFrame.upSource, lastFrame.normalsFace);
+    j["source"] = described;
+    j["frames"] = frames;
+    j["stats"] = {{"received", st.received},
+                  {"processed", count},
+                  {"dropped", st.dropped},
+                  {"skipped", st.skipped},
+                  {"input_fps", io::jsonNumber(inputFps)},
+                  {"processed_fps", io::jsonNumber(processedFps)},
+                  {"latency_median_ms", io::jsonNumber(percentile(latencies, 0.5))},
+                  {"latency_p95_ms", io::jsonNumber(percentile(latencies, 0.95))},
+                  {"detect_median_ms", io::jsonNumber(percentile(detects, 0.5))},
+                  {"tracks", keys.size()}};
+    j["errors"] = st.errors;
+    if (auto s = outputs.write(o.json, io::textWriter(io::jsonText(j))); !s) return fail(s.error().message);
     if (auto s = outputs.commit(); !s) return fail(s.error().message);
-    std::printf("wrote %s\n", o.json.c_str());
+    printWrote(o.json);
   }
   return 0;
 }
@@ -183,7 +191,9 @@ cli::Command cli::addLiveCommand(CLI::App& app) {
   cmd->add_option("--frames", st->o.frames, "stop after N processed frames (default: at the end of the source)");
   cmd->add_flag("--headless", st->o.headless, "no window: print the rates, write --json");
   cmd->add_option("--record", st->o.record, "record every frame the source gives into this (new or empty) folder");
-  cmd->add_option("--json", st->o.json, "each processed frame's surface ids and timings, and the rates, as JSON");
+  cmd->add_option("--json", st->o.json,
+                  "each processed frame's surfaces and timings, and the rates, as JSON (docs/json.md); - for "
+                  "standard output");
   cmd->add_option("--rate", st->o.rate, "realtime: play recordings at their own pace (the newest frame wins); "
                                     "max: every frame, as fast as possible")
       ->check(CLI::IsMember({"realtime", "max"}))

@@ -1,9 +1,9 @@
 // `arsurf path`: detect, build the walkable map, find the path between two points around the obstacles (A*), print
 // it, and write it as JSON and as a picture.
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 #include "arsurf/core/parse.h"
+#include "arsurf/io/json_style.h"
 #include "arsurf/io/outputs.h"
 #include "arsurf/io/png.h"
 #include "arsurf/nav/display.h"
@@ -14,11 +14,6 @@
 #include "input.h"
 
 namespace arsurf::app {
-namespace {
-
-nlohmann::json vec(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
-
-}  // namespace
 
 int runPath(const PathOptions& o) {
   io::OutputSet outputs;  // both outputs claimed first: written together or not at all
@@ -88,27 +83,32 @@ int runPath(const PathOptions& o) {
                                                   : ": the obstacles block every way");
   }
   if (!o.json.empty()) {
-    nlohmann::json j;
-    j["input"] = o.detect.input;
+    auto where = [&](std::uint32_t node) { return io::jsonVector(map.graph.position[node]); };
+    io::Json j = io::jsonHeader("path", o.detect.input);
+    io::addJsonFrame(j, map.up.direction, map.up.word, detected.segmentation->normalsFace);
     j["found"] = path.has_value();
-    j["from"] = vec(*from), j["to"] = vec(*to);
-    j["start"] = vec(map.graph.position[*start]), j["goal"] = vec(map.graph.position[*goal]);
-    j["length_m"] = path ? path->lengthM : 0.0;
-    j["points"] = nlohmann::json::array();
-    j["smooth_points"] = nlohmann::json::array();
-    j["smooth_length_m"] = smooth ? smooth->lengthM : 0.0;
+    j["from_m"] = io::jsonVector(*from), j["to_m"] = io::jsonVector(*to);
+    j["start_m"] = where(*start), j["goal_m"] = where(*goal);
+    j["length_m"] = path ? io::jsonNumber(path->lengthM) : io::Json(nullptr);
+    j["smooth_length_m"] = smooth ? io::jsonNumber(smooth->lengthM) : io::Json(nullptr);
+    j["points_m"] = io::Json::array();
+    j["smooth_points_m"] = io::Json::array();
     if (path) {
-      for (std::uint32_t n : path->nodes) j["points"].push_back(vec(map.graph.position[n]));
-      for (std::uint32_t n : smooth->nodes) j["smooth_points"].push_back(vec(map.graph.position[n]));
+      for (std::uint32_t n : path->nodes) j["points_m"].push_back(where(n));
+      for (std::uint32_t n : smooth->nodes) j["smooth_points_m"].push_back(where(n));
     }
-    j["obstacles"] = nlohmann::json::array();
-    for (const auto& ob : obstacles) j["obstacles"].push_back({{"base", vec(ob.base)}, {"radius_m", ob.radiusM}});
-    j["up"] = vec(map.up.direction), j["up_source"] = map.up.source;
+    j["obstacles"] = io::Json::array();
+    for (const auto& ob : obstacles)
+      j["obstacles"].push_back({{"base_m", io::jsonVector(ob.base)}, {"radius_m", io::jsonNumber(ob.radiusM)}});
     j["walkable_voxels"] = map.graph.nodes();
-    j["params"] = {{"voxel_m", map.params.voxelM}, {"voxel_grown", grown}, {"max_slope_deg", params.maxSlopeDeg},
-                   {"agent_height_m", params.agentHeightM}, {"agent_radius_m", params.agentRadiusM},
-                   {"step_height_m", params.stepHeightM}, {"slope_penalty", params.slopePenalty}};
-    if (auto st = outputs.write(o.json, io::textWriter(j.dump(1) + "\n")); !st) return fail(st.error().message);
+    j["parameters"] = {{"voxel_m", io::jsonNumber(map.params.voxelM)},
+                       {"voxel_grown", grown},
+                       {"max_slope_deg", io::jsonNumber(params.maxSlopeDeg)},
+                       {"agent_height_m", io::jsonNumber(params.agentHeightM)},
+                       {"agent_radius_m", io::jsonNumber(params.agentRadiusM)},
+                       {"step_height_m", io::jsonNumber(params.stepHeightM)},
+                       {"slope_penalty", io::jsonNumber(params.slopePenalty)}};
+    if (auto st = outputs.write(o.json, io::textWriter(io::jsonText(j))); !st) return fail(st.error().message);
   }
   if (!o.screenshot.empty()) {
     auto overlays = std::make_shared<render::Overlays>();
@@ -127,8 +127,7 @@ int runPath(const PathOptions& o) {
     if (auto st = outputs.write(o.screenshot, io::pngWriter(picture.value())); !st) return fail(st.error().message);
   }
   if (auto st = outputs.commit(); !st) return fail(st.error().message);
-  for (const std::string& out : {o.json, o.screenshot})
-    if (!out.empty()) std::printf("wrote %s\n", out.c_str());
+  for (const std::string& out : {o.json, o.screenshot}) printWrote(out);
   return path ? kExitDone : kExitNoPath;
 }
 
@@ -161,7 +160,8 @@ cli::Command cli::addPathCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--slope-penalty", st->o.nav.slopePenalty, "extra cost of climbing: length × (1 + k·sin slope)")
       ->capture_default_str();
-  cmd->add_option("--json", st->o.json, "the path as JSON: points, length, obstacles, parameters");
+  cmd->add_option("--json", st->o.json,
+                  "the path as JSON (docs/json.md): points, length, obstacles, parameters; - for standard output");
   cmd->add_option("--screenshot", st->o.screenshot, "draw the walkable ground, the path and the obstacles (PNG)");
   cmd->add_option("--camera", st->o.camera, "as for render")->capture_default_str();
   cmd->add_option("--width", st->o.width, "screenshot pixels")->capture_default_str();

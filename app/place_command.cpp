@@ -7,8 +7,10 @@
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/core/parse.h"
 #include "arsurf/io/gltf_writer.h"
+#include "arsurf/io/json_style.h"
 #include "arsurf/io/outputs.h"
 #include "arsurf/io/png.h"
+#include "arsurf/io/surfaces_json.h"
 #include "arsurf/segment/description.h"
 #include "ar_scene.h"
 #include "cli/command_line.h"
@@ -22,7 +24,7 @@ int runPlace(const PlaceOptions& o) {
   io::OutputSet outputs;
   if (!o.out.empty() && lowerExtension(o.out) != ".glb") return fail(o.out + ": the AR scene is written as .glb");
   if (auto bad = cloudOutputError(o.cloudOut)) return fail(*bad);
-  for (const std::string& out : {o.out, o.cloudOut, o.screenshot})
+  for (const std::string& out : {o.out, o.cloudOut, o.screenshot, o.json})
     if (auto st = outputs.claim(out); !st) return fail(st.error().message);
   std::optional<Eigen::Vector3f> at;
   if (!o.at.empty()) {
@@ -101,6 +103,22 @@ int runPlace(const PlaceOptions& o) {
                       " points within 2 cm of the model took its colours" + note + ")");
     }
   }
+  if (!o.json.empty()) {
+    io::Json j = io::jsonHeader("place", o.detect.input);
+    io::addJsonFrame(j, seg->up, seg->upSource, seg->normalsFace);
+    j["model"] = model->name;
+    j["surface"] = io::surfaceJson(s);
+    j["position_m"] = io::jsonVector(p.position);
+    j["normal"] = io::jsonVector(p.normal);
+    j["inlier_share"] = io::jsonNumber(p.inlierRatio);
+    j["points_fitted"] = p.pointsFitted;
+    j["rms_m"] = io::jsonNumber(p.rmsM);
+    j["local_fit"] = p.local;
+    j["model_pose"] = io::jsonMatrix(pose);  // model → input frame
+    j["gltf_from_input"] = io::jsonMatrix(gltfFrame(*cloud, *seg, o.detect.params.describe));  // as the .glb's
+    if (auto st = outputs.write(o.json, io::textWriter(io::jsonText(j))); !st) return fail(st.error().message);
+    if (o.json != "-") wrote.push_back(o.json);
+  }
   if (!o.screenshot.empty()) {
     // The .glb and the cloud were written above (OutputSet::write runs its writer at once): the model moves on.
     auto overlays = std::make_shared<render::Overlays>();
@@ -132,6 +150,8 @@ cli::Command cli::addPlaceCommand(CLI::App& app) {
   cmd->add_option("--screenshot", st->o.screenshot, "draw the placed model over the cloud into this PNG");
   cmd->add_option("--out", st->o.out, "the AR scene as glTF binary (.glb): the cloud with labels, the model");
   cmd->add_option("--cloud-out", st->o.cloudOut, "the augmented cloud (.ply or .pcd)");
+  cmd->add_option("--json", st->o.json,
+                  "the placement as JSON (docs/json.md): surface, pose, fit, glTF frame; - for standard output");
   cmd->add_option("--mode", st->o.mode, "augmentation: combine (add model points), reproject (recolour real points "
                                     "within 2 cm), auto (reproject organized clouds, else combine)")
       ->check(CLI::IsMember({"auto", "combine", "reproject"}))

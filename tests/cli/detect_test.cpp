@@ -241,15 +241,15 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
   }
   EXPECT_EQ(labelMismatches, 0u) << "first at pixel " << firstMismatch;
 
-  // The JSON record (io/surfaces_json.h schema).
+  // The JSON record (docs/json.md; the schema test checks every key's type).
   nlohmann::json j;
   ASSERT_NO_THROW(j = nlohmann::json::parse(readAll(json))) << readAll(json);
   ASSERT_TRUE(j.contains("surfaces") && j["surfaces"].is_array());
   EXPECT_EQ(j["surfaces"].size(), seg->surfaces.size());
   int planes = 0, curved = 0;
   for (const auto& s : j["surfaces"]) {
-    for (const char* key : {"id", "type", "points", "supervoxels", "centroid", "normal", "plane", "rms", "noise_sigma",
-                            "curvature", "area", "extent", "orientation"})
+    for (const char* key : {"id", "type", "points", "supervoxels", "centroid_m", "normal", "plane_offset_m", "rms_m",
+                            "noise_sigma_m", "curvature_per_m", "area_m2", "extent_m", "orientation"})
       EXPECT_TRUE(s.contains(key)) << "surface record lacks \"" << key << "\": " << s.dump();
     if (!s.contains("id") || !s.contains("points") || !s.contains("type")) continue;
     // A record's point count is the number of points carrying its id as label (core/surface.h).

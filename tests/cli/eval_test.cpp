@@ -21,11 +21,17 @@ TEST_F(CliTest, EvalScoresADetectOutputAgainstItsScene) {
   EXPECT_TRUE(contains(text.out, "Hoover")) << text.out;
   EXPECT_TRUE(contains(text.out, "F1")) << text.out;
 
-  const CliRun json = run({"eval", "--gt", kRoomInput, ply.string(), "--json"});
+  // --json - (docs/json.md): standard output holds the document alone, with the same scores the text gives; the
+  // text goes to standard error.
+  const CliRun json = run({"eval", "--gt", kRoomInput, ply.string(), "--json", "-"});
   ASSERT_EQ(json.exitCode, 0) << json.err;
   nlohmann::json j = nlohmann::json::parse(json.out, nullptr, false);
   ASSERT_FALSE(j.is_discarded()) << json.out;
-  EXPECT_TRUE(j.is_object()) << json.out;
+  EXPECT_EQ(j["command"], "eval");
+  EXPECT_EQ(j["ground_truth"], kRoomInput);
+  const std::string correct = "correct " + std::to_string(j["hoover"]["correct"].get<int>()) + ",";
+  EXPECT_TRUE(contains(json.err, correct)) << correct << " in " << json.err;
+  EXPECT_EQ(json.err, text.out);
 }
 
 TEST_F(CliTest, EvalRefusesAPredictionOfOtherPoints) {

@@ -55,7 +55,7 @@ TEST_F(CliTest, LiveHeadlessPlaysARecordingThroughWithEveryFramesSurfaceIds) {
     const auto& largest = *std::max_element(f["surfaces"].begin(), f["surfaces"].end(), [](const auto& a, const auto& b) {
       return a["points"].template get<int>() < b["points"].template get<int>();
     });
-    floorIds.insert(largest["id"].get<std::uint32_t>());
+    floorIds.insert(largest["track"].get<std::uint32_t>());
   }
   EXPECT_EQ(floorIds.size(), 1u);
   EXPECT_EQ(j["stats"]["processed"].get<int>(), 6);

@@ -40,11 +40,11 @@ TEST_F(CliTest, PathStaysOnTheFloorGoesAroundATowerAndSaysNoPath) {
   EXPECT_TRUE(contains(r.out, "path: ")) << r.out;
   const auto j = readPath(open);
   ASSERT_TRUE(j["found"].get<bool>());
-  const auto& pts = j["points"];
+  const auto& pts = j["points_m"];
   ASSERT_GE(pts.size(), 2u);
   const Eigen::Vector3f a = point(pts.front()), b = point(pts.back());
-  EXPECT_EQ(a, point(j["start"]));
-  EXPECT_EQ(b, point(j["goal"]));
+  EXPECT_EQ(a, point(j["start_m"]));
+  EXPECT_EQ(b, point(j["goal_m"]));
   EXPECT_GE(j["length_m"].get<double>(), double((b - a).norm())) << "never shorter than the straight line";
   for (const auto& p : pts)  // on the floor: within the depth noise there (σ ≤ 2.5 cm at 3.5 m) of its plane
     EXPECT_LT(std::abs(floor->normal.dot(point(p)) + floor->d), 0.03f) << p;
@@ -61,7 +61,7 @@ TEST_F(CliTest, PathStaysOnTheFloorGoesAroundATowerAndSaysNoPath) {
   const auto k = readPath(around);
   ASSERT_TRUE(k["found"].get<bool>());
   EXPECT_GT(k["length_m"].get<double>(), j["length_m"].get<double>());
-  for (const auto& p : k["points"]) {
+  for (const auto& p : k["points_m"]) {
     const Eigen::Vector3f d = point(p) - towerAt;
     const Eigen::Vector3f across = d - d.dot(floor->normal) * floor->normal;
     EXPECT_GE(across.norm(), 0.12f + 0.10f - 1e-3f) << p;
@@ -103,8 +103,8 @@ TEST_F(CliTest, PathOnAScansSparseFloorGrowsTheVoxelAndSaysSo) {
   EXPECT_TRUE(contains(r.out, "(grown until the model's floor is solid)")) << r.out;
   const auto j = nlohmann::json::parse(readAll(grown));
   EXPECT_TRUE(j["found"].get<bool>());
-  EXPECT_TRUE(j["params"]["voxel_grown"].get<bool>());
-  EXPECT_GT(j["params"]["voxel_m"].get<double>(), 0.05);
+  EXPECT_TRUE(j["parameters"]["voxel_grown"].get<bool>());
+  EXPECT_GT(j["parameters"]["voxel_m"].get<double>(), 0.05);
   args = ends;
   args.insert(args.end(), {"--nav-voxel", "0.05"});
   const CliRun given = run(args);

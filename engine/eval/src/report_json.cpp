@@ -1,38 +1,41 @@
-// toJsonString() and toText(): EvalReport for files and for the terminal. nlohmann stays in this file.
+// reportJson() and toText(): EvalReport for files and for the terminal.
 #include "arsurf/eval/report_json.h"
 
 #include <cstdio>
 
-#include <nlohmann/json.hpp>
-
 namespace arsurf::eval {
 
-std::string toJsonString(const EvalReport& report, int indent) {
-  nlohmann::ordered_json j;  // ordered: the file reads in the struct's order, not alphabetically
-  j["evaluatedPoints"] = report.evaluatedPoints;
+io::Json reportJson(const EvalReport& report) {
+  io::Json j;
+  j["evaluated_points"] = report.evaluatedPoints;
   const HooverScores& h = report.hoover;
-  j["hoover"] = {{"tolerance", h.tolerance},           {"groundTruthRegions", h.groundTruthRegions},
-                 {"machineRegions", h.machineRegions}, {"correct", h.correct},
-                 {"overSegmented", h.overSegmented},   {"underSegmented", h.underSegmented},
-                 {"machineInOver", h.machineInOver},   {"truthInUnder", h.truthInUnder},
-                 {"missed", h.missed},                 {"noise", h.noise}};
+  j["hoover"] = {{"tolerance", h.tolerance},
+                 {"ground_truth_regions", h.groundTruthRegions},
+                 {"machine_regions", h.machineRegions},
+                 {"correct", h.correct},
+                 {"over_segmented", h.overSegmented},
+                 {"under_segmented", h.underSegmented},
+                 {"machine_in_over", h.machineInOver},
+                 {"truth_in_under", h.truthInUnder},
+                 {"missed", h.missed},
+                 {"noise", h.noise}};
   const MatchScores& m = report.match;
-  j["match"] = {{"iouThreshold", m.iouThreshold},
+  j["match"] = {{"iou_threshold", m.iouThreshold},
                 {"matched", m.matched},
-                {"precision", m.precision},
-                {"recall", m.recall},
-                {"f1", m.f1}};
-  j["weightedOverlap"] = report.weightedOverlap;
-  nlohmann::ordered_json regions = nlohmann::ordered_json::array();
+                {"precision", io::jsonNumber(m.precision)},
+                {"recall", io::jsonNumber(m.recall)},
+                {"f1", io::jsonNumber(m.f1)}};
+  j["weighted_overlap"] = io::jsonNumber(report.weightedOverlap);
+  io::Json regions = io::Json::array();
   for (const RegionScore& r : report.regions) {
     regions.push_back({{"label", r.label},
                        {"points", r.points},
-                       {"bestMachine", r.bestMachine},
-                       {"bestIou", r.bestIou},
+                       {"best_machine", r.bestMachine},
+                       {"best_iou", io::jsonNumber(r.bestIou)},
                        {"correct", r.correct}});
   }
   j["regions"] = std::move(regions);
-  return j.dump(indent);
+  return j;
 }
 
 std::string toText(const EvalReport& report) {

@@ -56,10 +56,11 @@ Up chooseUp(const core::Cloud& cloud, const core::Segmentation* seg, const NavPa
       if (s.type == core::SurfaceType::Plane && s.orientation == core::Orientation::HorizontalUp &&
           (!floor || s.pointCount > floor->pointCount))
         floor = &s;
-  if (params.up) return {params.up->normalized(), "given", floor ? floor->id : 0};
-  if (floor) return {floor->normal.normalized(), "floor (surface #" + std::to_string(floor->id) + ")", floor->id};
-  if (cloud.up) return {cloud.up->normalized(), "the cloud's own"};
-  return {-Eigen::Vector3f::UnitY(), "the sensor's -y"};
+  if (params.up) return {params.up->normalized(), "given", "parameter", floor ? floor->id : 0};
+  if (floor)
+    return {floor->normal.normalized(), "floor (surface #" + std::to_string(floor->id) + ")", "floor", floor->id};
+  if (cloud.up) return {cloud.up->normalized(), "the cloud's own", "cloud"};
+  return {-Eigen::Vector3f::UnitY(), "the sensor's -y", "sensor"};
 }
 
 float groundVoxel(const core::Cloud& cloud, const core::Segmentation& seg, std::uint32_t floor,

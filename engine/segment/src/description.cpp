@@ -207,6 +207,24 @@ Eigen::Vector3f upDirection(const core::Cloud& cloud, const core::DescribeParams
   return Eigen::Vector3f::UnitZ();
 }
 
+std::string_view upSource(const core::Cloud& cloud, const core::DescribeParams& params) {
+  if (params.up) return "parameter";
+  if (cloud.up) return "cloud";
+  if (cloud.sensorOrigin()) return "sensor";
+  return "default";
+}
+
+namespace {
+
+// The up, its source and what the normals face, as the description used them (Segmentation::up).
+void recordFrame(const core::Cloud& cloud, const core::DescribeParams& params, core::Segmentation& out) {
+  out.up = upDirection(cloud, params);
+  out.upSource = upSource(cloud, params);
+  out.normalsFace = cloud.sensorOrigin() ? "sensor" : "centre";
+}
+
+}  // namespace
+
 void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const RefinementResult& refined,
                       const core::DescribeParams& params, core::Segmentation& out) {
   const std::size_t n = cloud.size();
@@ -331,7 +349,8 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     for (std::size_t sv = 0; sv < graph.size(); ++sv) area[refined.labelOf[sv]] += svArea[sv];
   }
 
-  const Eigen::Vector3f up = upDirection(cloud, params);
+  recordFrame(cloud, params, out);
+  const Eigen::Vector3f up = out.up;
   const Eigen::Vector3f facing = facingPoint(cloud, graph);
 
   out.surfaces.clear();
@@ -423,7 +442,8 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     }
   }
 
-  const Eigen::Vector3f up = upDirection(cloud, params);
+  recordFrame(cloud, params, out);
+  const Eigen::Vector3f up = out.up;
   const Eigen::Vector3f facing = facingPoint(cloud, graph);
   std::vector<core::PcaFit> fits(m + 1);
   out.surfaces.assign(m, core::Surface{});

@@ -1,4 +1,4 @@
-// Unit tests of toJsonString() and toText(): the written report carries the numbers of the EvalReport.
+// Unit tests of reportJson() and toText(): the written report carries the numbers of the EvalReport.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -25,19 +25,19 @@ EvalReport sampleReport() {
 
 TEST(ReportJson, CarriesTheReportsNumbers) {
   const EvalReport r = sampleReport();
-  const nlohmann::json j = nlohmann::json::parse(toJsonString(r));
+  const nlohmann::json j = nlohmann::json::parse(reportJson(r).dump());
 
-  EXPECT_EQ(j.at("evaluatedPoints").get<int>(), 30);
-  EXPECT_EQ(j.at("hoover").at("groundTruthRegions").get<int>(), 2);
-  EXPECT_EQ(j.at("hoover").at("machineRegions").get<int>(), 3);
+  EXPECT_EQ(j.at("evaluated_points").get<int>(), 30);
+  EXPECT_EQ(j.at("hoover").at("ground_truth_regions").get<int>(), 2);
+  EXPECT_EQ(j.at("hoover").at("machine_regions").get<int>(), 3);
   EXPECT_EQ(j.at("hoover").at("correct").get<int>(), 1);
-  EXPECT_EQ(j.at("hoover").at("overSegmented").get<int>(), 1);
-  EXPECT_EQ(j.at("hoover").at("machineInOver").get<int>(), 2);
+  EXPECT_EQ(j.at("hoover").at("over_segmented").get<int>(), 1);
+  EXPECT_EQ(j.at("hoover").at("machine_in_over").get<int>(), 2);
   EXPECT_DOUBLE_EQ(j.at("hoover").at("tolerance").get<double>(), 0.8);
   EXPECT_EQ(j.at("match").at("matched").get<int>(), 1);
   EXPECT_DOUBLE_EQ(j.at("match").at("precision").get<double>(), 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(j.at("match").at("recall").get<double>(), 0.5);
-  EXPECT_DOUBLE_EQ(j.at("weightedOverlap").get<double>(), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(j.at("weighted_overlap").get<double>(), 2.0 / 3.0);
 
   const nlohmann::json& regions = j.at("regions");
   ASSERT_EQ(regions.size(), 2u);
@@ -45,17 +45,9 @@ TEST(ReportJson, CarriesTheReportsNumbers) {
   EXPECT_EQ(regions[0].at("points").get<int>(), 20);
   EXPECT_FALSE(regions[0].at("correct").get<bool>());
   EXPECT_EQ(regions[1].at("label").get<int>(), 2);
-  EXPECT_EQ(regions[1].at("bestMachine").get<int>(), 7);
-  EXPECT_DOUBLE_EQ(regions[1].at("bestIou").get<double>(), 1.0);
+  EXPECT_EQ(regions[1].at("best_machine").get<int>(), 7);
+  EXPECT_DOUBLE_EQ(regions[1].at("best_iou").get<double>(), 1.0);
   EXPECT_TRUE(regions[1].at("correct").get<bool>());
-}
-
-// indent < 0 is nlohmann's compact form: one line, the same content.
-TEST(ReportJson, NegativeIndentIsOneLine) {
-  const EvalReport r = sampleReport();
-  const std::string compact = toJsonString(r, -1);
-  EXPECT_EQ(compact.find('\n'), std::string::npos);
-  EXPECT_EQ(nlohmann::json::parse(compact), nlohmann::json::parse(toJsonString(r)));
 }
 
 // The summary states the same counts as the sample's definitions give (correct 1, over-segmented 1 into 2,

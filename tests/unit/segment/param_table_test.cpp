@@ -59,6 +59,17 @@ TEST(ParamTable, EachRowIsOneFieldWithUniqueNamesAndADefaultItsRangeTakes) {
     }
     if (!spec.jsonKey.empty()) {
       EXPECT_TRUE(keys.insert(spec.jsonKey).second);
+      // docs/json.md: a key names its unit, so metres end in _m and degrees in _deg.
+      const auto endsWith = [&](std::string_view tail) {
+        return spec.jsonKey.size() > tail.size() && spec.jsonKey.substr(spec.jsonKey.size() - tail.size()) == tail;
+      };
+      if (spec.unit == " m") {
+        EXPECT_TRUE(endsWith("_m")) << spec.jsonKey;
+      }
+      if (spec.unit == " degrees") {
+        EXPECT_TRUE(endsWith("_deg")) << spec.jsonKey;
+      }
+      EXPECT_TRUE(spec.unit.empty() || spec.unit == " m" || spec.unit == " degrees") << spec.unit;
     }
     EXPECT_EQ(findParam(spec.name), &spec);
     if (spec.isNumber()) {

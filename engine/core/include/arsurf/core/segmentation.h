@@ -44,6 +44,12 @@ struct Segmentation {
   SegmentationStats stats;
   std::vector<StageTiming> timings;
   std::uint64_t seed = 0;             // the random seed used
+  // What the description judged by (docs/json.md): the unit up of the orientations and where it came from
+  // ("parameter", "cloud", "sensor", "default"), and what every normal, so every plane's sign, faces ("sensor", or
+  // the "centre" of a cloud without one).
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  std::string upSource;
+  std::string normalsFace;
 
   double totalMs() const {
     double t = 0.0;

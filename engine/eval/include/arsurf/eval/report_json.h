@@ -4,12 +4,13 @@
 #include <string>
 
 #include "arsurf/eval/metrics.h"
+#include "arsurf/io/json_style.h"
 
 namespace arsurf::eval {
 
-// The whole report as a JSON object (keys as the struct fields: evaluatedPoints, hoover{...}, match{...},
-// weightedOverlap, regions[...]). indent < 0 writes one line; otherwise that many spaces per level.
-std::string toJsonString(const EvalReport& report, int indent = 2);
+// The whole report as the body of a JSON document (docs/json.md, "eval"), in snake case: "evaluated_points",
+// "hoover" {...}, "match" {...}, "weighted_overlap", "regions" [...].
+io::Json reportJson(const EvalReport& report);
 
 // A few lines for a person: Hoover counts at T, precision / recall / F1 at the IoU threshold, the weighted overlap.
 // Ends with a newline.

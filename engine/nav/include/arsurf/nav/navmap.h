@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "arsurf/core/cloud.h"
@@ -42,6 +43,7 @@ core::Status validate(const NavParams& p);
 struct Up {
   Eigen::Vector3f direction = -Eigen::Vector3f::UnitY();  // unit, cloud frame
   std::string source;  // "given", "floor (surface #N)", "the cloud's own", "the sensor's -y"
+  std::string_view word;  // the same in the JSON's words (docs/json.md): "parameter", "floor", "cloud", "sensor"
   std::uint32_t floor = 0;  // the floor's surface id (the largest horizontal-up plane), 0 without one
 };
 
