@@ -26,6 +26,15 @@ struct DetectOptions {
 };
 int runDetect(const DetectOptions& o);
 
+struct BatchOptions {
+  std::string outDir;          // each input's NAME.<format> and NAME.json go here; empty = none written
+  std::string format = "ply";  // ply or pcd
+};
+// `arsurf detect` on many inputs (files, built-in scenes, folders of .pcd/.ply): each detected with o's parameters
+// and its outputs written, all or none, into b.outDir; an input that fails is said and the batch goes on. Prints
+// a line per input and a summary; exit 0 when every input was done, 1 when any failed.
+int runDetectBatch(const DetectOptions& o, const std::vector<std::string>& inputs, const BatchOptions& b);
+
 struct EvalOptions {
   std::string groundTruth;
   std::string prediction;

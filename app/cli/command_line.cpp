@@ -79,8 +79,10 @@ std::optional<std::string> mistypedCommand(const CLI::App& app, const std::strin
   return best;
 }
 
-void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args, const char* inputHelp) {
-  cmd.add_option("INPUT", o.input, inputHelp)->capture_default_str();
+void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args, const char* inputHelp,
+                      std::vector<std::string>* inputs) {
+  if (inputs) cmd.add_option("INPUT", *inputs, std::string(inputHelp) + " [default: " + o.input + "]");
+  else cmd.add_option("INPUT", o.input, inputHelp)->capture_default_str();
   cmd.add_flag_callback(
       "--quiet", [] { setQuiet(true); },
       "no progress bar (shown on a terminal's stderr for work over a second: the stage, the time left)");

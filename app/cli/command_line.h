@@ -36,9 +36,11 @@ struct DetectArgs {
   std::string intrinsics;
 };
 
-// INPUT, the detector's parameters and the RGB-D options, on `cmd`.
+// INPUT, the detector's parameters and the RGB-D options, on `cmd`. With `inputs`, INPUT takes many values, into
+// it (`arsurf detect a.pcd b.pcd`); else one, into o.input.
 void addDetectOptions(CLI::App& cmd, DetectOptions& o, DetectArgs& args,
-                      const char* inputHelp = "cloud (.pcd .ply), depth image (.png .tif .tiff .pgm) or builtin:NAME");
+                      const char* inputHelp = "cloud (.pcd .ply), depth image (.png .tif .tiff .pgm) or builtin:NAME",
+                      std::vector<std::string>* inputs = nullptr);
 
 // Applies the text forms of the detection options and validates the parameters; the message for the user (naming
 // the option to change), or nothing when all is well.

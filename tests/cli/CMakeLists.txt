@@ -10,7 +10,7 @@ set(_cli_libs arsurf::io arsurf::segment arsurf::scene arsurf::eval nlohmann_jso
 # and the JSON they all write (checked against docs/arsurf.schema.json by Debian's python3-jsonschema).
 arsurf_test(cli_tests
   SOURCES viewer_test.cpp detect_test.cpp inputs_test.cpp eval_test.cpp render_test.cpp place_test.cpp path_test.cpp
-          live_test.cpp json_test.cpp
+          live_test.cpp json_test.cpp batch_test.cpp
   LIBS ${_cli_libs})
 # Debian's python3 (with python3-jsonschema) first, not a python3 of someone's own earlier in PATH.
 find_program(ARSURF_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
