@@ -7,10 +7,11 @@ set_property(DIRECTORY PROPERTY LABELS cli)
 set(_cli_libs arsurf::io arsurf::segment arsurf::scene arsurf::eval nlohmann_json::nlohmann_json)
 
 # The commands: viewer (no command), detect, inputs (reading and refusing files), eval, render, place, path, live,
-# and the JSON they all write (checked against docs/arsurf.schema.json by Debian's python3-jsonschema).
+# the JSON they all write (checked against docs/arsurf.schema.json by Debian's python3-jsonschema), and the README's
+# examples, run and compared with what the README shows.
 arsurf_test(cli_tests
   SOURCES viewer_test.cpp detect_test.cpp inputs_test.cpp eval_test.cpp render_test.cpp place_test.cpp path_test.cpp
-          live_test.cpp json_test.cpp batch_test.cpp
+          live_test.cpp json_test.cpp batch_test.cpp readme_test.cpp
   LIBS ${_cli_libs})
 # Debian's python3 (with python3-jsonschema) first, not a python3 of someone's own earlier in PATH.
 find_program(ARSURF_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -20,7 +21,8 @@ if(NOT ARSURF_PYTHON3)
 endif()
 target_compile_definitions(cli_tests PRIVATE ARSURF_PYTHON3="${ARSURF_PYTHON3}"
                                              ARSURF_VALIDATE_JSON="${CMAKE_CURRENT_SOURCE_DIR}/validate_json.py"
-                                             ARSURF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+                                             ARSURF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+                                             ARSURF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 arsurf_test(cli_render_tests
   SOURCES viewer_gl_test.cpp render_gl_test.cpp place_gl_test.cpp
   LIBS ${_cli_libs}
