@@ -51,7 +51,7 @@ arsurf_warnings(arsurf_viewer)
 
 # The command line: main.cpp dispatches to the commands, each in its own file registering its options
 # (cli/command_line.h). The viewer is a command too (no command given: viewer_command.cpp).
-add_executable(arsurf main.cpp cli/command_line.cpp cli/progress.cpp viewer_command.cpp detect_command.cpp
+add_executable(arsurf main.cpp cli/command_line.cpp cli/progress.cpp cli/expect.cpp viewer_command.cpp detect_command.cpp
                       eval_command.cpp render_command.cpp place_command.cpp path_command.cpp live_command.cpp)
 target_link_libraries(arsurf PRIVATE arsurf_viewer arsurf_live arsurf_input arsurf::eval CLI11::CLI11
                                      nlohmann_json::nlohmann_json)

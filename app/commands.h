@@ -54,7 +54,11 @@ struct RenderOptions {
   std::string camera = "auto";     // auto (sensor for organized clouds, else fit), sensor, fit, or explicit
   float pointSize = 2.0f;          // pixels
 };
-int runRender(const RenderOptions& o);
+namespace cli {
+struct ExpectOptions;
+}
+// Exit kExitMismatch when the picture differs from expect's golden (cli/expect.h).
+int runRender(const RenderOptions& o, const cli::ExpectOptions& expect);
 
 struct PlaceOptions {
   DetectOptions detect;                 // input, RGB-D options and detection parameters
@@ -105,6 +109,7 @@ inline constexpr int kExitDone = 0;    // done
 inline constexpr int kExitError = 1;   // an error: a bad input, a failed write, ... (the message names it)
 inline constexpr int kExitUsage = 2;   // a usage error: an unknown option or command, a value out of range
 inline constexpr int kExitNoPath = 3;  // arsurf path: the ground holds no path between the two points
+inline constexpr int kExitMismatch = 4;  // --expect: the picture differs from the golden
 
 // Prints "arsurf: error: <message>" to stderr and returns kExitError.
 int fail(const std::string& message);

@@ -158,7 +158,7 @@ core::Result<std::vector<BatchItem>> batchItems(const std::vector<std::string>& 
       if ((ext == ".pcd" || ext == ".ply") && fs::is_regular_file(it->path(), fileEc)) found.push_back(it->path());
     }
     if (ec) return core::makeError(input + ": the folder cannot be listed: " + ec.message());
-    if (found.empty()) return core::makeError(input + ": the folder holds no .pcd or .ply file");
+    if (found.empty()) return core::makeError(input + ": a directory with no .pcd or .ply file in it");
     std::sort(found.begin(), found.end());
     files.insert(files.end(), found.begin(), found.end());
   }

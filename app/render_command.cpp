@@ -8,6 +8,7 @@
 #include "arsurf/render/renderer.h"
 #include "arsurf/segment/pipeline.h"
 #include "cli/command_line.h"
+#include "cli/expect.h"
 #include "cli/progress.h"
 #include "commands.h"
 #include "input.h"
@@ -76,7 +77,7 @@ core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud
   return scene;
 }
 
-int runRender(const RenderOptions& o) {
+int runRender(const RenderOptions& o, const cli::ExpectOptions& expect) {
   auto view = render::parseViews(o.view);
   if (!view) return fail("--view: " + view.error().message);
   view->pointSizePx = o.pointSize;
@@ -108,7 +109,7 @@ int runRender(const RenderOptions& o) {
   if (auto s = outputs.write(o.out, io::pngWriter(picture.value())); !s) return fail(s.error().message);
   if (auto s = outputs.commit(); !s) return fail(s.error().message);
   std::printf("wrote %s (%dx%d, camera %s)\n", o.out.c_str(), o.width, o.height, camera->toString().c_str());
-  return 0;
+  return cli::checkExpected(o.out, expect);
 }
 
 
@@ -116,6 +117,7 @@ cli::Command cli::addRenderCommand(CLI::App& app) {
   struct State {
     RenderOptions o;
     DetectArgs args;
+    ExpectOptions expect;
   };
   auto st = std::make_shared<State>();
   CLI::App* cmd =
@@ -130,6 +132,7 @@ cli::Command cli::addRenderCommand(CLI::App& app) {
                   "\"eye=x,y,z;target=x,y,z;up=x,y,z;fov=deg\"")
       ->capture_default_str();
   cmd->add_option("--point-size", st->o.pointSize, "point diameter, pixels")->capture_default_str();
+  addExpectOptions(*cmd, st->expect);
   cmd->footer(builtinList());
   return {cmd, [st] {
             RenderOptions& o = st->o;
@@ -139,7 +142,8 @@ cli::Command cli::addRenderCommand(CLI::App& app) {
             if (auto v = render::parseViews(o.view); !v) return usage("--view: " + v.error().message);
             if (o.camera != "auto" && o.camera != "sensor" && o.camera != "fit")
               if (auto c = render::Camera::parse(o.camera); !c) return usage("--camera: " + c.error().message);
-            return runRender(o);
+            if (auto bad = expectError(st->expect, o.out)) return usage(*bad);
+            return runRender(o, st->expect);
           }};
 }
 

@@ -7,6 +7,7 @@
 
 #include "arsurf/core/parse.h"
 #include "cli/command_line.h"
+#include "cli/expect.h"
 #include "input.h"
 #include "viewer/window.h"
 
@@ -20,6 +21,7 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
     std::vector<std::string> clicks, drags;
     std::string placeModel, spawn, goal;
     CLI::Option* inputOption = nullptr;
+    ExpectOptions expect;
   };
   auto st = std::make_shared<State>();
   st->inputOption = app.add_option("INPUT", st->input,
@@ -43,11 +45,14 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
   app.add_flag("--walkable", st->walkable, "start with the navigation on, the walkable ground shown");
   app.add_option("--spawn", st->spawn, "start with the enemies' spawn here, x,y,z in metres (navigation on)");
   app.add_option("--goal", st->goal, "start with the enemies' goal here, x,y,z in metres (navigation on)");
+  addExpectOptions(app, st->expect);
   return {nullptr, [st] {
             ScreenshotOptions& shot = st->shot;
             if (auto bad = sizeError(shot.width, shot.height, 64)) return usage(*bad);
             if (shot.frames < 1 || shot.frames > 600) return usage("--frames must be in 1..600");
             if (st->offscreen && shot.path.empty()) return usage("--offscreen needs --screenshot PNG");
+            if (auto bad = expectError(st->expect, shot.path)) return usage(*bad);
+            if (!st->expect.golden.empty() && shot.path.empty()) return usage("--expect needs --screenshot PNG");
             for (const auto& c : st->clicks) {
               const auto xy = core::parseNumbers(c, 2);
               if (!xy) return usage("--click takes X,Y in window pixels, got '" + c + "'");
@@ -77,8 +82,9 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
             }
             const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
             // Scripted input is for the off-screen app.
-            if (!shot.path.empty() && (st->offscreen || scripted || !display)) return runOffscreen(vo, shot);
-            return runWindow(vo, shot);
+            const int code = !shot.path.empty() && (st->offscreen || scripted || !display) ? runOffscreen(vo, shot)
+                                                                                           : runWindow(vo, shot);
+            return code == kExitDone && !shot.path.empty() ? checkExpected(shot.path, st->expect) : code;
           }};
 }
 

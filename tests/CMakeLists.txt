@@ -33,7 +33,7 @@ endfunction()
 
 # Golden-image comparison for the render tests (reads and writes PNG through arsurf_io).
 add_library(arsurf_golden_support STATIC support/arsurf_test/golden.cpp)
-target_link_libraries(arsurf_golden_support PUBLIC arsurf_test_support arsurf::io)
+target_link_libraries(arsurf_golden_support PUBLIC arsurf_test_support arsurf::io arsurf::render)
 target_compile_definitions(arsurf_golden_support PUBLIC ARSURF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 arsurf_warnings(arsurf_golden_support)
 

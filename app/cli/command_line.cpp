@@ -41,7 +41,8 @@ std::string builtinList() {
   std::string s = "Built-in scenes (INPUT = builtin:NAME[?seed=N&noise=0|1&laser=SIGMA_M]):\n";
   for (const auto& b : scene::builtinScenes()) s += "  builtin:" + b.name + "  " + b.description + "\n";
   s += "\nExit codes: " + std::to_string(kExitDone) + " done, " + std::to_string(kExitError) + " error, " +
-       std::to_string(kExitUsage) + " usage error, " + std::to_string(kExitNoPath) + " no path (arsurf path).\n";
+       std::to_string(kExitUsage) + " usage error, " + std::to_string(kExitNoPath) + " no path (arsurf path), " +
+       std::to_string(kExitMismatch) + " the picture differs from --expect's golden.\n";
   return s;
 }
 

@@ -16,7 +16,7 @@ if(NOT EXISTS ${ARSURF_FONT_FILE})
 endif()
 
 arsurf_module(render
-  SOURCES src/camera.cpp src/palette.cpp src/view.cpp src/layers.cpp src/font.cpp src/font_data.cpp
+  SOURCES src/camera.cpp src/palette.cpp src/view.cpp src/layers.cpp src/font.cpp src/font_data.cpp src/image_diff.cpp
           src/picking.cpp src/gl_util.cpp src/renderer.cpp src/renderer_sync.cpp src/renderer_overlay.cpp
           src/headless_context.cpp ${_shaders_cpp}
   PUBLIC arsurf::core arsurf::segment

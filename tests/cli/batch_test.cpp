@@ -79,7 +79,7 @@ TEST_F(CliTest, ABatchRefusesOutputsThatWouldOverwriteEachOtherAndOneInputsOptio
   fs::create_directories(in_ / "empty");
   const CliRun empty = run({"detect", (in_ / "empty").string(), "--out-dir", results.string()});
   EXPECT_EQ(empty.exitCode, 1);
-  EXPECT_TRUE(contains(empty.err, "holds no .pcd or .ply file")) << empty.err;
+  EXPECT_TRUE(contains(empty.err, "a directory with no .pcd or .ply file")) << empty.err;
 }
 
 }  // namespace

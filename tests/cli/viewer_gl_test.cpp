@@ -2,6 +2,9 @@
 // display: a screenshot of the full app, scripted clicks and a shift+drag (labelled `render`: cli_render_tests).
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -88,6 +91,25 @@ TEST_F(CliTest, AScreenshotOfABadInputIsAnErrorAndWritesNothing) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_TRUE(contains(r.err, "missing.pcd: no such file")) << r.err;
   EXPECT_FALSE(fs::exists(png));
+}
+
+// The app's screenshot takes --expect as render does: the demo drawn twice is the same picture; with another
+// input it is a mismatch (exit 4).
+TEST_F(CliTest, AppScreenshotExpectMatchesItselfAndNotAnotherScene) {
+  const fs::path png = out_ / "app.png", golden = in_ / "app_golden.png";
+  const std::vector<std::string> shot = {"--screenshot", png.string(), "--width", "480", "--height", "320",
+                                         "--expect", golden.string()};
+  auto with = [&](std::vector<std::string> args) {
+    args.insert(args.end(), shot.begin(), shot.end());
+    return run(args);
+  };
+  ASSERT_EQ(with({"--update"}).exitCode, 0);
+  const CliRun same = with({});
+  EXPECT_EQ(same.exitCode, 0) << same.err;
+  EXPECT_TRUE(contains(same.out, "matches ")) << same.out;
+  const CliRun other = with({"builtin:sphere"});
+  EXPECT_EQ(other.exitCode, 4) << other.err;
+  EXPECT_TRUE(fs::exists(out_ / "app.diff.png"));
 }
 
 }  // namespace

@@ -10,23 +10,14 @@
 #include <string>
 
 #include "arsurf/core/image.h"
+#include "arsurf/render/image_diff.h"
 
 namespace arsurf::test {
 
-struct GoldenTolerance {
-  int channel = 8;               // max |actual − expected| per 8-bit channel for a matching pixel
-  double failingShare = 0.002;   // max share of failing pixels (0.2 %)
-};
-
-struct ImageDiff {
-  bool sizeMismatch = false;
-  std::size_t failing = 0, total = 0;
-  int maxDelta = 0;   // the largest channel difference seen
-  core::Image diff;   // failing pixels red over a dimmed copy of the expected image
-  double share() const { return total ? static_cast<double>(failing) / static_cast<double>(total) : 1.0; }
-};
-
-ImageDiff compareImages(const core::Image& actual, const core::Image& expected, int channelTolerance);
+// The comparison is the product's own (render/image_diff.h), which `arsurf render --expect` uses too.
+using GoldenTolerance = render::ImageTolerance;
+using render::ImageDiff;
+using render::compareImages;
 
 // screenshots/golden/<suite>/<name>.png in the source tree.
 std::filesystem::path goldenPath(const std::string& suite, const std::string& name);
