@@ -269,10 +269,11 @@ cli::Command cli::addDetectCommand(CLI::App& app) {
             std::error_code ec;
             const bool folder = !scene::isBuiltinSpec(o.input) && std::filesystem::is_directory(o.input, ec);
             if (st->inputs.size() <= 1 && !folder && st->batch.outDir.empty()) return runDetect(o);
+            if ((!o.out.empty() || !o.json.empty()) && st->inputs.size() <= 1 && folder)
+              return fail(o.input + ": is a directory, and -o and --json name one cloud's outputs; a folder of "
+                                    "clouds is a batch: give --out-dir DIR");
             if (!o.out.empty() || !o.json.empty())
-              return usage("-o and --json name one input's outputs; a batch (" +
-                           std::string(folder ? "a folder" : "several inputs") +
-                           ") writes each input's into --out-dir DIR");
+              return usage("-o and --json name one input's outputs; a batch writes each input's into --out-dir DIR");
             if (o.timings) return usage("--timings is for one input; a batch prints each input's time");
             if (st->inputs.empty()) st->inputs.push_back(o.input);
             return runDetectBatch(o, st->inputs, st->batch);

@@ -73,8 +73,12 @@ TEST_F(CliTest, ABatchRefusesOutputsThatWouldOverwriteEachOtherAndOneInputsOptio
   EXPECT_FALSE(fs::exists(results)) << "refused before any work";
 
   const CliRun oneOutput = run({"detect", (in_ / "a").string(), "-o", (out_ / "x.ply").string()});
-  EXPECT_EQ(oneOutput.exitCode, 2);
-  EXPECT_TRUE(contains(oneOutput.err, "--out-dir")) << oneOutput.err;
+  EXPECT_EQ(oneOutput.exitCode, 1) << "a folder where one cloud was meant";
+  EXPECT_TRUE(contains(oneOutput.err, "is a directory") && contains(oneOutput.err, "--out-dir")) << oneOutput.err;
+  const CliRun twoOutputs =
+      run({"detect", kRoomInput, (in_ / "a" / "x.pcd").string(), "--json", (out_ / "x.json").string()});
+  EXPECT_EQ(twoOutputs.exitCode, 2);
+  EXPECT_TRUE(contains(twoOutputs.err, "--out-dir")) << twoOutputs.err;
 
   fs::create_directories(in_ / "empty");
   const CliRun empty = run({"detect", (in_ / "empty").string(), "--out-dir", results.string()});
