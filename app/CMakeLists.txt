@@ -30,9 +30,10 @@ target_link_libraries(arsurf_live PUBLIC arsurf_input arsurf::segment Threads::T
 arsurf_warnings(arsurf_live)
 
 # The viewer's document, without a window, ImGui or GL calls: the detection worker, the undo history, the model
-# loader, the navigation and the document that holds them (viewer/document.h), unit-tested without a display.
+# loader, the navigation, the file dialog's model and the document that holds them (viewer/document.h), unit-tested
+# without a display.
 add_library(arsurf_document STATIC viewer/document.cpp viewer/detection_worker.cpp viewer/history.cpp
-                                   viewer/model_loader.cpp viewer/navigation.cpp)
+                                   viewer/model_loader.cpp viewer/navigation.cpp viewer/file_chooser.cpp)
 target_link_libraries(arsurf_document PUBLIC arsurf_input arsurf_live arsurf_ar_scene arsurf::core arsurf::io
                                              arsurf::segment arsurf::scene arsurf::ar arsurf::nav arsurf::render)
 arsurf_warnings(arsurf_document)
@@ -44,7 +45,8 @@ add_library(arsurf_viewer STATIC viewer/viewer.cpp viewer/interaction.cpp viewer
                                  viewer/panels/open_panel.cpp viewer/panels/detect_panel.cpp
                                  viewer/panels/view_panel.cpp viewer/panels/surfaces_panel.cpp
                                  viewer/panels/ar_panel.cpp viewer/panels/navigation_panel.cpp
-                                 viewer/panels/export_panel.cpp viewer/panels/help_window.cpp)
+                                 viewer/panels/export_panel.cpp viewer/panels/file_dialog.cpp
+                                 viewer/panels/help_window.cpp)
 target_include_directories(arsurf_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
 target_link_libraries(arsurf_viewer PUBLIC arsurf_document PRIVATE arsurf_imgui_gl PkgConfig::GLFW)
 arsurf_warnings(arsurf_viewer)

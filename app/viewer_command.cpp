@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "arsurf/core/parse.h"
@@ -18,7 +19,7 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
     std::string input = kDefaultInput;
     ScreenshotOptions shot;
     bool offscreen = false, walkable = false;
-    std::vector<std::string> clicks, drags;
+    std::vector<std::string> clicks, drags, doubleClicks;
     std::string placeModel, spawn, goal;
     CLI::Option* inputOption = nullptr;
     ExpectOptions expect;
@@ -39,6 +40,11 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
   app.add_option("--shift-drag", st->drags,
                  "with --screenshot: Shift+drag X0,Y0,X1,Y1 after the clicks (slides the "
                  "selected AR model; repeatable; off screen)");
+  app.add_option("--double-click", st->doubleClicks,
+                 "with --screenshot: double-click at window pixel X,Y after the drags (the orbit's pivot; repeatable)");
+  app.add_option("--keys", st->shot.keys,
+                 "with --screenshot: type these keys last, one every third frame (^S is Ctrl+S, \\n Enter, \\e Esc; "
+                 "as the Help lists)");
   app.add_option("--place", st->placeModel,
                  "start placing this model (builtin:tower, builtin:walker, a .glb): the "
                  "first click on a surface places it");
@@ -63,8 +69,19 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
               if (!v) return usage("--shift-drag takes X0,Y0,X1,Y1 in window pixels, got '" + d + "'");
               shot.shiftDrags.push_back({float((*v)[0]), float((*v)[1]), float((*v)[2]), float((*v)[3])});
             }
-            const bool scripted = !shot.clicks.empty() || !shot.shiftDrags.empty();
-            if (scripted && shot.path.empty()) return usage("--click and --shift-drag need --screenshot PNG");
+            for (const auto& c : st->doubleClicks) {
+              const auto xy = core::parseNumbers(c, 2);
+              if (!xy) return usage("--double-click takes X,Y in window pixels, got '" + c + "'");
+              shot.doubleClicks.emplace_back(static_cast<float>((*xy)[0]), static_cast<float>((*xy)[1]));
+            }
+            if (shot.keys.size() > 256) return usage("--keys takes at most 256 keys");
+            // "\n" (backslash, n) is Enter and "\e" Esc, as a shell passes them.
+            for (const auto& [from, to] : {std::pair{"\\n", "\n"}, std::pair{"\\e", "\x1b"}})
+              for (std::size_t at; (at = shot.keys.find(from)) != std::string::npos;) shot.keys.replace(at, 2, to);
+            const bool scripted = !shot.clicks.empty() || !shot.shiftDrags.empty() || !shot.doubleClicks.empty() ||
+                                  !shot.keys.empty();
+            if (scripted && shot.path.empty())
+              return usage("--click, --shift-drag, --double-click and --keys need --screenshot PNG");
             ViewerOptions vo;
             vo.start.input = st->input;
             // Screenshots are for documentation and tests: the same picture whatever the user's saved layout.

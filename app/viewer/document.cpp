@@ -11,6 +11,7 @@
 #include "arsurf/ar/spots.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/gltf_writer.h"
+#include "arsurf/io/png.h"
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/io/text_file.h"
 #include "arsurf/scene/builtin.h"
@@ -18,6 +19,7 @@
 #include "arsurf/segment/description.h"
 #include "arsurf/segment/tracking.h"
 #include "ar_scene.h"
+#include "file_chooser.h"
 #include "input.h"
 
 namespace arsurf::app {
@@ -498,10 +500,23 @@ bool Document::waitLive(std::uint64_t frames, double timeoutSeconds) {
 
 // --- files ----------------------------------------------------------------------------------------------------
 
-core::Status Document::exportAs(const std::string& stem, const std::string& format) {
+namespace {
+
+// Refuses to replace `file` without leave: the error the viewer answers by asking.
+core::Status refuseToReplace(const std::string& file, bool overwrite) {
+  std::error_code ec;
+  if (!overwrite && std::filesystem::exists(file, ec))
+    return core::makeError(std::string(Document::kExists) + ": " + file + " is there already");
+  return {};
+}
+
+}  // namespace
+
+core::Status Document::exportTo(const std::string& file, bool overwrite) {
   if (!hasScene_) return core::makeError("nothing to export: no scene is shown yet");
-  const std::string file = stem + "." + format;
-  core::Status st;
+  const std::string format = exportFormat(file);
+  core::Status st = refuseToReplace(file, overwrite);
+  if (!st) return st;  // not said: the viewer asks
   if (format == "ply") {
     st = io::writeLabelledPly(file, *scene_.cloud, *scene_.segmentation);
   } else if (format == "pcd") {
@@ -517,8 +532,16 @@ core::Status Document::exportAs(const std::string& stem, const std::string& form
     st = io::writeGlb(file, arScene(*scene_.cloud, *scene_.segmentation, shown_.request.params.describe,
                                     std::move(models)));
   } else {
-    st = core::makeError("no export format '" + format + "' (ply, pcd, json, glb)");
+    st = core::makeError(file + ": the scene is exported as .ply, .pcd, .json or .glb (the view as .png)");
   }
+  say(st ? "wrote " + file : st.error().message, !st);
+  return st;
+}
+
+core::Status Document::exportPicture(const std::string& file, const core::Image& picture, bool overwrite) {
+  core::Status st = refuseToReplace(file, overwrite);
+  if (!st) return st;
+  st = exportFormat(file) == "png" ? io::writePng(file, picture) : core::makeError(file + ": the view is a .png");
   say(st ? "wrote " + file : st.error().message, !st);
   return st;
 }

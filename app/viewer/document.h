@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "arsurf/ar/placement.h"
+#include "arsurf/core/image.h"
 #include "arsurf/core/mesh.h"
 #include "arsurf/core/result.h"
 #include "arsurf/render/scene.h"
@@ -156,9 +157,14 @@ class Document {
 
   // --- files ------------------------------------------------------------------------------------------------
   const std::vector<std::string>& recent() const { return recent_; }  // newest first
-  // Writes the shown scene as `<stem>.ply`, `.pcd`, `.json` or, with the placed models, the AR scene as `.glb`
-  // ("ply", "pcd", "json", "glb"; docs/formats.md); the message says what was written or what failed.
-  core::Status exportAs(const std::string& stem, const std::string& format);
+  // Writes the shown scene to `file`, in the format its extension names: .ply, .pcd, .json or, with the placed
+  // models, the AR scene as .glb (docs/formats.md). A file that exists is replaced only with `overwrite` (the
+  // viewer asks first): otherwise the error is kExists. The message says what was written or what failed.
+  core::Status exportTo(const std::string& file, bool overwrite);
+  // Writes `picture` (the view) to the PNG `file`, replacing one only with `overwrite`, as exportTo.
+  core::Status exportPicture(const std::string& file, const core::Image& picture, bool overwrite);
+  // The start of exportTo's error when the file exists and `overwrite` is false.
+  static constexpr const char* kExists = "exists";
 
  private:
   void ask();

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "arsurf/ar/spots.h"
@@ -120,6 +121,13 @@ void handleMouse(Document& doc, Ui& ui) {
     const float dx = m.x - ui.pressPos.x, dy = m.y - ui.pressPos.y;
     if (dx * dx + dy * dy < 9.0f && scene.cloud && scene.segmentation) click(doc, ui, m, io.KeyCtrl);
   }
+  // A double-click on a point makes it the orbit's pivot, in the middle of the view (its first click selects as
+  // any click does).
+  if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && scene.cloud)
+    if (auto p = render::pickPoint(*scene.cloud, ui.camera, ui.sceneW, ui.sceneH, m.x - float(ui.sceneX), m.y)) {
+      ui.camera.pivotAt(scene.cloud->positions[*p]);
+      ui.hoverStale = true;
+    }
   if (ui.hovered)
     if (const core::Surface* s = doc.surface(ui.hovered)) hoverTooltip(*s);
 }
@@ -139,6 +147,16 @@ void handleKeys(Document& doc, Ui& ui) {
   if (io.WantTextInput) return;
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) doc.stepHistory(io.KeyShift);
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) doc.stepHistory(true);
+  // Ctrl+O and Ctrl+S: Dear ImGui 1.86 names no O or S key, and a Ctrl+letter types no character; the platform
+  // layers' key codes for letters are their upper-case ASCII codes (GLFW_KEY_O is 'O'), which is what is asked.
+  if (io.KeyCtrl && ImGui::IsKeyPressed('O')) {
+    ui.chooser.start(FileChooser::Purpose::Open, ui.exportFolder);
+    ui.chooserName[0] = '\0';
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed('S') && doc.hasScene()) {
+    ui.chooser.start(FileChooser::Purpose::Save, ui.exportFolder);
+    std::snprintf(ui.chooserName, sizeof ui.chooserName, "%s.ply", ui.exportName);
+  }
   if (io.WantCaptureKeyboard) return;
   const core::Cloud* cloud = doc.scene().cloud.get();
   render::ViewOptions& view = ui.view;
@@ -155,6 +173,10 @@ void handleKeys(Document& doc, Ui& ui) {
       case 'g': case 'G': view.supervoxelGraph = !view.supervoxelGraph; break;
       case 'l': case 'L': view.legend = !view.legend; break;
       case 'h': case 'H': case '?': ui.showHelp = !ui.showHelp; break;
+      // Point size in steps of 25 %, within the View panel's slider's range.
+      case '+': case '=': view.pointSizePx = std::min(kMaxPointSizePx, view.pointSizePx * 1.25f); break;
+      case '-': case '_': view.pointSizePx = std::max(kMinPointSizePx, view.pointSizePx / 1.25f); break;
+      case 'p': case 'P': ui.shotWanted = true; break;
       default: break;
     }
   }

@@ -6,14 +6,19 @@
 #include <imgui.h>
 
 #include <cstdint>
+#include <string>
 
 #include "arsurf/core/cloud.h"
 #include "arsurf/nav/navmap.h"
 #include "arsurf/render/camera.h"
 #include "arsurf/render/view.h"
 #include "document.h"
+#include "file_chooser.h"
 
 namespace arsurf::app {
+
+// The points' size on screen, as the View panel's slider and the + and − keys set it.
+inline constexpr float kMinPointSizePx = 1.0f, kMaxPointSizePx = 16.0f;
 
 struct Ui {
   render::Camera camera;
@@ -41,8 +46,15 @@ struct Ui {
   char openPath[1024] = "";
   char modelPath[1024] = "";
   char recordPath[1024] = "arsurf-recording";
-  char exportStem[1024] = "arsurf-scene";
   bool showHelp = false;
+
+  // Files: the dialog (Ctrl+O opens, Ctrl+S exports), where exports go, and the question before one replaces a file.
+  FileChooser chooser;
+  char chooserName[512] = "";  // room for exportName and an extension
+  std::string exportFolder;                 // empty: the working folder, until the user chooses another
+  char exportName[256] = "arsurf-scene";    // the Export panel's buttons add the extension
+  std::string confirmReplace;               // a file the user is asked about replacing; empty: no question
+  bool shotWanted = false;                  // P: write the view as the next free arsurf-shot-N.png
 
   // The fitted view of the whole cloud (F).
   void fitCamera(const core::Cloud& cloud) {

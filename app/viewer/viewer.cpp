@@ -99,6 +99,8 @@ void Viewer::open(const std::string& input) {
 DetectionWorker::Status Viewer::work() const { return s_->doc.worker().status(); }
 void Viewer::cancel() { s_->doc.cancel(); }
 std::string Viewer::message() const { return s_->doc.message(); }
+render::Camera Viewer::camera() const { return s_->ui.camera; }
+float Viewer::pointSizePx() const { return s_->ui.view.pointSizePx; }
 std::string Viewer::shownInput() const { return s_->doc.hasScene() ? s_->doc.shown().request.input : std::string(); }
 
 std::shared_ptr<const core::Segmentation> Viewer::shown() const { return s_->doc.scene().segmentation; }
@@ -184,6 +186,8 @@ void Viewer::frame(int width, int height) {
   ImGui::PopItemWidth();
   ImGui::End();
   panels::helpWindow(ui);
+  panels::fileDialog(doc, ui, *s.renderer);
+  panels::replaceQuestion(doc, ui, *s.renderer);
 
   const bool docked = pos.x < 4.0f && size.x < float(width) * 0.6f;
   ui.sceneX = docked ? static_cast<int>(pos.x + size.x) : 0;

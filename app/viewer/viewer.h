@@ -62,6 +62,9 @@ class Viewer {
   void cancel();
   std::string message() const;
   std::string shownInput() const;
+  // The scene's camera and point size as the mouse and keys left them (the scripted screenshots report them).
+  render::Camera camera() const;
+  float pointSizePx() const;
 
   // What the panels do, for scripts and tests: the segmentation shown (the detection with the edits applied), an
   // edit (refused with a message when it does not apply), undo/redo, new parameters (a history step and a

@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstdio>
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 
@@ -190,6 +191,10 @@ int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(shot.width), static_cast<float>(shot.height));
   io.DisplayFramebufferScale = ImVec2(1, 1);
+  // The keys the scripted input presses, at GLFW's codes as the window's platform layer maps them (letters are
+  // their upper-case ASCII codes there).
+  io.KeyMap[ImGuiKey_Enter] = GLFW_KEY_ENTER;
+  io.KeyMap[ImGuiKey_Escape] = GLFW_KEY_ESCAPE;
   int code = 0;
   {
     Viewer viewer(options);
@@ -200,9 +205,19 @@ int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
     } else {
       if (!viewer.settle(600.0)) code = fail("detection did not finish in 10 minutes");
       if (code == 0) code = nothingToShow(viewer);
-      // Each scripted click takes two frames (press, release) after a first frame that lays the panels out.
+      // Each scripted click takes two frames (press, release) after a first frame that lays the panels out; then
+      // the drags (six frames each), the double-clicks (four) and the keys (three: pressed, released, and one for
+      // what a key opens to take the keyboard, as a dialog's name box does on the frame after it appears).
       const int clickFrames = 2 * static_cast<int>(shot.clicks.size());
-      const int frames = std::max({1, shot.frames, 2 + clickFrames + 6 * static_cast<int>(shot.shiftDrags.size())});
+      const int dragFrames = 6 * static_cast<int>(shot.shiftDrags.size());
+      const int doubleFrames = 4 * static_cast<int>(shot.doubleClicks.size());
+      std::vector<std::pair<char, bool>> keys;  // the character (or letter), and whether Ctrl is held
+      for (std::size_t k = 0; k < shot.keys.size(); ++k) {
+        const bool ctrl = shot.keys[k] == '^' && k + 1 < shot.keys.size();
+        keys.emplace_back(ctrl ? shot.keys[++k] : shot.keys[k], ctrl);
+      }
+      const int scripted = 1 + clickFrames + dragFrames + doubleFrames + 3 * static_cast<int>(keys.size());
+      const int frames = std::max({1, shot.frames, scripted + 1});
       for (int frame = 0; code == 0 && frame < frames; ++frame) {
         io.DeltaTime = 1.0f / 60.0f;  // a fixed clock: the same picture every run
         io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
@@ -223,13 +238,40 @@ int runOffscreen(const ViewerOptions& options, const ScreenshotOptions& shot) {
           io.MouseDown[0] = (frame - 1) % 2 == 0;
           io.KeyCtrl = shot.ctrlClicks;
         }
+        const int dbl = frame - 1 - clickFrames - dragFrames;
+        if (dbl >= 0 && dbl < doubleFrames) {
+          const auto& at = shot.doubleClicks[static_cast<std::size_t>(dbl / 4)];
+          io.MousePos = ImVec2(at.first, at.second);
+          io.MouseDown[0] = dbl % 2 == 0;
+        }
+        for (int c = 'A'; c <= 'Z'; ++c) io.KeysDown[c] = false;
+        io.KeysDown[GLFW_KEY_ENTER] = io.KeysDown[GLFW_KEY_ESCAPE] = false;
+        const int key = frame - 1 - clickFrames - dragFrames - doubleFrames;
+        if (key >= 0 && key % 3 == 0 && key / 3 < static_cast<int>(keys.size())) {
+          const auto [ch, ctrl] = keys[static_cast<std::size_t>(key / 3)];
+          io.KeyCtrl = ctrl;
+          if (ctrl) io.KeysDown[std::toupper(static_cast<unsigned char>(ch))] = true;
+          else if (ch == '\n') io.KeysDown[GLFW_KEY_ENTER] = true;
+          else if (ch == '\x1b') io.KeysDown[GLFW_KEY_ESCAPE] = true;
+          else io.AddInputCharacter(static_cast<unsigned char>(ch));
+        }
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui::NewFrame();
+        drawFrame(viewer, shot.width, shot.height);
+      }
+      // What the keys began (a file opened with Ctrl+O) is finished and drawn before the picture is taken.
+      if (code == 0 && !keys.empty() && viewer.settle(600.0)) {
         ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
         drawFrame(viewer, shot.width, shot.height);
       }
       if (code == 0) {
+        const render::Camera camera = viewer.camera();
         if (auto saved = savePicture(shot.path, shot.width, shot.height); !saved) code = fail(saved.error().message);
-        else std::printf("wrote %s (%dx%d, the app drawn off screen)\n", shot.path.c_str(), shot.width, shot.height);
+        else
+          std::printf("wrote %s (%dx%d, the app drawn off screen; showing %s; camera %s, points %.3g px)\n",
+                      shot.path.c_str(), shot.width, shot.height, viewer.shownInput().c_str(),
+                      camera.toString().c_str(), double(viewer.pointSizePx()));
       }
       ImGui_ImplOpenGL3_Shutdown();
     }

@@ -21,6 +21,10 @@ struct ScreenshotOptions {
   bool ctrlClicks = false;
   // Off screen only, after the clicks: Shift+left drags from (x0, y0) to (x1, y1), six frames each.
   std::vector<std::array<float, 4>> shiftDrags;
+  // Off screen only, after the drags: left double-clicks at these window pixels (four frames each).
+  std::vector<std::pair<float, float>> doubleClicks;
+  // Off screen only, last: keys typed one every third frame; "^X" is Ctrl+X (a letter), '\n' Enter, '\x1b' Esc.
+  std::string keys;
 };
 
 // Opens the window and runs until it is closed (or, with a screenshot path, for `frames` frames). Returns the

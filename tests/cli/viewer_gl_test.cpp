@@ -5,12 +5,16 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
+#include "arsurf/io/cloud_io.h"
 #include "arsurf/io/png.h"
+#include "arsurf/scene/builtin.h"
 #include "cli_fixture.h"
 
 using namespace arsurf::test::cli;  // CliTest, kRoomInput, runArsurf, ... (cli_fixture.h)
@@ -110,6 +114,78 @@ TEST_F(CliTest, AppScreenshotExpectMatchesItselfAndNotAnotherScene) {
   const CliRun other = with({"builtin:sphere"});
   EXPECT_EQ(other.exitCode, 4) << other.err;
   EXPECT_TRUE(fs::exists(out_ / "app.diff.png"));
+}
+
+// The keys and the double-click the Help lists, as scripted input (--keys, --double-click) types them: + and −
+// change the points by 25 % a press (three presses: × or ÷ 1.25³ = 1.953125), within 1..16 px; a double-click makes the point under
+// the mouse the orbit's pivot, the eye staying where it was; P writes the view as the next free arsurf-shot-N.png.
+class ViewerKeys : public CliTest {
+ protected:
+  // The viewer run in out_, where relative names go.
+  CliRun inOut(std::vector<std::string> args) {
+    arsurf::test::RunOptions o;
+    o.cwd = out_;
+    args.insert(args.begin(), kRoomInput);
+    args.insert(args.end(), {"--width", "960", "--height", "600"});
+    return arsurf::test::runArsurf(args, log_, o);
+  }
+};
+
+TEST_F(ViewerKeys, PointSizeKeysDoubleClickPivotAndScreenshotKey) {
+  // The points' size the run ended with ("points X px"); the sensor's view starts at the size that closes the image.
+  auto pointSize = [](const CliRun& r) {
+    const std::size_t at = r.out.find("points ");
+    float px = 0;
+    return at != std::string::npos && std::sscanf(r.out.c_str() + at, "points %f px", &px) == 1 ? px : -1.0f;
+  };
+  const float start = pointSize(inOut({"--screenshot", (out_ / "a.png").string()}));
+  ASSERT_GT(start, 0.0f);
+  const CliRun bigger = inOut({"--screenshot", (out_ / "a.png").string(), "--keys", "+++"});
+  ASSERT_EQ(bigger.exitCode, 0) << bigger.err;
+  // The line prints 3 significant digits: within 0.5 % of the size.
+  const float big = std::min(16.0f, start * 1.953125f), small = std::max(1.0f, start / 1.953125f);
+  EXPECT_NEAR(pointSize(bigger), big, 0.005f * big) << bigger.out;
+  const CliRun smaller = inOut({"--screenshot", (out_ / "a.png").string(), "--keys", "---"});
+  EXPECT_NEAR(pointSize(smaller), small, 0.005f * small) << smaller.out;
+
+  // The middle of the scene region (right of the 400-pixel panel), low: the floor of the room.
+  const CliRun pivot = inOut({"--screenshot", (out_ / "a.png").string(), "--double-click", "680,520"});
+  ASSERT_EQ(pivot.exitCode, 0) << pivot.err;
+  const std::size_t at = pivot.out.find("target=");
+  ASSERT_NE(at, std::string::npos) << pivot.out;
+  float x = 0, y = 0, z = 0;
+  ASSERT_EQ(std::sscanf(pivot.out.c_str() + at, "target=%f,%f,%f", &x, &y, &z), 3) << pivot.out;
+  EXPECT_TRUE(contains(pivot.out, "camera eye=0,0,0;")) << "the eye stays: " << pivot.out;
+  auto room = arsurf::scene::makeBuiltin(kRoomSpec);
+  ASSERT_TRUE(room.ok());
+  float nearest = 1e9f;
+  for (std::size_t i = 0; i < room->cloud.size(); ++i)
+    if (room->cloud.isValid(i))
+      nearest = std::min(nearest, (room->cloud.positions[i] - Eigen::Vector3f(x, y, z)).norm());
+  EXPECT_LT(nearest, 1e-4f) << "the pivot is a point of the cloud, the one double-clicked";
+
+  ASSERT_EQ(inOut({"--screenshot", (out_ / "a.png").string(), "--keys", "pp"}).exitCode, 0);
+  EXPECT_TRUE(fs::is_regular_file(out_ / "arsurf-shot-1.png"));
+  EXPECT_TRUE(fs::is_regular_file(out_ / "arsurf-shot-2.png")) << "the second never replaces the first";
+}
+
+// Ctrl+S opens the export dialog on the working folder with its name box ready: a name typed and Enter write that
+// file in the format its extension names. A file that is there already is not replaced: the viewer asks first,
+// and the file stays as it was. Ctrl+O opens a file the same way.
+TEST_F(ViewerKeys, CtrlSExportsToTheNamedFileAskingBeforeReplacingAndCtrlOOpens) {
+  const CliRun saved = inOut({"--screenshot", (out_ / "a.png").string(), "--keys", "^Sroom.ply\\n"});
+  ASSERT_EQ(saved.exitCode, 0) << saved.err;
+  auto back = arsurf::io::readCloud(out_ / "room.ply");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_TRUE(back->hasLabels());
+
+  writeFile(out_ / "mine.glb", "the user's own file");
+  ASSERT_EQ(inOut({"--screenshot", (out_ / "a.png").string(), "--keys", "^Smine.glb\\n"}).exitCode, 0);
+  EXPECT_EQ(readAll(out_ / "mine.glb"), "the user's own file");
+
+  const CliRun opened = inOut({"--screenshot", (out_ / "a.png").string(), "--keys", "^Oroom.ply\\n"});
+  ASSERT_EQ(opened.exitCode, 0) << opened.err;
+  EXPECT_TRUE(contains(opened.out, "showing " + (out_ / "room.ply").string() + ";")) << opened.out;
 }
 
 }  // namespace

@@ -1,34 +1,73 @@
 // The Export panel: the shown scene as <name>.ply, .pcd, .json, the AR scene with its models as .glb (the document
-// writes them) and the view as .png.
+// writes them) and the view as .png, into the folder the file dialog chose; a file that is there already is
+// replaced only when the user says so (replaceQuestion).
 #include "panels.h"
 
+#include <filesystem>
 #include <string>
-
-#include "arsurf/io/png.h"
 
 namespace arsurf::app::panels {
 
+void exportFile(Document& doc, Ui& ui, render::Renderer& renderer, const std::string& file, bool overwrite) {
+  const core::Status st = exportFormat(file) == "png" ? doc.exportPicture(file, renderer.readPixels(), overwrite)
+                                                       : doc.exportTo(file, overwrite);
+  if (!st && st.error().message.rfind(Document::kExists, 0) == 0) ui.confirmReplace = file;  // ask first
+  if (st && ui.chooser.active()) ui.chooser.refresh();
+}
+
+std::string nextShotName(const std::string& folder) {
+  std::error_code ec;
+  for (int n = 1;; ++n) {
+    const std::filesystem::path p = std::filesystem::path(folder) / ("arsurf-shot-" + std::to_string(n) + ".png");
+    if (!std::filesystem::exists(p, ec) || n >= 100000) return p.string();
+  }
+}
+
 void exportPanel(Document& doc, Ui& ui, render::Renderer& renderer) {
+  if (ui.shotWanted && doc.hasScene()) exportFile(doc, ui, renderer, nextShotName(ui.exportFolder), false);
+  ui.shotWanted = false;
   if (!ImGui::CollapsingHeader("Export")) return;
-  ImGui::SetNextItemWidth(-1);
-  ImGui::InputText("##stem", ui.exportStem, sizeof ui.exportStem);
-  ImGui::TextDisabled("written as <name>.ply / .pcd / .json / .glb / .png");
+  ImGui::TextDisabled("into %s", ui.exportFolder.empty() ? "the working folder" : ui.exportFolder.c_str());
+  ImGui::SetNextItemWidth(-90);
+  ImGui::InputText("##name", ui.exportName, sizeof ui.exportName);
+  ImGui::SameLine();
   ImGui::BeginDisabled(!doc.hasScene());
-  const std::string stem = ui.exportStem;
-  if (ImGui::Button("PLY")) (void)doc.exportAs(stem, "ply");  // the message says what was written or what failed
-  ImGui::SameLine();
-  if (ImGui::Button("PCD")) (void)doc.exportAs(stem, "pcd");
-  ImGui::SameLine();
-  if (ImGui::Button("JSON")) (void)doc.exportAs(stem, "json");
-  ImGui::SameLine();
-  if (ImGui::Button("GLB")) (void)doc.exportAs(stem, "glb");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the AR scene: the cloud, its labels and the placed models, +Y up");
-  ImGui::SameLine();
-  if (ImGui::Button("Screenshot")) {
-    const auto st = io::writePng(stem + ".png", renderer.readPixels());
-    doc.say(st ? "wrote " + stem + ".png" : st.error().message, !st);
+  if (ImGui::Button("Save as...")) {
+    ui.chooser.start(FileChooser::Purpose::Save, ui.exportFolder);
+    std::snprintf(ui.chooserName, sizeof ui.chooserName, "%s.ply", ui.exportName);
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("choose the folder and the file (Ctrl+S)");
+  const std::string stem = (std::filesystem::path(ui.exportFolder) / ui.exportName).string();
+  for (const char* format : {"ply", "pcd", "json", "glb", "png"}) {
+    if (format[0] != 'p' || format[1] != 'l') ImGui::SameLine();
+    const std::string label = format == std::string("png") ? "PNG view" : std::string(format);
+    if (ImGui::Button(label.c_str())) exportFile(doc, ui, renderer, stem + "." + format, false);
+    if (ImGui::IsItemHovered() && format == std::string("glb"))
+      ImGui::SetTooltip("the AR scene: the cloud, its labels and the placed models, +Y up");
   }
   ImGui::EndDisabled();
+}
+
+void replaceQuestion(Document& doc, Ui& ui, render::Renderer& renderer) {
+  if (ui.confirmReplace.empty()) return;
+  if (!ImGui::IsPopupOpen("Replace the file?")) ImGui::OpenPopup("Replace the file?");
+  if (!ImGui::BeginPopupModal("Replace the file?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("%s is there already.", ui.confirmReplace.c_str());
+  ImGui::TextUnformatted("Replace it with this export?");
+  const std::string file = ui.confirmReplace;
+  if (ImGui::Button("Replace")) {
+    ui.confirmReplace.clear();
+    exportFile(doc, ui, renderer, file, true);
+    ui.chooser.close();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Keep it") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    ui.confirmReplace.clear();
+    doc.say("kept " + file + " as it was", false);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
 }
 
 }  // namespace arsurf::app::panels

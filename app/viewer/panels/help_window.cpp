@@ -11,6 +11,7 @@ void helpWindow(Ui& ui) {
         "left drag      orbit\n"
         "right drag     pan (middle drag too)\n"
         "wheel          dolly\n"
+        "double-click   orbit about the point clicked\n"
         "click          select a surface (Ctrl+click: more; Esc clears)\n"
         "Shift+drag     slide the selected AR model along its surface\n"
         "Ctrl+Z Ctrl+Y  undo, redo (edits and parameters)\n"
@@ -18,6 +19,10 @@ void helpWindow(Ui& ui) {
         "S              the sensor's view\n"
         "1 2 3 4        cloud, supervoxels, labels, curvature\n"
         "O N G L        outlines, normals, graph, legend\n"
+        "+ -            bigger, smaller points\n"
+        "P              the view as arsurf-shot-N.png\n"
+        "Ctrl+O         open a file\n"
+        "Ctrl+S         export to a file (asks before replacing one)\n"
         "Esc            cancel detection\n"
         "H or ?         this help");
   }

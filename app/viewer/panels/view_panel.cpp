@@ -27,7 +27,7 @@ void viewPanel(Document& doc, Ui& ui) {
   ImGui::Checkbox("graph", &view.supervoxelGraph);
   ImGui::SameLine();
   ImGui::Checkbox("legend", &view.legend);
-  ImGui::SliderFloat("point size (px)", &view.pointSizePx, 1.0f, 8.0f, "%.1f");
+  ImGui::SliderFloat("point size (px)", &view.pointSizePx, kMinPointSizePx, kMaxPointSizePx, "%.1f");
   if (view.color == render::ColorMode::Curvature)
     ImGui::SliderFloat("curvature top (1/m)", &view.curvatureMaxPerM, 0.0f, 20.0f,
                        view.curvatureMaxPerM > 0 ? "%.2f" : "auto");

@@ -140,6 +140,13 @@ void Camera::pan(float dx, float dy) {
   target_ += move;
 }
 
+void Camera::pivotAt(const Eigen::Vector3f& pivot) {
+  if (!pivot.allFinite() || (pivot - eye_).norm() < kMinDistance) return;
+  const Eigen::Vector3f look = (pivot - eye_).normalized();
+  if (std::abs(look.dot(up_.normalized())) > 0.999f) return;  // straight along up: the view would have no "up"
+  target_ = pivot;
+}
+
 void Camera::dolly(float factor) {
   if (!(factor > 0.0f) || !std::isfinite(factor)) return;
   const Eigen::Vector3f offset = eye_ - target_;

@@ -4,6 +4,9 @@
 // per-point ground truth) and the files written.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -177,7 +180,7 @@ TEST_F(DocumentTest, TheDemoStandsTheTowerOnTheTableAndTheWalkerOnTheFloor) {
 TEST_F(DocumentTest, RemembersTheFilesItOpenedAcrossSessions) {
   const fs::path dir = test::scratchDir("document-recent");
   const fs::path file = dir / "room.pcd";
-  ASSERT_TRUE(doc.exportAs((dir / "room").string(), "pcd")) << doc.message();
+  ASSERT_TRUE(doc.exportTo(file.string(), false)) << doc.message();
   EXPECT_TRUE(doc.recent().empty()) << "built-in scenes are not files to remember";
   {
     Document mine(request(file.string()), (dir / "config").string());
@@ -199,7 +202,7 @@ TEST_F(DocumentTest, ExportsWriteTheShownSceneAndAnUnknownFormatIsRefused) {
   doc.placeDemo(Eigen::Vector3f::Zero(), cloud.positions[cloud.width * (cloud.height / 2) + cloud.width / 2]);
   ASSERT_EQ(doc.placed().size(), 2u);
   for (const char* format : {"ply", "pcd", "json", "glb"}) {
-    ASSERT_TRUE(doc.exportAs(stem, format)) << doc.message();
+    ASSERT_TRUE(doc.exportTo(stem + "." + format, false)) << doc.message();
     EXPECT_TRUE(fs::is_regular_file(stem + "." + format)) << format;
     EXPECT_EQ(doc.message(), "wrote " + stem + "." + format);
   }
@@ -207,9 +210,35 @@ TEST_F(DocumentTest, ExportsWriteTheShownSceneAndAnUnknownFormatIsRefused) {
   const auto back = io::readGltf(stem + ".glb");
   ASSERT_TRUE(back) << back.error().message;
   EXPECT_EQ(back->parts.size(), scene::builtinModel("tower")->parts.size() + scene::builtinModel("walker")->parts.size());
-  EXPECT_FALSE(doc.exportAs(stem, "obj"));
+  EXPECT_FALSE(doc.exportTo(stem + ".obj", false));
   EXPECT_FALSE(fs::exists(stem + ".obj"));
   EXPECT_TRUE(doc.messageIsError());
+}
+
+// An export never replaces a file without leave: the viewer asks, and only then writes with `overwrite`. The file
+// refused is left as it was, byte for byte.
+TEST_F(DocumentTest, AnExportReplacesAFileOnlyWhenAllowed) {
+  const fs::path dir = test::scratchDir("document-overwrite");
+  auto readAll = [](const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  for (const char* name : {"mine.ply", "mine.png"}) {
+    const std::string file = (dir / name).string();
+    std::ofstream(file) << "the user's own file";
+    const core::Status refused = std::string(name) == "mine.png"
+                                     ? doc.exportPicture(file, core::Image(4, 4), false)
+                                     : doc.exportTo(file, false);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().message.rfind(Document::kExists, 0), 0u) << refused.error().message;
+    EXPECT_EQ(readAll(file), "the user's own file");
+    const core::Status replaced = std::string(name) == "mine.png" ? doc.exportPicture(file, core::Image(4, 4), true)
+                                                                   : doc.exportTo(file, true);
+    ASSERT_TRUE(replaced) << doc.message();
+    EXPECT_NE(readAll(file), "the user's own file");
+  }
 }
 
 }  // namespace

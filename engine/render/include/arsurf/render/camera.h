@@ -40,6 +40,10 @@ class Camera {
   void pan(float dx, float dy);
   // Moves the eye toward the target by a factor: distance *= factor (factor < 1 comes closer), never onto it.
   void dolly(float factor);
+  // Makes `pivot` the target: the eye stays where it is and turns to look at it, so `pivot` comes to the middle of
+  // the picture and orbiting and dollying turn about it (the viewer's double-click). A pivot at the eye, or
+  // straight along `up` from it, is ignored.
+  void pivotAt(const Eigen::Vector3f& pivot);
 
   Eigen::Matrix4f view() const;
   Eigen::Matrix4f projection(float aspect, float nearM = 0.05f, float farM = 100.0f) const;
