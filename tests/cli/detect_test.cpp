@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -278,6 +279,72 @@ TEST_F(CliTest, DetectWritesPlyAndJsonMatchingTheEngine) {
 
   // Written through a temporary file and a rename (io::writeAtomically): nothing else is left in the folder.
   EXPECT_EQ(listFolder(out_), (std::set<std::string>{"X.ply", "X.json"}));
+}
+
+// The PCD export keeps every field of the input (docs/formats.md, "PCD"): a PCL scan's intensity, its unitless
+// `curvature`, a 16-bit ring number and two-valued `xy_angle` come back byte for byte under their own names and
+// types, and the input's ground-truth labels as `input_label` beside arsurf's `label`.
+TEST_F(CliTest, DetectPcdKeepsEveryFieldOfTheInput) {
+  struct Point {
+    float x, y, z, intensity, curvature;
+    std::uint16_t ring;
+    float angle[2];
+    std::uint32_t label;
+  };
+  std::string body;
+  std::vector<Point> points;
+  for (std::uint32_t v = 0; v < kPatchHeight; ++v)
+    for (std::uint32_t u = 0; u < kPatchWidth; ++u) {
+      const Eigen::Vector3f p = patchPoint(u, v);
+      const std::uint32_t k = v * kPatchWidth + u;
+      points.push_back({p.x(), p.y(), p.z(), 10.0f + float(k), 0.001f * float(k), std::uint16_t(100 + k),
+                        {0.5f * float(k), -0.25f * float(k)}, k % 3});
+      const Point& q = points.back();
+      body.append(reinterpret_cast<const char*>(&q.x), 20);  // x y z intensity curvature
+      body.append(reinterpret_cast<const char*>(&q.ring), 2);
+      body.append(reinterpret_cast<const char*>(q.angle), 8);
+      body.append(reinterpret_cast<const char*>(&q.label), 4);
+    }
+  const fs::path in = in_ / "scan.pcd", out = out_ / "scan.pcd";
+  writeFile(in, pcdHeader("x y z intensity curvature ring xy_angle label", "4 4 4 4 4 2 4 4", "F F F F F U F U",
+                          "1 1 1 1 1 1 2 1", kPatchWidth, kPatchHeight, kPatchWidth * kPatchHeight, "binary") +
+                    body);
+  const CliRun r = run({"detect", in.string(), "-o", out.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string header = headerText(readAll(out), "\nDATA ");
+  EXPECT_TRUE(contains(header, "FIELDS x y z label curvature_per_m input_label intensity curvature ring xy_angle\n"))
+      << header;
+  EXPECT_TRUE(contains(header, "TYPE F F F U F U F F U F\n")) << header;
+  EXPECT_TRUE(contains(header, "SIZE 4 4 4 4 4 4 4 4 2 4\n")) << header;
+  EXPECT_TRUE(contains(header, "COUNT 1 1 1 1 1 1 1 1 1 2\n")) << header;
+
+  auto back = arsurf::io::readCloud(out);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  // Read back, arsurf's own curvature_per_m is a field it does not read either: kept too.
+  std::map<std::string, const arsurf::core::ExtraField*> extras;
+  for (const auto& e : back->extras) extras[e.name] = &e;
+  ASSERT_EQ(extras.size(), 6u);
+  for (const char* name : {"curvature_per_m", "input_label", "intensity", "curvature", "ring", "xy_angle"})
+    ASSERT_TRUE(extras.count(name)) << name;
+  EXPECT_EQ(extras["ring"]->type, 'U');
+  EXPECT_EQ(extras["ring"]->size, 2);
+  EXPECT_EQ(extras["xy_angle"]->count, 2u);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    std::uint32_t inputLabel = 0;
+    float intensity = 0, curvature = 0, angle[2] = {0, 0};
+    std::uint16_t ring = 0;
+    std::memcpy(&inputLabel, extras["input_label"]->bytes.data() + 4 * k, 4);
+    std::memcpy(&intensity, extras["intensity"]->bytes.data() + 4 * k, 4);
+    std::memcpy(&curvature, extras["curvature"]->bytes.data() + 4 * k, 4);
+    std::memcpy(&ring, extras["ring"]->bytes.data() + 2 * k, 2);
+    std::memcpy(angle, extras["xy_angle"]->bytes.data() + 8 * k, 8);
+    EXPECT_EQ(inputLabel, points[k].label) << k;
+    EXPECT_EQ(intensity, points[k].intensity) << k;
+    EXPECT_EQ(curvature, points[k].curvature) << k;
+    EXPECT_EQ(ring, points[k].ring) << k;
+    EXPECT_EQ(angle[0], points[k].angle[0]) << k;
+    EXPECT_EQ(angle[1], points[k].angle[1]) << k;
+  }
 }
 
 // Expected: io/cloud_io.h — the PCD output keeps the input's points, organized structure and NaNs, with label and

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "arsurf/io/cloud_io.h"
 #include "arsurf_test/data.h"
 #include "cli_run.h"
@@ -134,6 +136,83 @@ TEST(CloudClients, PclsOrganizedPlyIsReadOnItsGridWithoutPclsWarnings) {
   EXPECT_EQ(back.exitCode, 0) << back.err;
   EXPECT_NE(back.out.find("160x120"), std::string::npos) << "back on its grid:\n" << back.out;
   EXPECT_EQ(back.err.find("[pcl::"), std::string::npos) << "PCL spoke:\n" << back.err;
+}
+
+// The PCD keeps the input's fields (docs/formats.md, "PCD"): the built-in room's ground-truth labels go out as
+// `input_label` beside arsurf's `label`, and PCL's converter carries both through to its PLY, point for point.
+TEST(CloudClients, PclCarriesTheInputsFieldsThroughThePcd) {
+  if (std::string(ARSURF_PCL_PCD2PLY).empty())
+    GTEST_SKIP() << "pcl_pcd2ply (Debian's pcl-tools, installed by scripts/install-deps) was not found when the tests "
+                    "were configured";
+  const fs::path dir = scratchDir("clients-pcl-fields");
+  const CliRun detect = runArsurf({"detect", kRoom, "-o", (dir / "room.pcd").string()}, dir / "logs");
+  ASSERT_EQ(detect.exitCode, 0) << detect.err;
+  RunOptions o;
+  o.program = ARSURF_PCL_PCD2PLY;
+  const CliRun conv = runArsurf({(dir / "room.pcd").string(), (dir / "pcl.ply").string()}, dir / "logs", o);
+  ASSERT_EQ(conv.exitCode, 0) << conv.out << conv.err;
+  const std::string ply = readAll(dir / "pcl.ply");
+  EXPECT_NE(ply.find("property uint input_label\n"), std::string::npos) << ply.substr(0, 600);
+  // The input_label of every valid point, as a reader finds it among the fields it does not know.
+  auto inputLabels = [](const core::Cloud& c) {
+    std::vector<std::uint32_t> out;
+    for (const auto& e : c.extras) {
+      if (e.name != "input_label" || e.bytes.size() != 4 * c.size()) continue;
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        std::uint32_t l = 0;
+        std::memcpy(&l, e.bytes.data() + 4 * i, 4);
+        if (c.isValid(i)) out.push_back(l);
+      }
+    }
+    return out;
+  };
+  auto mine = io::readCloud(dir / "room.pcd");
+  auto theirs = io::readCloud(dir / "pcl.ply");
+  ASSERT_TRUE(mine.ok() && theirs.ok());
+  const std::vector<std::uint32_t> a = inputLabels(mine.value()), b = inputLabels(theirs.value());
+  ASSERT_EQ(a.size(), mine->validCount());
+  EXPECT_EQ(a, b);
+  std::size_t labelled = 0;
+  for (std::uint32_t l : a) labelled += l != 0;
+  EXPECT_GT(labelled, a.size() / 2) << "the room's truth labels most of its points";
+}
+
+// Open3D (Debian's python3-open3d 0.16, its tensor reader) finds the surface labels too: the PCD's `label` (uint),
+// and in the PLY the float `scalar_label`, since its PLY reader skips uint properties ("unsupported datatype") and
+// PCL's typed readers want `label` as a uint. Both hold every valid point's label, in order.
+TEST(CloudClients, Open3dFindsTheLabelOfEveryPoint) {
+  if (std::string(ARSURF_PYTHON3).empty()) GTEST_SKIP() << "no python3 (scripts/install-deps installs it)";
+  const fs::path dir = scratchDir("clients-open3d");
+  const fs::path ply = detectRoom(dir);
+  const CliRun pcd = runArsurf({"detect", kRoom, "-o", (dir / "room.pcd").string()}, dir / "logs");
+  ASSERT_EQ(pcd.exitCode, 0) << pcd.err;
+  auto read = [&](const fs::path& file, const char* field) -> nlohmann::json {
+    RunOptions o;
+    o.program = ARSURF_PYTHON3;
+    o.timeoutSeconds = 120.0;
+    const CliRun r = runArsurf({std::string(ARSURF_CLIENT_SCRIPTS) + "/open3d_fields.py", file.string(), field},
+                               dir / "logs", o);
+    if (r.exitCode == 77) return nlohmann::json{{"skip", r.err}};
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return nlohmann::json::parse(r.out, nullptr, false);
+  };
+  const nlohmann::json fromPly = read(ply, "scalar_label");
+  if (fromPly.contains("skip")) GTEST_SKIP() << fromPly["skip"].get<std::string>();
+  const nlohmann::json fromPcd = read(dir / "room.pcd", "label");
+  const PlyRecords truth = readRecords(ply);
+  ASSERT_FALSE(truth.labels.empty());
+  ASSERT_TRUE(fromPly.contains("scalar_label")) << fromPly.dump().substr(0, 300);
+  ASSERT_TRUE(fromPcd.contains("label")) << fromPcd.dump().substr(0, 300);
+  std::vector<std::uint32_t> ply3d, pcd3d;
+  for (const auto& v : fromPly["scalar_label"]) ply3d.push_back(static_cast<std::uint32_t>(v.get<double>()));
+  // The PCD keeps the grid's missing points (label 0); the PLY holds the valid ones only.
+  auto mine = io::readCloud(dir / "room.pcd");
+  ASSERT_TRUE(mine.ok());
+  ASSERT_EQ(fromPcd["label"].size(), mine->size());
+  for (std::size_t i = 0; i < mine->size(); ++i)
+    if (mine->isValid(i)) pcd3d.push_back(static_cast<std::uint32_t>(fromPcd["label"][i].get<double>()));
+  EXPECT_EQ(ply3d, truth.labels);
+  EXPECT_EQ(pcd3d, truth.labels);
 }
 
 }  // namespace

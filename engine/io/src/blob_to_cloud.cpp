@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <vector>
 #include <sstream>
 
 #include "arsurf/core/limits.h"
@@ -127,8 +128,36 @@ core::Result<core::Cloud> blobToCloud(const pcl::PCLPointCloud2& blob, const std
   if (label && !usable(label, fieldBytes(label->datatype))) label = nullptr;
   const Loader labelLoad = label ? loaderFor(label->datatype) : nullptr;
 
-  const bool organized = blob.height > 1;
+  // The other fields, kept byte for byte (core::ExtraField): not the ones read above, not PCL's padding ("_"),
+  // each once, and only those that lie inside the point.
+  struct Extra {
+    const pcl::PCLPointField* field;
+    std::size_t bytes;
+  };
+  std::vector<Extra> extras;
   core::Cloud cloud;
+  for (const auto& f : blob.fields) {
+    static constexpr const char* kRead[] = {"x", "y", "z", "rgb", "rgba", "normal_x", "normal_y", "normal_z", "label"};
+    bool known = f.name.empty() || f.name[0] == '_';
+    for (const char* r : kRead) known = known || f.name == r;
+    for (const core::ExtraField& e : cloud.extras) known = known || e.name == f.name;
+    const std::size_t size = fieldBytes(f.datatype);
+    const auto span = core::checkedMul(size, std::size_t{f.count});
+    if (known || size == 0 || f.count == 0 || !span || f.offset + *span > blob.point_step) continue;
+    const bool real = f.datatype == pcl::PCLPointField::FLOAT32 || f.datatype == pcl::PCLPointField::FLOAT64;
+    const bool sign = f.datatype == pcl::PCLPointField::INT8 || f.datatype == pcl::PCLPointField::INT16 ||
+                      f.datatype == pcl::PCLPointField::INT32 || f.datatype == pcl::PCLPointField::INT64;
+    core::ExtraField e;
+    e.name = f.name;
+    e.type = real ? 'F' : sign ? 'I' : 'U';
+    e.size = static_cast<std::uint8_t>(size);
+    e.count = f.count;
+    e.bytes.reserve(n * *span);
+    cloud.extras.push_back(std::move(e));
+    extras.push_back({&f, static_cast<std::size_t>(*span)});
+  }
+
+  const bool organized = blob.height > 1;
   cloud.positions.reserve(n);
   if (rgb) cloud.colors.reserve(n);
   if (hasNormals) cloud.normals.reserve(n);
@@ -164,6 +193,10 @@ core::Result<core::Cloud> blobToCloud(const pcl::PCLPointCloud2& blob, const std
                                  (std::isfinite(c[a]) ? " (|value| > 1e8 m)" : " (not finite)"));
       cloud.positions.emplace_back(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
       ++valid;
+    }
+    for (std::size_t k = 0; k < extras.size(); ++k) {
+      const std::uint8_t* from = p + extras[k].field->offset;
+      cloud.extras[k].bytes.insert(cloud.extras[k].bytes.end(), from, from + extras[k].bytes);
     }
     if (rgb) {
       std::uint32_t packed = 0;

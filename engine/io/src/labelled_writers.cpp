@@ -150,6 +150,26 @@ core::Status writePcd(std::ostream& os, const std::string& name, const core::Clo
   if (rgb) field("rgb", "F");
   if (normals) field("normal_x", "F"), field("normal_y", "F"), field("normal_z", "F");
   if (seg) field("label", "U"), field("curvature_per_m", "F");
+  // The input's other fields follow, as they were (core::ExtraField): its labels (ground truth, say) under
+  // `input_label` beside arsurf's own, and every field it had that arsurf does not read, under its own name, or
+  // with `input_` before it where arsurf writes that name itself. One whose size does not match the cloud's (an
+  // augmented cloud's) is not written.
+  const bool inputLabels = cloud.hasLabels() && cloud.labels.size() == cloud.size();
+  if (inputLabels) field(seg ? "input_label" : "label", "U");
+  std::vector<const core::ExtraField*> extras;
+  for (const core::ExtraField& e : cloud.extras) {
+    if (e.bytes.size() != cloud.size() * e.pointBytes()) continue;
+    bool mine = false;
+    for (const char* written : {"x", "y", "z", "rgb", "normal_x", "normal_y", "normal_z", "label", "curvature_per_m",
+                                "input_label"})
+      mine = mine || e.name == written;
+    fields.append(mine ? " input_" : " ").append(e.name);
+    sizes.append(" ").append(std::to_string(e.size));
+    types.push_back(' ');
+    types.push_back(e.type);
+    counts.append(" ").append(std::to_string(e.count));
+    extras.push_back(&e);
+  }
 
   std::ostringstream header;
   header.imbue(std::locale::classic());
@@ -181,6 +201,11 @@ core::Status writePcd(std::ostream& os, const std::string& name, const core::Clo
     if (seg) {
       putLe(out, valid ? seg->labels[i] : 0u);
       putLe(out, valid ? seg->curvature[i] : std::numeric_limits<float>::quiet_NaN());
+    }
+    if (inputLabels) putLe(out, cloud.labels[i]);
+    for (const core::ExtraField* e : extras) {
+      const std::size_t b = e->pointBytes();
+      out.append(reinterpret_cast<const char*>(e->bytes.data() + i * b), b);
     }
     chunks.pass();
   }

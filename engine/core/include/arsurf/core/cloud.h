@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace arsurf::core {
@@ -20,6 +21,19 @@ struct Intrinsics {
   bool operator==(const Intrinsics&) const = default;
 };
 
+// A per-point field of the input that arsurf does not read itself (intensity, PCL's unitless curvature, a time):
+// kept byte for byte, so that the PCD export writes it back (docs/formats.md, "PCD"). `type` and `size` are PCD's
+// TYPE ('F', 'U', 'I') and SIZE (1, 2, 4, 8 bytes), `count` its COUNT; `bytes` holds size × count bytes per point,
+// in the cloud's order.
+struct ExtraField {
+  std::string name;
+  char type = 'F';
+  std::uint8_t size = 4;
+  std::uint32_t count = 1;
+  std::vector<std::uint8_t> bytes;
+  std::size_t pointBytes() const { return std::size_t{size} * count; }
+};
+
 // A point cloud in metres. Structure of arrays: every non-empty attribute has one entry per point.
 //
 // Organized clouds (height > 1, from a depth camera) keep their image layout, point (u, v) at index v * width + u;
@@ -32,6 +46,7 @@ struct Cloud {
   std::vector<Rgb> colors;                 // empty, or one per point
   std::vector<Eigen::Vector3f> normals;    // empty, or one per point (from the file; the detector computes its own)
   std::vector<std::uint32_t> labels;       // empty, or one per point (ground truth read from a file)
+  std::vector<ExtraField> extras;          // the input's other fields; a cloud made anew (augmented) has none
 
   std::optional<Intrinsics> intrinsics;    // known for RGB-D frames and built-in scenes
   std::optional<Eigen::Vector3f> viewpoint;  // the sensor's origin in the cloud frame, when known
