@@ -38,12 +38,21 @@ void exportPanel(Document& doc, Ui& ui, render::Renderer& renderer) {
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("choose the folder and the file (Ctrl+S)");
   const std::string stem = (std::filesystem::path(ui.exportFolder) / ui.exportName).string();
-  for (const char* format : {"ply", "pcd", "json", "glb", "png"}) {
-    if (format[0] != 'p' || format[1] != 'l') ImGui::SameLine();
-    const std::string label = format == std::string("png") ? "PNG view" : std::string(format);
-    if (ImGui::Button(label.c_str())) exportFile(doc, ui, renderer, stem + "." + format, false);
-    if (ImGui::IsItemHovered() && format == std::string("glb"))
-      ImGui::SetTooltip("the AR scene: the cloud, its labels and the placed models, +Y up");
+  struct Format {
+    const char* extension;
+    const char* button;
+    const char* tooltip;
+  };
+  static constexpr Format kFormats[] = {
+      {"ply", "PLY", "the labelled cloud (CloudCompare, PCL, Open3D)"},
+      {"pcd", "PCD", "the labelled cloud with every field of the input (PCL)"},
+      {"json", "JSON", "the surfaces, parameters and statistics (docs/json.md)"},
+      {"glb", "GLB", "the AR scene: the cloud, its labels and the placed models, +Y up"},
+      {"png", "PNG view", "the view as it is drawn"}};
+  for (const Format& f : kFormats) {
+    if (&f != kFormats) ImGui::SameLine();
+    if (ImGui::Button(f.button)) exportFile(doc, ui, renderer, stem + "." + f.extension, false);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", f.tooltip);
   }
   ImGui::EndDisabled();
 }
