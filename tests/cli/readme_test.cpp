@@ -86,7 +86,7 @@ TEST_F(CliTest, TheReadmesExamplesPrintWhatTheReadmeShows) {
     arsurf::test::RunOptions o;
     o.program = "/bin/sh";
     o.cwd = out_;
-    o.timeoutSeconds = 240.0;
+    o.timeoutSeconds = 600.0;  // the live walk takes minutes under the sanitizers
     const CliRun r = arsurf::test::runArsurf({"-c", "PATH='" + bin + "':\"$PATH\"; " + e.command}, log_, o);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     const std::vector<std::string> got = splitLines(r.out);
