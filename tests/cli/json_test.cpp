@@ -140,7 +140,8 @@ TEST_F(JsonTest, EveryCommandsDocumentIsValidAndNamesItsUnitsFrameAndUp) {
 // A float is written as the shortest decimal that reads back to it: the --from the user typed comes back as typed,
 // not as 0.8799999952316284.
 TEST_F(JsonTest, NumbersCarryNoFloatNoise) {
-  const CliRun r = run({"path", "builtin:room", "--from", "0.88,0.578,2.03", "--to", "-0.89,-0.015,3.10", "--json", "-"});
+  const CliRun r =
+      run({"path", "builtin:room", "--from", "0.88,0.578,2.03", "--to", "-0.89,-0.015,3.10", "--json", "-"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["from_m"].dump(), "[0.88,0.578,2.03]");

@@ -53,7 +53,8 @@ Json surfacesDocument(const DetectionInfo& info, const core::DetectParams& param
   Json surfaces = Json::array();
   for (const core::Surface& s : seg.surfaces) surfaces.push_back(surfaceJson(s));
   Json cells = Json::array();
-  for (const auto& [side, points] : seg.stats.cells) cells.push_back({{"side_m", jsonNumber(side)}, {"points", points}});
+  for (const auto& [side, points] : seg.stats.cells)
+    cells.push_back({{"side_m", jsonNumber(side)}, {"points", points}});
   Json timings = Json::object();
   for (const auto& t : seg.timings) timings[t.stage] = jsonNumber(t.ms);
   timings["total"] = jsonNumber(seg.totalMs());
