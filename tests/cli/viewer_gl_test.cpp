@@ -117,8 +117,9 @@ TEST_F(CliTest, AppScreenshotExpectMatchesItselfAndNotAnotherScene) {
 }
 
 // The keys and the double-click the Help lists, as scripted input (--keys, --double-click) types them: + and −
-// change the points by 25 % a press (three presses: × or ÷ 1.25³ = 1.953125), within 1..16 px; a double-click makes the point under
-// the mouse the orbit's pivot, the eye staying where it was; P writes the view as the next free arsurf-shot-N.png.
+// change the points by 25 % a press (three presses: × or ÷ 1.25³ = 1.953125), within 1..16 px; a double-click
+// makes the point under the mouse the orbit's pivot, the eye staying where it was; P writes the view as the next
+// free arsurf-shot-N.png.
 class ViewerKeys : public CliTest {
  protected:
   // The viewer run in out_, where relative names go.
