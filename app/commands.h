@@ -117,9 +117,6 @@ int fail(const std::string& message);
 // Prints "wrote <path>" for an output the run wrote: not for none (empty) or standard output ("-").
 void printWrote(const std::string& path);
 
-// The extension of `path` in lower case with its dot (".ply"), "" when there is none.
-std::string lowerExtension(const std::string& path);
-
 // Nothing when `path` (a labelled cloud to write) is empty or names a .ply or .pcd; else the message refusing it.
 std::optional<std::string> cloudOutputError(const std::string& path);
 

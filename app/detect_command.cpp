@@ -64,14 +64,8 @@ struct BatchItem {
 
 }  // namespace
 
-std::string lowerExtension(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 std::optional<std::string> cloudOutputError(const std::string& path) {
-  const std::string ext = lowerExtension(path);
+  const std::string ext = io::lowerExtension(path);
   if (path.empty() || ext == ".ply" || ext == ".pcd") return std::nullopt;
   return path + ": unknown output format '" + ext + "' (use .ply or .pcd)";
 }
@@ -153,7 +147,7 @@ core::Result<std::vector<BatchItem>> batchItems(const std::vector<std::string>& 
     // --intrinsics of their own).
     std::vector<std::string> found;
     for (fs::directory_iterator it(input, ec), end; !ec && it != end; it.increment(ec)) {
-      const std::string ext = lowerExtension(it->path().string());
+      const std::string ext = io::lowerExtension(it->path());
       std::error_code fileEc;
       if ((ext == ".pcd" || ext == ".ply") && fs::is_regular_file(it->path(), fileEc)) found.push_back(it->path());
     }

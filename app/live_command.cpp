@@ -79,7 +79,7 @@ int runLive(const LiveCommandOptions& o) {
   std::mutex mutex;
   std::condition_variable done;
   std::vector<io::Json> frames;
-  core::Segmentation lastFrame;  // its up and the side its normals face, for the report's frame
+  std::shared_ptr<const core::Segmentation> last;  // the newest result: its up and normals, for the report's frame
   std::vector<double> latencies, detects;
   std::uint64_t count = 0;
   std::set<std::uint32_t> keys;
@@ -97,8 +97,7 @@ int runLive(const LiveCommandOptions& o) {
     detects.push_back(f.detectMs);
     for (const auto& s : f.snapshot.result->surfaces) keys.insert(s.key);
     if (!o.json.empty()) frames.push_back(frameJson(f));
-    const core::Segmentation& seg = *f.snapshot.result;
-    lastFrame.up = seg.up, lastFrame.upSource = seg.upSource, lastFrame.normalsFace = seg.normalsFace;
+    last = f.snapshot.result;
     const auto now = std::chrono::steady_clock::now();
     if (!firstAnswer) firstAnswer = now;
     lastAnswer = now;
@@ -154,7 +153,7 @@ int runLive(const LiveCommandOptions& o) {
 
   if (!o.json.empty()) {
     io::Json j = io::jsonHeader("live", o.detect.input);
-    io::addJsonFrame(j, lastFrame.up, lastFrame.upSource, lastFrame.normalsFace);
+    io::addJsonFrame(j, last->up, last->upSource, last->normalsFace);  // count > 0 here: a frame was processed
     j["source"] = described;
     j["frames"] = frames;
     j["stats"] = {{"received", st.received},

@@ -22,7 +22,7 @@ namespace arsurf::app {
 int runPlace(const PlaceOptions& o) {
   // Every output claimed first: all are written, or (a failure anywhere) none.
   io::OutputSet outputs;
-  if (!o.out.empty() && lowerExtension(o.out) != ".glb") return fail(o.out + ": the AR scene is written as .glb");
+  if (!o.out.empty() && io::lowerExtension(o.out) != ".glb") return fail(o.out + ": the AR scene is written as .glb");
   if (auto bad = cloudOutputError(o.cloudOut)) return fail(*bad);
   for (const std::string& out : {o.out, o.cloudOut, o.screenshot, o.json})
     if (auto st = outputs.claim(out); !st) return fail(st.error().message);
@@ -117,7 +117,7 @@ int runPlace(const PlaceOptions& o) {
     j["model_pose"] = io::jsonMatrix(pose);  // model → input frame
     j["gltf_from_input"] = io::jsonMatrix(gltfFrame(*cloud, *seg, o.detect.params.describe));  // as the .glb's
     if (auto st = outputs.write(o.json, io::textWriter(io::jsonText(j))); !st) return fail(st.error().message);
-    if (o.json != "-") wrote.push_back(o.json);
+    wrote.push_back(o.json);
   }
   if (!o.screenshot.empty()) {
     // The .glb and the cloud were written above (OutputSet::write runs its writer at once): the model moves on.
@@ -129,7 +129,7 @@ int runPlace(const PlaceOptions& o) {
     wrote.push_back(o.screenshot);
   }
   if (auto st = outputs.commit(); !st) return fail(st.error().message);
-  for (const auto& w : wrote) std::printf("wrote %s\n", w.c_str());
+  for (const auto& w : wrote) printWrote(w);
   return 0;
 }
 

@@ -1,6 +1,7 @@
 // No command: the viewer, on INPUT or the built-in room (the AR demo), in a window or, for --screenshot, off screen.
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -59,21 +60,23 @@ cli::Command cli::addViewerCommand(CLI::App& app) {
             if (st->offscreen && shot.path.empty()) return usage("--offscreen needs --screenshot PNG");
             if (auto bad = expectError(st->expect, shot.path)) return usage(*bad);
             if (!st->expect.golden.empty() && shot.path.empty()) return usage("--expect needs --screenshot PNG");
-            for (const auto& c : st->clicks) {
-              const auto xy = core::parseNumbers(c, 2);
-              if (!xy) return usage("--click takes X,Y in window pixels, got '" + c + "'");
-              shot.clicks.emplace_back(static_cast<float>((*xy)[0]), static_cast<float>((*xy)[1]));
-            }
+            // --click and --double-click: X,Y window pixels each; the option's message for the first that is not.
+            auto pixels = [](const std::vector<std::string>& texts, const char* option,
+                             std::vector<std::pair<float, float>>& into) -> std::optional<std::string> {
+              for (const auto& c : texts) {
+                const auto xy = core::parseNumbers(c, 2);
+                if (!xy) return std::string(option) + " takes X,Y in window pixels, got '" + c + "'";
+                into.emplace_back(static_cast<float>((*xy)[0]), static_cast<float>((*xy)[1]));
+              }
+              return std::nullopt;
+            };
+            if (auto bad = pixels(st->clicks, "--click", shot.clicks)) return usage(*bad);
             for (const auto& d : st->drags) {
               const auto v = core::parseNumbers(d, 4);
               if (!v) return usage("--shift-drag takes X0,Y0,X1,Y1 in window pixels, got '" + d + "'");
               shot.shiftDrags.push_back({float((*v)[0]), float((*v)[1]), float((*v)[2]), float((*v)[3])});
             }
-            for (const auto& c : st->doubleClicks) {
-              const auto xy = core::parseNumbers(c, 2);
-              if (!xy) return usage("--double-click takes X,Y in window pixels, got '" + c + "'");
-              shot.doubleClicks.emplace_back(static_cast<float>((*xy)[0]), static_cast<float>((*xy)[1]));
-            }
+            if (auto bad = pixels(st->doubleClicks, "--double-click", shot.doubleClicks)) return usage(*bad);
             if (shot.keys.size() > 256) return usage("--keys takes at most 256 keys");
             // "\n" (backslash, n) is Enter and "\e" Esc, as a shell passes them.
             for (const auto& [from, to] : {std::pair{"\\n", "\n"}, std::pair{"\\e", "\x1b"}})

@@ -2,34 +2,23 @@
 #include "file_chooser.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
+
+#include "arsurf/io/cloud_io.h"
 
 namespace arsurf::app {
 namespace fs = std::filesystem;
-namespace {
-
-std::string lowerExtension(std::string_view name) {
-  const std::size_t dot = name.rfind('.');
-  if (dot == std::string_view::npos || dot == 0) return {};
-  std::string ext(name.substr(dot + 1));
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
-}  // namespace
-
 std::string exportFormat(std::string_view fileName) {
-  const std::string ext = lowerExtension(fileName);
-  for (const char* f : {"ply", "pcd", "json", "glb", "png"})
-    if (ext == f) return ext;
+  const std::string ext = io::lowerExtension(fileName);
+  for (const char* f : {".ply", ".pcd", ".json", ".glb", ".png"})
+    if (ext == f) return ext.substr(1);
   return {};
 }
 
 bool FileChooser::takes(Purpose purpose, std::string_view fileName) {
   if (purpose == Purpose::Save) return !exportFormat(fileName).empty();
-  const std::string ext = lowerExtension(fileName);
-  for (const char* f : {"pcd", "ply", "png", "tif", "tiff", "pgm"})
+  const std::string ext = io::lowerExtension(fileName);
+  for (const char* f : {".pcd", ".ply", ".png", ".tif", ".tiff", ".pgm"})
     if (ext == f) return true;
   return false;
 }

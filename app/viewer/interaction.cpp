@@ -4,7 +4,6 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "arsurf/ar/spots.h"
@@ -149,14 +148,8 @@ void handleKeys(Document& doc, Ui& ui) {
   if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) doc.stepHistory(true);
   // Ctrl+O and Ctrl+S: Dear ImGui 1.86 names no O or S key, and a Ctrl+letter types no character; the platform
   // layers' key codes for letters are their upper-case ASCII codes (GLFW_KEY_O is 'O'), which is what is asked.
-  if (io.KeyCtrl && ImGui::IsKeyPressed('O')) {
-    ui.chooser.start(FileChooser::Purpose::Open, ui.exportFolder);
-    ui.chooserName[0] = '\0';
-  }
-  if (io.KeyCtrl && ImGui::IsKeyPressed('S') && doc.hasScene()) {
-    ui.chooser.start(FileChooser::Purpose::Save, ui.exportFolder);
-    std::snprintf(ui.chooserName, sizeof ui.chooserName, "%s.ply", ui.exportName);
-  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed('O')) ui.startOpening();
+  if (io.KeyCtrl && ImGui::IsKeyPressed('S') && doc.hasScene()) ui.startSaving();
   if (io.WantCaptureKeyboard) return;
   const core::Cloud* cloud = doc.scene().cloud.get();
   render::ViewOptions& view = ui.view;

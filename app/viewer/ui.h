@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "arsurf/core/cloud.h"
@@ -55,6 +56,17 @@ struct Ui {
   char exportName[256] = "arsurf-scene";    // the Export panel's buttons add the extension
   std::string confirmReplace;               // a file the user is asked about replacing; empty: no question
   bool shotWanted = false;                  // P: write the view as the next free arsurf-shot-N.png
+
+  // The file dialog, to open a file (Ctrl+O) or to export (Ctrl+S, "Save as..."), on the exports' folder; saving
+  // starts from the Export panel's name as a .ply.
+  void startOpening() {
+    chooser.start(FileChooser::Purpose::Open, exportFolder);
+    chooserName[0] = '\0';
+  }
+  void startSaving() {
+    chooser.start(FileChooser::Purpose::Save, exportFolder);
+    std::snprintf(chooserName, sizeof chooserName, "%s.ply", exportName);
+  }
 
   // The fitted view of the whole cloud (F).
   void fitCamera(const core::Cloud& cloud) {

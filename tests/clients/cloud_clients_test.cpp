@@ -53,6 +53,16 @@ fs::path detectRoom(const fs::path& dir) {
   return ply;
 }
 
+// Detects the room into dir/room.pcd and has PCL's pcl_pcd2ply convert it to dir/pcl.ply.
+void pclPlyOfDetectedRoom(const fs::path& dir) {
+  const CliRun detect = runArsurf({"detect", kRoom, "-o", (dir / "room.pcd").string()}, dir / "logs");
+  ASSERT_EQ(detect.exitCode, 0) << detect.err;
+  RunOptions o;
+  o.program = ARSURF_PCL_PCD2PLY;
+  const CliRun conv = runArsurf({(dir / "room.pcd").string(), (dir / "pcl.ply").string()}, dir / "logs", o);
+  ASSERT_EQ(conv.exitCode, 0) << conv.out << conv.err;
+}
+
 // CloudCompare 2.11 loads properties named scalar_* as scalar fields and skips the rest: the label and the
 // curvature must arrive as "label" and "curvature_per_m", point for point.
 TEST(CloudClients, CloudCompareLoadsTheLabelAndCurvatureAsScalarFields) {
@@ -125,12 +135,7 @@ TEST(CloudClients, PclsOrganizedPlyIsReadOnItsGridWithoutPclsWarnings) {
     GTEST_SKIP() << "pcl_pcd2ply (Debian's pcl-tools, installed by scripts/install-deps) was not found when the tests "
                     "were configured";
   const fs::path dir = scratchDir("clients-pcl-camera");
-  const CliRun detect = runArsurf({"detect", kRoom, "-o", (dir / "room.pcd").string()}, dir / "logs");
-  ASSERT_EQ(detect.exitCode, 0) << detect.err;
-  RunOptions o;
-  o.program = ARSURF_PCL_PCD2PLY;
-  const CliRun conv = runArsurf({(dir / "room.pcd").string(), (dir / "pcl.ply").string()}, dir / "logs", o);
-  ASSERT_EQ(conv.exitCode, 0) << conv.out << conv.err;
+  ASSERT_NO_FATAL_FAILURE(pclPlyOfDetectedRoom(dir));
   ASSERT_TRUE(readAll(dir / "pcl.ply").find("element camera 1") != std::string::npos) << "PCL wrote its camera";
   const CliRun back = runArsurf({"detect", (dir / "pcl.ply").string()}, dir / "logs");
   EXPECT_EQ(back.exitCode, 0) << back.err;
@@ -145,12 +150,7 @@ TEST(CloudClients, PclCarriesTheInputsFieldsThroughThePcd) {
     GTEST_SKIP() << "pcl_pcd2ply (Debian's pcl-tools, installed by scripts/install-deps) was not found when the tests "
                     "were configured";
   const fs::path dir = scratchDir("clients-pcl-fields");
-  const CliRun detect = runArsurf({"detect", kRoom, "-o", (dir / "room.pcd").string()}, dir / "logs");
-  ASSERT_EQ(detect.exitCode, 0) << detect.err;
-  RunOptions o;
-  o.program = ARSURF_PCL_PCD2PLY;
-  const CliRun conv = runArsurf({(dir / "room.pcd").string(), (dir / "pcl.ply").string()}, dir / "logs", o);
-  ASSERT_EQ(conv.exitCode, 0) << conv.out << conv.err;
+  ASSERT_NO_FATAL_FAILURE(pclPlyOfDetectedRoom(dir));
   const std::string ply = readAll(dir / "pcl.ply");
   EXPECT_NE(ply.find("property uint input_label\n"), std::string::npos) << ply.substr(0, 600);
   // The input_label of every valid point, as a reader finds it among the fields it does not know.

@@ -32,10 +32,7 @@ void exportPanel(Document& doc, Ui& ui, render::Renderer& renderer) {
   ImGui::InputText("##name", ui.exportName, sizeof ui.exportName);
   ImGui::SameLine();
   ImGui::BeginDisabled(!doc.hasScene());
-  if (ImGui::Button("Save as...")) {
-    ui.chooser.start(FileChooser::Purpose::Save, ui.exportFolder);
-    std::snprintf(ui.chooserName, sizeof ui.chooserName, "%s.ply", ui.exportName);
-  }
+  if (ImGui::Button("Save as...")) ui.startSaving();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("choose the folder and the file (Ctrl+S)");
   const std::string stem = (std::filesystem::path(ui.exportFolder) / ui.exportName).string();
   struct Format {

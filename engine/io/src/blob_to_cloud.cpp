@@ -130,11 +130,7 @@ core::Result<core::Cloud> blobToCloud(const pcl::PCLPointCloud2& blob, const std
 
   // The other fields, kept byte for byte (core::ExtraField): not the ones read above, not PCL's padding ("_"),
   // each once, and only those that lie inside the point.
-  struct Extra {
-    const pcl::PCLPointField* field;
-    std::size_t bytes;
-  };
-  std::vector<Extra> extras;
+  std::vector<std::uint32_t> extraOffset;  // in the point, of cloud.extras[k]
   core::Cloud cloud;
   for (const auto& f : blob.fields) {
     static constexpr const char* kRead[] = {"x", "y", "z", "rgb", "rgba", "normal_x", "normal_y", "normal_z", "label"};
@@ -154,7 +150,7 @@ core::Result<core::Cloud> blobToCloud(const pcl::PCLPointCloud2& blob, const std
     e.count = f.count;
     e.bytes.reserve(n * *span);
     cloud.extras.push_back(std::move(e));
-    extras.push_back({&f, static_cast<std::size_t>(*span)});
+    extraOffset.push_back(f.offset);
   }
 
   const bool organized = blob.height > 1;
@@ -194,9 +190,10 @@ core::Result<core::Cloud> blobToCloud(const pcl::PCLPointCloud2& blob, const std
       cloud.positions.emplace_back(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
       ++valid;
     }
-    for (std::size_t k = 0; k < extras.size(); ++k) {
-      const std::uint8_t* from = p + extras[k].field->offset;
-      cloud.extras[k].bytes.insert(cloud.extras[k].bytes.end(), from, from + extras[k].bytes);
+    for (std::size_t k = 0; k < cloud.extras.size(); ++k) {
+      core::ExtraField& e = cloud.extras[k];
+      const std::uint8_t* from = p + extraOffset[k];
+      e.bytes.insert(e.bytes.end(), from, from + e.pointBytes());
     }
     if (rgb) {
       std::uint32_t packed = 0;

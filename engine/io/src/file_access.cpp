@@ -168,15 +168,15 @@ core::Result<fs::path> confinedPath(const fs::path& folder, std::string_view rel
   return resolved;
 }
 
-std::string lowerExtension(const fs::path& path) {
+}  // namespace arsurf::io::detail
+
+namespace arsurf::io {
+
+std::string lowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
-
-}  // namespace arsurf::io::detail
-
-namespace arsurf::io {
 
 core::Result<std::string> readTextFile(const std::filesystem::path& path, std::uint64_t maxBytes) {
   return detail::readWholeFile(path, maxBytes);

@@ -9,6 +9,7 @@
 
 #include "arsurf/core/limits.h"
 #include "arsurf/core/result.h"
+#include "arsurf/io/cloud_io.h"
 
 namespace arsurf::io::detail {
 
@@ -71,7 +72,6 @@ core::Result<std::filesystem::path> confinedPath(const std::filesystem::path& fo
 // names checked when it is read, each resolved with confinedPath when it is used.
 core::Status checkConfinedName(std::string_view relative, const std::string& what);
 
-// The extension in lower case with its dot (".pcd"), "" when there is none.
-std::string lowerExtension(const std::filesystem::path& path);
+using io::lowerExtension;  // cloud_io.h
 
 }  // namespace arsurf::io::detail

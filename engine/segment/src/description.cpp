@@ -200,30 +200,33 @@ std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::
   return k;
 }
 
-Eigen::Vector3f upDirection(const core::Cloud& cloud, const core::DescribeParams& params) {
-  if (params.up) return params.up->normalized();
-  if (cloud.up) return cloud.up->normalized();
-  if (cloud.sensorOrigin()) return -Eigen::Vector3f::UnitY();
-  return Eigen::Vector3f::UnitZ();
-}
-
-std::string_view upSource(const core::Cloud& cloud, const core::DescribeParams& params) {
-  if (params.up) return "parameter";
-  if (cloud.up) return "cloud";
-  if (cloud.sensorOrigin()) return "sensor";
-  return "default";
-}
-
 namespace {
+
+// upDirection's choice and which one it was, in the JSON's words (docs/json.md).
+struct UpChoice {
+  Eigen::Vector3f direction;
+  std::string_view source;
+};
+UpChoice chooseUp(const core::Cloud& cloud, const core::DescribeParams& params) {
+  if (params.up) return {params.up->normalized(), "parameter"};
+  if (cloud.up) return {cloud.up->normalized(), "cloud"};
+  if (cloud.sensorOrigin()) return {-Eigen::Vector3f::UnitY(), "sensor"};
+  return {Eigen::Vector3f::UnitZ(), "default"};
+}
 
 // The up, its source and what the normals face, as the description used them (Segmentation::up).
 void recordFrame(const core::Cloud& cloud, const core::DescribeParams& params, core::Segmentation& out) {
-  out.up = upDirection(cloud, params);
-  out.upSource = upSource(cloud, params);
+  const UpChoice up = chooseUp(cloud, params);
+  out.up = up.direction;
+  out.upSource = up.source;
   out.normalsFace = cloud.sensorOrigin() ? "sensor" : "centre";
 }
 
 }  // namespace
+
+Eigen::Vector3f upDirection(const core::Cloud& cloud, const core::DescribeParams& params) {
+  return chooseUp(cloud, params).direction;
+}
 
 void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const RefinementResult& refined,
                       const core::DescribeParams& params, core::Segmentation& out) {

@@ -15,6 +15,10 @@
 
 namespace arsurf::io {
 
+// The extension of `path` in lower case with its dot (".pcd"), "" when there is none (".ply" alone is a name):
+// what the readers, the writers and the command line dispatch on.
+std::string lowerExtension(const std::filesystem::path& path);
+
 // How to turn a depth image into a cloud. Whatever is not given is looked for beside the depth file (PCL grabber
 // layout: NAME_depth.tiff, NAME_rgb.tiff, NAME_intrinsics.xml), else the defaults below are used.
 struct RgbdOptions {

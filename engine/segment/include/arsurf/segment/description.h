@@ -18,8 +18,6 @@ std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::
 // "Up" for orientations: the parameter, else the cloud's own, else the sensor's −y for camera clouds, else +z
 // (prebuilt models and scans are usually z-up).
 Eigen::Vector3f upDirection(const core::Cloud& cloud, const core::DescribeParams& params);
-// Which of those upDirection took: "parameter", "cloud", "sensor" or "default".
-std::string_view upSource(const core::Cloud& cloud, const core::DescribeParams& params);
 
 // Fills labels, curvature and surfaces of a Segmentation (not its stats or timings).
 void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const RefinementResult& refined,
