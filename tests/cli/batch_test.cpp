@@ -80,6 +80,13 @@ TEST_F(CliTest, ABatchRefusesOutputsThatWouldOverwriteEachOtherAndOneInputsOptio
   EXPECT_EQ(twoOutputs.exitCode, 2);
   EXPECT_TRUE(contains(twoOutputs.err, "--out-dir")) << twoOutputs.err;
 
+  // An --out-dir that is a file: refused by name, the file left as it was.
+  writeFile(out_ / "taken", "mine");
+  const CliRun file = run({"detect", kRoomInput, "--out-dir", (out_ / "taken").string()});
+  EXPECT_EQ(file.exitCode, 1);
+  EXPECT_TRUE(contains(file.err, (out_ / "taken").string() + ": the output folder cannot be made")) << file.err;
+  EXPECT_EQ(readAll(out_ / "taken"), "mine");
+
   fs::create_directories(in_ / "empty");
   const CliRun empty = run({"detect", (in_ / "empty").string(), "--out-dir", results.string()});
   EXPECT_EQ(empty.exitCode, 1);

@@ -76,6 +76,19 @@ TEST_F(CliTest, RenderExpectComparesWithAGoldenAndSaysWhereItDiffers) {
   EXPECT_EQ(smaller.exitCode, 4);
   EXPECT_TRUE(contains(smaller.err, "is 150x120 but")) << smaller.err;
 
+  // A golden that is no picture (a folder, a text file named .png) is an error naming it; nothing else is written.
+  fs::remove(out_ / "room.expected.png");
+  fs::remove(out_ / "room.diff.png");
+  writeFile(in_ / "notes.png", "not a picture");
+  for (const fs::path& bad : {in_, in_ / "notes.png"}) {
+    const CliRun r = run({"render", kRoomInput, "--width", "160", "--height", "120", "--out", png.string(),
+                          "--expect", bad.string()});
+    EXPECT_EQ(r.exitCode, 1) << bad;
+    EXPECT_TRUE(contains(r.err, "arsurf: error: " + bad.string())) << r.err;
+    EXPECT_EQ(listFolder(out_), (std::set<std::string>{"room.png"}));
+  }
+  EXPECT_EQ(readAll(in_ / "notes.png"), "not a picture");
+
   EXPECT_EQ(run({"render", kRoomInput, "--out", png.string(), "--update"}).exitCode, 2);
   EXPECT_EQ(with({"--channel-tolerance", "300"}).exitCode, 2);
   EXPECT_EQ(with({"--pixel-budget", "-1"}).exitCode, 2);

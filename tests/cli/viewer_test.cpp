@@ -24,6 +24,12 @@ TEST_F(CliTest, ViewerOptionsOutOfRangeAreUsageErrors) {
   EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--frames", "0"}).exitCode, 2);
   EXPECT_EQ(run({"--offscreen"}).exitCode, 2);
   EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--width", "10"}).exitCode, 2);
+  // The scripted input: keys past 256, a double-click that is no X,Y, either without a screenshot.
+  EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--keys", std::string(300, '+')}).exitCode, 2);
+  EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--double-click", "nan,1"}).exitCode, 2);
+  EXPECT_EQ(run({"--screenshot", (out_ / "a.png").string(), "--double-click", "12"}).exitCode, 2);
+  EXPECT_EQ(run({"--keys", "p"}).exitCode, 2);
+  EXPECT_EQ(run({"--expect", (out_ / "g.png").string()}).exitCode, 2);
   EXPECT_FALSE(fs::exists(out_ / "a.png"));
 }
 
