@@ -8,18 +8,16 @@
 #include <vector>
 
 #include "arsurf/core/cloud.h"
-#include "arsurf/core/params.h"
 #include "arsurf/core/segmentation.h"
 #include "arsurf/io/gltf_writer.h"
 
 namespace arsurf::app {
 
 // The cloud's frame → glTF's world for this detection: +Y along its floor (the largest plane facing up), else along
-// segment::upDirection; the floor at y = 0.
-Eigen::Matrix4f gltfFrame(const core::Cloud& cloud, const core::Segmentation& seg, const core::DescribeParams& params);
+// the description's up (Segmentation::up); the floor at y = 0.
+Eigen::Matrix4f gltfFrame(const core::Segmentation& seg);
 
 // The scene to write; `cloud`, `seg` and the models must outlive the write.
-io::GlbScene arScene(const core::Cloud& cloud, const core::Segmentation& seg, const core::DescribeParams& params,
-                     std::vector<io::PlacedModel> models);
+io::GlbScene arScene(const core::Cloud& cloud, const core::Segmentation& seg, std::vector<io::PlacedModel> models);
 
 }  // namespace arsurf::app

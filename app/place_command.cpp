@@ -42,7 +42,7 @@ int runPlace(const PlaceOptions& o) {
 
   std::uint32_t id = 0;
   if (o.surface == "largest-horizontal") {
-    id = ar::largestHorizontalSurface(*seg, segment::upDirection(*cloud, o.detect.params.describe));
+    id = ar::largestHorizontalSurface(*seg, seg->up);
     if (id == 0) return fail(o.detect.input + ": no horizontal surface facing up to place on; give --surface ID");
   } else {
     const auto v = core::parseNumbers(o.surface, 1);
@@ -67,7 +67,7 @@ int runPlace(const PlaceOptions& o) {
 
   const Eigen::Matrix4f pose = ar::modelPose(*model, p, o.heightM, o.yawDeg);
   std::vector<std::string> wrote;
-  const io::GlbScene glb = arScene(*cloud, *seg, o.detect.params.describe, {{&model.value(), pose}});
+  const io::GlbScene glb = arScene(*cloud, *seg, {{&model.value(), pose}});
   if (!o.out.empty()) {
     if (auto st = outputs.write(o.out, io::glbWriter(glb)); !st) return fail(st.error().message);
     wrote.push_back(o.out + " (the cloud with its labels and the placed model, +Y up)");
@@ -115,7 +115,7 @@ int runPlace(const PlaceOptions& o) {
     j["rms_m"] = io::jsonNumber(p.rmsM);
     j["local_fit"] = p.local;
     j["model_pose"] = io::jsonMatrix(pose);  // model → input frame
-    j["gltf_from_input"] = io::jsonMatrix(gltfFrame(*cloud, *seg, o.detect.params.describe));  // as the .glb's
+    j["gltf_from_input"] = io::jsonMatrix(gltfFrame(*seg));  // as the .glb's
     if (auto st = outputs.write(o.json, io::textWriter(io::jsonText(j))); !st) return fail(st.error().message);
     wrote.push_back(o.json);
   }

@@ -382,7 +382,7 @@ void Document::placeDemo(const Eigen::Vector3f& eye, const Eigen::Vector3f& targ
   const core::Segmentation& seg = *scene_.segmentation;
   const core::Cloud& cloud = *scene_.cloud;
   const std::uint32_t floor =
-      ar::largestHorizontalSurface(seg, segment::upDirection(cloud, shown_.request.params.describe));
+      ar::largestHorizontalSurface(seg, seg.up);
   const std::uint32_t raised = ar::largestRaisedSurface(seg, floor);
   const Eigen::Vector3f ahead = (target - eye).normalized();
   auto stand = [&](std::uint32_t id, const char* what, float heightM, float yawDeg) {
@@ -529,8 +529,7 @@ core::Status Document::exportTo(const std::string& file, bool overwrite) {
     std::vector<io::PlacedModel> models;
     for (const PlacedModel& p : placed_)
       models.push_back({p.model.get(), ar::modelPose(*p.model, p.placement, p.heightM, p.yawDeg)});
-    st = io::writeGlb(file, arScene(*scene_.cloud, *scene_.segmentation, shown_.request.params.describe,
-                                    std::move(models)));
+    st = io::writeGlb(file, arScene(*scene_.cloud, *scene_.segmentation, std::move(models)));
   } else {
     st = core::makeError(file + ": the scene is exported as .ply, .pcd, .json or .glb (the view as .png)");
   }

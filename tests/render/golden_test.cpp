@@ -182,7 +182,7 @@ TEST(DataGolden, PlacedModelOnARealTableMatchesGolden) {
   auto cloud = std::make_shared<const core::Cloud>(std::move(loaded.value()));
   auto seg = segment::detectSurfaces(*cloud, core::DetectParams{});
   ASSERT_TRUE(seg.ok());
-  const std::uint32_t table = ar::largestHorizontalSurface(seg.value(), segment::upDirection(*cloud, {}));
+  const std::uint32_t table = ar::largestHorizontalSurface(seg.value(), seg.value().up);
   ASSERT_EQ(table, 1u) << "the table is the largest plane facing up";
   auto placed = ar::placeOnSurface(*cloud, seg.value(), table, Eigen::Vector3f(0.15f, 0.203f, 0.75f),
                                    Eigen::Vector3f::Zero());

@@ -2,6 +2,7 @@
 // redo) and the table of surfaces (click a row to select it, Ctrl+click for more).
 #include "panels.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -55,10 +56,11 @@ void editTools(Document& doc, Ui& ui) {
   ImGui::SameLine();
   ImGui::BeginDisabled(!some);
   ImGui::SetNextItemWidth(-1);
-  static const char* kKinds[] = {"kind...", "floor", "wall", "table", "other"};
+  // Entries 1-6 are SurfaceKind's Floor..Other, in its order; the last hands the kind back to the rules.
+  static const char* kKinds[] = {"kind...", "floor", "wall", "ceiling", "table", "seat", "other", "as the rules say"};
   int kind = 0;
-  if (ImGui::Combo("##kind", &kind, kKinds, 5) && kind > 0)
-    (void)doc.edit({Op::SetKind, selection, {}, static_cast<core::SurfaceKind>(kind)});
+  if (ImGui::Combo("##kind", &kind, kKinds, 8) && kind > 0)
+    (void)doc.edit({Op::SetKind, selection, {}, kind == 7 ? core::SurfaceKind::Unset : core::SurfaceKind(kind)});
   ImGui::EndDisabled();
 
   historyButton(doc, false);
@@ -66,6 +68,30 @@ void editTools(Document& doc, Ui& ui) {
   historyButton(doc, true);
   ImGui::SameLine();
   ImGui::TextDisabled("%zu edits", doc.history().current().edits.size());
+}
+
+// A primitive's parameters, one line each, for the shape column's tooltip.
+std::string shapeDetails(const core::Primitive& p) {
+  char b[256];
+  switch (p.shape) {
+    case core::Shape::Sphere:
+      std::snprintf(b, sizeof b, "sphere: radius %.1f cm, centre %s m", 100.0 * double(p.radius),
+                    core::formatVector(p.center).c_str());
+      break;
+    case core::Shape::Cylinder:
+      std::snprintf(b, sizeof b, "cylinder: radius %.1f cm, %.0f cm long, over %.0f deg\naxis %s", 100.0 * double(p.radius),
+                    100.0 * double(p.axialMax - p.axialMin), double(p.angleMaxDeg - p.angleMinDeg),
+                    core::formatVector(p.axis).c_str());
+      break;
+    case core::Shape::Cone:
+      std::snprintf(b, sizeof b, "cone: half-angle %.1f deg, %.0f-%.0f cm from the apex\naxis %s",
+                    double(p.halfAngleDeg), 100.0 * double(p.axialMin), 100.0 * double(p.axialMax),
+                    core::formatVector(p.axis).c_str());
+      break;
+    default: std::snprintf(b, sizeof b, "no sphere, cylinder or cone fits it within its noise"); break;
+  }
+  return std::string(b) + "\nfit: rms " + std::to_string(int(std::lround(1000.0 * double(p.rms)))) + " mm, " +
+         std::to_string(int(std::lround(100.0 * double(p.inlierShare)))) + " % of its points within 3 sigma";
 }
 
 }  // namespace
@@ -85,7 +111,7 @@ void surfacesPanel(Document& doc, Ui& ui) {
                                 ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("surfaces", 8, flags, ImVec2(0, 240))) return;
   ImGui::TableSetupScrollFreeze(1, 1);
-  for (const char* h : {"id", "type", "points", "m²", "1/m", "orientation", "normal", "kind"})
+  for (const char* h : {"id", "shape", "points", "m²", "1/m", "orientation", "normal", "kind"})
     ImGui::TableSetupColumn(h);
   ImGui::TableHeadersRow();
   for (const auto& s : seg->surfaces) {
@@ -102,8 +128,10 @@ void surfacesPanel(Document& doc, Ui& ui) {
       ImGui::SetTooltip("centroid %s m\nrms %.1f mm against a noise sigma of %.1f mm, %u supervoxels",
                         core::formatVector(s.centroid).c_str(), double(s.rms) * 1000.0, double(s.noiseSigma) * 1000.0,
                         s.supervoxelCount);
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(std::string(core::toString(s.type)).c_str());
+    ImGui::TableNextColumn();  // a plane, or the primitive a curved surface was fitted as
+    ImGui::TextUnformatted(std::string(core::toString(s.primitive.shape)).c_str());
+    if (s.primitive.shape != core::Shape::Plane && ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s", shapeDetails(s.primitive).c_str());
     ImGui::TableNextColumn();
     ImGui::Text("%u", s.pointCount);
     ImGui::TableNextColumn();
@@ -115,7 +143,10 @@ void surfacesPanel(Document& doc, Ui& ui) {
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(core::formatVector(s.normal).c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(std::string(core::toString(s.kind)).c_str());
+    if (s.kindByUser)
+      ImGui::Text("%s (yours)", std::string(core::toString(s.kind)).c_str());
+    else if (s.kind != core::SurfaceKind::Unset)
+      ImGui::Text("%s %.0f%%", std::string(core::toString(s.kind)).c_str(), 100.0 * double(s.kindConfidence));
   }
   ImGui::EndTable();
 }

@@ -20,10 +20,23 @@ std::string_view toString(SurfaceKind k) {
     case SurfaceKind::Unset: return "";
     case SurfaceKind::Floor: return "floor";
     case SurfaceKind::Wall: return "wall";
+    case SurfaceKind::Ceiling: return "ceiling";
     case SurfaceKind::Table: return "table";
+    case SurfaceKind::Seat: return "seat";
     case SurfaceKind::Other: return "other";
   }
   return "";
+}
+
+std::string_view toString(Shape s) {
+  switch (s) {
+    case Shape::Plane: return "plane";
+    case Shape::Sphere: return "sphere";
+    case Shape::Cylinder: return "cylinder";
+    case Shape::Cone: return "cone";
+    case Shape::FreeForm: return "free-form";
+  }
+  return "free-form";
 }
 
 }  // namespace arsurf::core

@@ -28,6 +28,36 @@ Json paramsJson(const core::DetectParams& p) {
   return out;
 }
 
+// A curved surface's primitive (docs/json.md): its shape, the parameters of that shape and the fit.
+Json primitiveJson(const core::Primitive& p) {
+  Json j = {{"shape", core::toString(p.shape)}};
+  switch (p.shape) {
+    case core::Shape::Sphere:
+      j["center_m"] = jsonVector(p.center);
+      j["radius_m"] = jsonNumber(p.radius);
+      break;
+    case core::Shape::Cylinder:
+      j["center_m"] = jsonVector(p.center);
+      j["axis"] = jsonVector(p.axis);
+      j["radius_m"] = jsonNumber(p.radius);
+      j["height_m"] = jsonNumber(p.axialMax - p.axialMin);
+      j["reference"] = jsonVector(p.reference);
+      j["angle_range_deg"] = {jsonNumber(p.angleMinDeg), jsonNumber(p.angleMaxDeg)};
+      break;
+    case core::Shape::Cone:
+      j["apex_m"] = jsonVector(p.center);
+      j["axis"] = jsonVector(p.axis);
+      j["half_angle_deg"] = jsonNumber(p.halfAngleDeg);
+      j["axial_range_m"] = {jsonNumber(p.axialMin), jsonNumber(p.axialMax)};
+      break;
+    case core::Shape::Plane:
+    case core::Shape::FreeForm: break;
+  }
+  j["rms_m"] = jsonNumber(p.rms);
+  j["inlier_share"] = jsonNumber(p.inlierShare);
+  return j;
+}
+
 }  // namespace
 
 Json surfaceJson(const core::Surface& s) {
@@ -45,7 +75,12 @@ Json surfaceJson(const core::Surface& s) {
             {"area_m2", jsonNumber(s.area)},
             {"extent_m", jsonVector(s.extent)},
             {"orientation", core::toString(s.orientation)}};
-  if (s.kind != core::SurfaceKind::Unset) j["kind"] = core::toString(s.kind);  // set by a user in the viewer
+  if (!plane) j["primitive"] = primitiveJson(s.primitive);
+  if (s.kind != core::SurfaceKind::Unset) {  // set by the description's rules, or by a user in the viewer
+    j["kind"] = core::toString(s.kind);
+    j["kind_confidence"] = jsonNumber(s.kindConfidence);
+    j["kind_source"] = s.kindByUser ? "user" : "rules";
+  }
   return j;
 }
 

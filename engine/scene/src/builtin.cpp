@@ -74,6 +74,7 @@ std::vector<SceneInfo> builtinScenes() {
       {"clutter", "a cluttered table top from 1.1 m: books (one on another), a flat box, a plate, a bowl, a can"},
       {"occluded", "a back wall ('wall-split') cut into a left and a right part by a pillar in front of it; floor"},
       {"twins", "two equal boxes and a cylinder on a floor, their tops separate surfaces in one plane"},
+      {"shapes", "a ball, a traffic cone, a drum lying on its side and a box on a floor, before a wall"},
       {"sphere", "one sphere (radius key, default 0.25 m) 1.7 m away, in front of a wall"},
       {"cylinder", "one upright cylinder (radius key, default 0.15 m) 1.7 m away, in front of a wall"},
   };
@@ -110,6 +111,8 @@ core::Result<BuiltinScene> makeBuiltin(std::string_view specText) {
     world = makeOccludedWorld(seed);
   } else if (name == "twins") {
     world = makeTwinsWorld(seed);
+  } else if (name == "shapes") {
+    world = makeShapesWorld(seed);
   } else {
     auto radius = spec.getDouble("radius", name == "sphere" ? 0.25 : 0.15, kMinRadius, kMaxRadius);
     if (!radius) return radius.error();

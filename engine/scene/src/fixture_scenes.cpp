@@ -1,5 +1,5 @@
-// The test-fixture scenes: "occluded" (a wall split by a pillar), "twins" (separate tops in one plane), "sphere"
-// and "cylinder" (one curved object).
+// The test-fixture scenes: "occluded" (a wall split by a pillar), "twins" (separate tops in one plane), "shapes"
+// (one of each primitive), "sphere" and "cylinder" (one curved object).
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -84,6 +84,56 @@ World makeTwinsWorld(std::uint64_t seed) {
   assert(ballInView(w, tube + Eigen::Vector3d(0, 0, 0.5 * height), std::hypot(tubeRadius, 0.5 * height)) &&
          "twins: the cylinder out of view");
   (void)boxReach;
+  return w;
+}
+
+World makeShapesWorld(std::uint64_t seed) {
+  core::Rng rng(streamSeed(seed, 1));
+  const auto jitter = [&rng](double a) { return rng.uniform(-a, a); };
+  World w;
+  placeFacingCamera(w, rng, 3.4, 1.4, 30.0);
+  w.lightPosition = {0.3, 2.6, 2.6};
+
+  const int floorMat = w.addMaterial({Pattern::FloorTiles, {206, 199, 188}, 0.0f});
+  const int wallMat = w.addMaterial({Pattern::WallPaint, {226, 228, 220}, 0.0f});
+  const int ballMat = w.addMaterial({Pattern::Plain, {246, 172, 38}, 0.35f});
+  const int coneMat = w.addMaterial({Pattern::Plain, {236, 96, 32}, 0.2f});
+  const int tubeMat = w.addMaterial({Pattern::Plain, {46, 100, 198}, 0.25f});
+  const int boxMat = w.addMaterial({Pattern::Plain, {198, 54, 46}, 0.06f});
+
+  const int floor = addQuad(w, {-5, 0, 0}, {10, 0, 0}, {0, 7, 0}, floorMat);
+  w.shapes[static_cast<std::size_t>(floor)].parts[0].surface = w.addPlaneSurface("floor", {0, 0, 1}, {0, 0, 0});
+  addBackWall(w, "wall", 5.0, 2.8, wallMat);
+
+  // From left to right, 1.5 to 2 m from the camera: a ball resting on the floor, a traffic cone, a drum lying on
+  // its side (its axis turned 20-40° from the image's rows, so that both the side and an end are seen) and a box.
+  const double ballRadius = 0.2 + jitter(0.02);
+  const Eigen::Vector3d ball{-0.95 + jitter(0.03), 1.5 + jitter(0.05), ballRadius};
+  addCurvedSurface(w, addSphere(w, ball, ballRadius, ballMat), "sphere");
+
+  const double coneRadius = 0.17 + jitter(0.015), coneHeight = 0.5 + jitter(0.03);
+  const Eigen::Vector3d cone{-0.38 + jitter(0.03), 1.4 + jitter(0.05), 0.0};
+  addCurvedSurface(w, addCone(w, cone, Eigen::Vector3d::UnitZ(), coneRadius, coneHeight, coneMat), "cone");
+
+  const double drumRadius = 0.13 + jitter(0.01), drumLength = 0.55 + jitter(0.03);
+  const double drumYaw = (30.0 + jitter(10.0)) * kDeg;
+  const Eigen::Vector3d drumAxis(std::cos(drumYaw), std::sin(drumYaw), 0.0);
+  const Eigen::Vector3d drum{0.3 + jitter(0.03), 1.5 + jitter(0.05), drumRadius};
+  const int s = addCylinder(w, drum - 0.5 * drumLength * drumAxis, drumAxis, drumRadius, drumLength, tubeMat);
+  addCurvedSurface(w, s, "cylinder");
+  addCylinderCapSurface(w, s, 2, "cylinder-end");
+
+  const Eigen::Vector3d boxHalf(0.2, 0.18, 0.17 + jitter(0.02));
+  const Eigen::Vector3d box{0.95 + jitter(0.03), 1.5 + jitter(0.05), boxHalf.z()};
+  const Eigen::Vector3d toCamera = w.cameraPosition - box;
+  const int b = addBox(w, box, std::atan2(toCamera.y(), toCamera.x()) + (45.0 + jitter(10.0)) * kDeg, boxHalf, boxMat);
+  addBoxFaceSurface(w, b, 4, "box-top");
+  addVisibleBoxSides(w, b, "box-front", "box-side");
+
+  assert(footprintGap(ball, ballRadius, cone, coneRadius) > 0.1 && "shapes: the ball touches the cone");
+  assert(footprintGap(cone, coneRadius, drum, 0.5 * drumLength) > 0.05 && "shapes: the cone touches the drum");
+  assert(footprintGap(drum, 0.5 * drumLength, box, boxHalf.head<2>().norm()) > 0.05 && "shapes: the drum touches the box");
+  assert(ballInView(w, ball, ballRadius) && ballInView(w, box, boxHalf.norm()) && "shapes: an object out of view");
   return w;
 }
 

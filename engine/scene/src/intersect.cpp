@@ -130,6 +130,21 @@ bool intersectSphere(const Shape& s, const Eigen::Vector3d& o, const Eigen::Vect
   return true;
 }
 
+// The base disc (part 1) of a cap or a cone, in the plane z = 0 of its frame with `radius`, facing -axis 2: only a
+// ray going up through it enters there. ol, dl: the ray in the shape's frame.
+bool hitBase(const Shape& s, const Eigen::Vector3d& ol, const Eigen::Vector3d& dl, double tMin, double radius,
+             Hit& hit) {
+  if (dl.z() <= kParallel) return false;
+  const double t = -ol.z() / dl.z();
+  const double x = ol.x() + t * dl.x(), y = ol.y() + t * dl.y();
+  if (!(t > tMin && t < hit.t) || x * x + y * y > radius * radius) return false;
+  hit.t = t;
+  hit.normal = -s.frame.col(2);
+  hit.uv = {x, y};
+  hit.part = 1;
+  return true;
+}
+
 // A solid dome: entered through its outer surface above the base plane, or through the base disc from below.
 bool intersectCap(const Shape& s, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMin, Hit& hit) {
   const Eigen::Vector3d ol = s.frame.transpose() * (o - s.origin);
@@ -153,20 +168,50 @@ bool intersectCap(const Shape& s, const Eigen::Vector3d& o, const Eigen::Vector3
       found = true;
     }
   }
-  if (dl.z() > kParallel) {  // the base faces -axis 2: only a ray going up through it enters there
-    const double t = -ol.z() / dl.z();
-    const double x = ol.x() + t * dl.x();
-    const double y = ol.y() + t * dl.y();
-    const double base = capBaseRadius(s);
-    if (t > tMin && t < hit.t && x * x + y * y <= base * base) {
-      hit.t = t;
-      hit.normal = -s.frame.col(2);
-      hit.uv = {x, y};
-      hit.part = 1;
-      found = true;
+  return hitBase(s, ol, dl, tMin, capBaseRadius(s), hit) || found;
+}
+
+// A solid cone: entered through its side, or through its base disc (facing -axis 2) from below. In its frame the
+// side is x² + y² = (k (h − z))², k = r / h, z in [0, h]: a ray o + t d meets it where A t² + 2B t + C = 0.
+bool intersectCone(const Shape& s, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMin, Hit& hit) {
+  const Eigen::Vector3d ol = s.frame.transpose() * (o - s.origin);
+  const Eigen::Vector3d dl = s.frame.transpose() * d;
+  const double r = s.size.x(), h = s.size.z(), k = r / h;
+  const double w0 = h - ol.z();  // the height below the apex at t = 0
+  const double a = dl.x() * dl.x() + dl.y() * dl.y() - k * k * dl.z() * dl.z();
+  const double b = ol.x() * dl.x() + ol.y() * dl.y() + k * k * w0 * dl.z();
+  const double c = ol.x() * ol.x() + ol.y() * ol.y() - k * k * w0 * w0;
+  double roots[2];
+  int count = 0;
+  if (std::abs(a) > kParallel) {
+    const double disc = b * b - a * c;
+    if (disc >= 0.0) {
+      const double q = std::sqrt(disc);
+      roots[0] = (-b - q) / a, roots[1] = (-b + q) / a;
+      if (roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+      count = 2;
     }
+  } else if (std::abs(b) > kParallel) {
+    roots[0] = -c / (2.0 * b);
+    count = 1;
   }
-  return found;
+  bool found = false;
+  for (int i = 0; i < count; ++i) {
+    const double t = roots[i];
+    const Eigen::Vector3d p = ol + t * dl;
+    if (!(t > tMin && t < hit.t) || p.z() < 0.0 || p.z() > h) continue;  // z > h: the other nappe
+    const double rho = std::hypot(p.x(), p.y());
+    if (rho <= 0.0) continue;  // the apex itself
+    const Eigen::Vector3d nl(p.x() / rho, p.y() / rho, k);
+    if (nl.dot(dl) >= 0.0) continue;  // leaving the solid: the outside is seen only from outside
+    hit.t = t;
+    hit.normal = s.frame * nl.normalized();
+    hit.uv = {0.0, p.z()};
+    hit.part = 0;
+    found = true;
+    break;
+  }
+  return hitBase(s, ol, dl, tMin, r, hit) || found;
 }
 
 }  // namespace
@@ -200,6 +245,9 @@ bool intersect(const Shape& shape, int index, const Eigen::Vector3d& o, const Ei
       break;
     case ShapeKind::Cap:
       found = intersectCap(shape, o, d, tMin, hit);
+      break;
+    case ShapeKind::Cone:
+      found = intersectCone(shape, o, d, tMin, hit);
       break;
   }
   if (found) hit.shape = index;

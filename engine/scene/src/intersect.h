@@ -1,5 +1,5 @@
 // Ray–shape intersection for the built-in scenes' ray caster (quads, oriented boxes, finite cylinders, spheres,
-// spherical caps).
+// spherical caps, cones).
 #pragma once
 
 #include <Eigen/Core>

@@ -40,6 +40,7 @@ GroundTruthSurface toCameraFrame(const SurfaceDef& s, const ToCamera& tc) {
     g.center = tc.point(s.center).cast<float>();
     g.axis = tc.direction(s.axis).cast<float>();
     g.radius = static_cast<float>(s.radius);
+    g.halfAngle = static_cast<float>(s.halfAngle);
   }
   return g;
 }

@@ -69,7 +69,7 @@ Shader::Shader(const std::vector<Shape>& shapes, const std::vector<Material>& ma
     c.frame = s.frame;
     c.center = s.origin;
     c.size = s.size;
-    if (s.kind == ShapeKind::Cylinder) {
+    if (s.kind == ShapeKind::Cylinder || s.kind == ShapeKind::Cone) {
       c.center = s.origin + 0.5 * s.size.z() * s.frame.col(2);
       c.size = {s.size.x(), s.size.x(), 0.5 * s.size.z()};
     } else if (s.kind == ShapeKind::Cap) {
@@ -180,6 +180,28 @@ bool Shader::blocks(const Caster& c, const Eigen::Vector3d& o, const Eigen::Vect
         hi = std::min(hi, tBase);
       }
       return lo < hi;
+    }
+    case ShapeKind::Cone: {
+      // The solid cone is convex: the segment is blocked when f(t) = x² + y² − (k (H − z))² ≤ 0 somewhere on
+      // its part within the slab z in [−H, H] (H: half the height; the other nappe lies above the slab).
+      double lo = 0.0, hi = 1.0;
+      const double half = c.size.z(), k = c.size.x() / (2.0 * half);
+      if (std::abs(d.z()) < 1e-12) {
+        if (std::abs(o.z()) > half) return false;
+      } else {
+        const double ta = (-half - o.z()) / d.z(), tb = (half - o.z()) / d.z();
+        lo = std::max(lo, std::min(ta, tb));
+        hi = std::min(hi, std::max(ta, tb));
+      }
+      if (lo >= hi) return false;
+      const double w0 = half - o.z();
+      const double a = d.x() * d.x() + d.y() * d.y() - k * k * d.z() * d.z();
+      const double b = o.x() * d.x() + o.y() * d.y() + k * k * w0 * d.z();
+      const double cc = o.x() * o.x() + o.y() * o.y() - k * k * w0 * w0;
+      const auto f = [&](double t) { return (a * t + 2.0 * b) * t + cc; };
+      if (f(lo) <= 0.0 || f(hi) <= 0.0) return true;
+      const double vertex = a > 0.0 ? -b / a : lo;
+      return vertex > lo && vertex < hi && f(vertex) <= 0.0;
     }
     case ShapeKind::Cylinder: {
       double lo = 0.0, hi = 1.0;

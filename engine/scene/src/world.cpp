@@ -69,19 +69,25 @@ int addBox(World& w, const Eigen::Vector3d& center, double yaw, const Eigen::Vec
   return static_cast<int>(w.shapes.size()) - 1;
 }
 
-int addCylinder(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
-                int material) {
+// A shape about an axis (a cylinder, a cone): `origin` the centre of its base, axis 2 along `axis`, size (radius,
+// radius, height), bounded by the sphere about its middle.
+static int addAxialShape(World& w, ShapeKind kind, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis,
+                  double radius, double height, int material) {
   Shape s;
-  s.kind = ShapeKind::Cylinder;
+  s.kind = kind;
   s.origin = baseCenter;
   s.frame = frameAlong(axis);
-  const Eigen::Vector3d a = s.frame.col(2);
   s.size = Eigen::Vector3d(radius, radius, height);
-  s.boundCenter = baseCenter + 0.5 * height * a;
+  s.boundCenter = baseCenter + 0.5 * height * s.frame.col(2);
   s.boundRadius = std::hypot(radius, 0.5 * height);
   s.parts.fill(Part{-1, material});
   w.shapes.push_back(s);
   return static_cast<int>(w.shapes.size()) - 1;
+}
+
+int addCylinder(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
+                int material) {
+  return addAxialShape(w, ShapeKind::Cylinder, baseCenter, axis, radius, height, material);
 }
 
 int addSphere(World& w, const Eigen::Vector3d& center, double radius, int material) {
@@ -94,6 +100,11 @@ int addSphere(World& w, const Eigen::Vector3d& center, double radius, int materi
   s.parts.fill(Part{-1, material});
   w.shapes.push_back(s);
   return static_cast<int>(w.shapes.size()) - 1;
+}
+
+int addCone(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
+            int material) {
+  return addAxialShape(w, ShapeKind::Cone, baseCenter, axis, radius, height, material);
 }
 
 int addCap(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
@@ -141,6 +152,12 @@ int addCurvedSurface(World& w, int shape, std::string name) {
     def.primitive = Primitive::Cylinder;
     def.center = s.origin;
     def.axis = s.frame.col(2);
+  } else if (s.kind == ShapeKind::Cone) {
+    def.primitive = Primitive::Cone;
+    def.center = s.origin + s.size.z() * s.frame.col(2);  // the apex
+    def.axis = -s.frame.col(2);
+    def.radius = 0.0;
+    def.halfAngle = std::atan2(s.size.x(), s.size.z());
   } else {
     def.primitive = Primitive::Sphere;
     def.center = s.kind == ShapeKind::Cap ? capSphereCenter(s) : s.origin;

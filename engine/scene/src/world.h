@@ -15,7 +15,7 @@
 
 namespace arsurf::scene {
 
-enum class ShapeKind { Quad, Box, Cylinder, Sphere, Cap };
+enum class ShapeKind { Quad, Box, Cylinder, Sphere, Cap, Cone };
 
 // How a part of a shape looks. Colours are sRGB 0..255 as a designer picks them; shading converts to linear.
 enum class Pattern { Plain, FloorTiles, WallPaint, Wood };
@@ -40,6 +40,8 @@ struct Part {
 //   Cap:      the part of a sphere on one side of a plane, a solid dome: `origin` the centre of its base disc,
 //             axis 2 toward its pole, size.x the sphere's radius, size.z the dome's height (at most the radius);
 //             parts 0 = dome, 1 = base disc.
+//   Cone:     `origin` the centre of its base disc, axis 2 toward its apex, size.x the base's radius, size.z the
+//             height (apex at +height); parts 0 = side, 1 = base disc.
 struct Shape {
   ShapeKind kind = ShapeKind::Quad;
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
@@ -63,6 +65,7 @@ struct SurfaceDef {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();
   double radius = 0.0;
+  double halfAngle = 0.0;  // cones: radians
 };
 
 struct World {
@@ -108,6 +111,8 @@ int addBox(World& w, const Eigen::Vector3d& center, double yaw, const Eigen::Vec
 int addCylinder(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
                 int material);
 int addSphere(World& w, const Eigen::Vector3d& center, double radius, int material);
+int addCone(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
+            int material);
 int addCap(World& w, const Eigen::Vector3d& baseCenter, const Eigen::Vector3d& axis, double radius, double height,
            int material);
 
@@ -118,7 +123,7 @@ double capBaseRadius(const Shape& cap);
 // The plane of face `part` (0..5) of box `shape`, as a ground-truth surface named `name`, assigned to that face.
 int addBoxFaceSurface(World& w, int shape, int part, std::string name);
 
-// The curved surface of shape `shape` — a cylinder's side, a sphere, a cap's dome — as a ground-truth surface named
+// The curved surface of shape `shape` — a cylinder's or a cone's side, a sphere, a cap's dome — as a ground-truth surface named
 // `name`, assigned to that part (0).
 int addCurvedSurface(World& w, int shape, std::string name);
 

@@ -11,6 +11,8 @@
 #include <thread>
 
 #include "arsurf/core/geometry.h"
+#include "arsurf/segment/kinds.h"
+#include "arsurf/segment/primitives.h"
 #include "lanes.h"
 
 namespace arsurf::segment {
@@ -202,7 +204,9 @@ std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::
 
 namespace {
 
-// upDirection's choice and which one it was, in the JSON's words (docs/json.md).
+// "Up" for orientations and which one it was, in the JSON's words (docs/json.md): the parameter, else the
+// cloud's own, else the sensor's −y for camera clouds (settleUpAndKinds then prefers the frame's support), else +z
+// (prebuilt models and scans are usually z-up).
 struct UpChoice {
   Eigen::Vector3f direction;
   std::string_view source;
@@ -222,11 +226,49 @@ void recordFrame(const core::Cloud& cloud, const core::DescribeParams& params, c
   out.normalsFace = cloud.sensorOrigin() ? "sensor" : "centre";
 }
 
-}  // namespace
-
-Eigen::Vector3f upDirection(const core::Cloud& cloud, const core::DescribeParams& params) {
-  return chooseUp(cloud, params).direction;
+// A plane whose points lie farther from it than this many σ (RMS), and that no one plane holds most of
+// (onePlaneHoldsMost), is fitted as the curved surfaces are: the refinement's plane test judges each supervoxel's
+// points against the surface's plane, and a strip of a drum or a cone seen from the front, or a cylinder 3 m away
+// (σ 1.3 cm), can pass it.
+constexpr float kPlaneRmsSigmas = 1.5f;
+bool planeMayBeCurved(const SupervoxelGraph& graph, std::span<const std::uint32_t> supervoxels,
+                      const core::Surface& s) {
+  return s.type == core::SurfaceType::Plane && s.rms > kPlaneRmsSigmas * s.noiseSigma &&
+         !onePlaneHoldsMost(graph, supervoxels, s.noiseSigma);
 }
+
+// A surface's primitive (primitives.h): a curved one that is flat after all becomes a plane; a plane that may be
+// curved becomes curved only when a sphere, a cylinder or a cone fits it within its noise (free-form: it stays a
+// plane, as the plane test found it).
+void fitShape(const core::Cloud& cloud, const SupervoxelGraph& graph, const SurfacePoints& points,
+              const Eigen::Vector3f& up, core::Surface& s) {
+  if (s.type == core::SurfaceType::Plane) {
+    const core::Primitive fitted = fitPrimitive(cloud, graph, points, s.noiseSigma, up);
+    if (fitted.shape == core::Shape::Plane || fitted.shape == core::Shape::FreeForm) return;
+    s.type = core::SurfaceType::Curved;
+    s.plane = Eigen::Vector4f::Zero();
+    s.primitive = fitted;
+    return;
+  }
+  s.primitive = fitPrimitive(cloud, graph, points, s.noiseSigma, up);
+  if (s.primitive.shape != core::Shape::Plane) return;
+  s.type = core::SurfaceType::Plane;
+  s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
+}
+
+// The last step of both descriptions: a camera frame with no up of its own takes its support's normal
+// (supportUp) and its surfaces' orientations against it; then every surface gets its kind (kinds.h).
+void settleUpAndKinds(const core::Cloud& cloud, const core::DescribeParams& params, core::Segmentation& out) {
+  if (out.upSource == "sensor")
+    if (const auto support = supportUp(cloud, out)) {
+      out.up = *support;
+      out.upSource = "support";
+      for (core::Surface& s : out.surfaces) s.orientation = orientationOf(s.normal, out.up, params.orientationToleranceDeg);
+    }
+  assignKinds(cloud, out);
+}
+
+}  // namespace
 
 void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const RefinementResult& refined,
                       const core::DescribeParams& params, core::Segmentation& out) {
@@ -376,11 +418,14 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
                                    : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
     s.area = static_cast<float>(area[k + 1]);
     s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
+    if (s.type == core::SurfaceType::Curved || planeMayBeCurved(graph, r.supervoxels, s))
+      fitShape(cloud, graph, {r.supervoxels, {}, 0}, up, s);
     out.surfaces.push_back(s);
   }
 
   for (std::size_t k = 0; k < m; ++k)
     if (out.surfaces[k].pointCount > 0) out.surfaces[k].extent = hi[k + 1] - lo[k + 1];
+  settleUpAndKinds(cloud, params, out);
 }
 
 }  // namespace arsurf::segment
@@ -454,7 +499,6 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     core::Surface& s = out.surfaces[l - 1];
     s.id = static_cast<std::uint32_t>(l);
     s.key = given[l - 1].key ? given[l - 1].key : s.id;
-    s.kind = given[l - 1].kind;
     s.type = given[l - 1].type;
     s.noiseSigma = given[l - 1].noiseSigma;
     if (moments[l].empty()) continue;
@@ -477,6 +521,12 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     s.area = static_cast<float>(area[l]);
     s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
   }
+  std::vector<std::vector<std::uint32_t>> members(m + 1);  // each surface's majority supervoxels, for the fits
+  for (std::size_t sv = 0; sv < graph.size(); ++sv)
+    if (majority[sv] != 0) members[majority[sv]].push_back(static_cast<std::uint32_t>(sv));
+  for (std::size_t l = 1; l <= m; ++l)
+    if (out.surfaces[l - 1].type == core::SurfaceType::Curved && out.surfaces[l - 1].pointCount > 0)
+      fitShape(cloud, graph, {members[l], out.labels, static_cast<std::uint32_t>(l)}, up, out.surfaces[l - 1]);
   std::vector<Eigen::Vector3f> lo(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
   std::vector<Eigen::Vector3f> hi(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
   for (std::size_t i = 0; i < n; ++i) {
@@ -488,6 +538,13 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
   }
   for (std::size_t l = 1; l <= m; ++l)
     if (out.surfaces[l - 1].pointCount > 0) out.surfaces[l - 1].extent = hi[l] - lo[l];
+  settleUpAndKinds(cloud, params, out);
+  for (std::size_t l = 1; l <= m; ++l)
+    if (given[l - 1].kind != core::SurfaceKind::Unset) {
+      out.surfaces[l - 1].kind = given[l - 1].kind;
+      out.surfaces[l - 1].kindByUser = true;
+      out.surfaces[l - 1].kindConfidence = 1.0f;
+    }
 }
 
 }  // namespace arsurf::segment

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "arsurf/segment/description.h"
+#include "arsurf/segment/kinds.h"
 
 namespace arsurf::segment {
 
@@ -33,7 +34,14 @@ core::Result<core::Segmentation> applyEdit(const core::Cloud& cloud, const Super
 
   core::Segmentation out = seg;
   if (edit.op == Edit::Op::SetKind) {  // nothing moves: no need to describe anything again
-    for (std::uint32_t id : edit.ids) out.surfaces[id - 1].kind = edit.kind;
+    // A user's kind is kept over every later description; "unset" hands the surface back to the rules.
+    for (std::uint32_t id : edit.ids) {
+      core::Surface& s = out.surfaces[id - 1];
+      s.kindByUser = edit.kind != core::SurfaceKind::Unset;
+      s.kind = edit.kind;
+      s.kindConfidence = 1.0f;
+    }
+    if (edit.kind == core::SurfaceKind::Unset) assignKinds(cloud, out);
     return out;
   }
 
@@ -43,7 +51,7 @@ core::Result<core::Segmentation> applyEdit(const core::Cloud& cloud, const Super
   std::vector<LabelledSurface> given(n + 1);  // by old id, then the split part at n + 1
   std::uint32_t maxKey = 0;
   for (const auto& s : seg.surfaces) {
-    given[s.id - 1] = {s.type, s.key ? s.key : s.id, s.kind, s.noiseSigma};
+    given[s.id - 1] = {s.type, s.key ? s.key : s.id, s.kindByUser ? s.kind : core::SurfaceKind::Unset, s.noiseSigma};
     maxKey = std::max(maxKey, s.key ? s.key : s.id);
   }
   bool hasSplit = false;

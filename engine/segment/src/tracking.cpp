@@ -34,6 +34,25 @@ void SurfaceTracker::reset() {
   counts_ = {};
 }
 
+void SurfaceTracker::holdKind(Track& t, bool started, core::Surface& surface) {
+  if (started || surface.kindByUser || t.kind == core::SurfaceKind::Unset) {
+    t.kind = surface.kind, t.pending = core::SurfaceKind::Unset, t.pendingFrames = 0;
+    return;
+  }
+  if (surface.kind == t.kind) {
+    t.pending = core::SurfaceKind::Unset, t.pendingFrames = 0;
+    return;
+  }
+  t.pendingFrames = surface.kind == t.pending ? t.pendingFrames + 1 : 1;
+  t.pending = surface.kind;
+  if (t.pendingFrames >= kKindFrames) {
+    t.kind = surface.kind, t.pending = core::SurfaceKind::Unset, t.pendingFrames = 0;
+    return;
+  }
+  surface.kind = t.kind;  // held, at the confidence of a threshold: this frame's rules said otherwise
+  surface.kindConfidence = 0.5f;
+}
+
 core::Status SurfaceTracker::track(const core::Cloud& cloud, core::Segmentation& seg) {
   const TrackingParams& p = params_;
   if (!(p.minOverlap > 0.0 && p.minOverlap <= 1.0))
@@ -128,10 +147,12 @@ core::Status SurfaceTracker::track(const core::Cloud& cloud, core::Segmentation&
     ++counts_.continued;
   }
   for (std::uint32_t s = 0; s < nSurfaces; ++s) {
-    if (keyOf[s] == 0) keyOf[s] = nextKey_++, ++counts_.started;
+    const bool started = keyOf[s] == 0;
+    if (started) keyOf[s] = nextKey_++, ++counts_.started;
     core::Surface& surface = seg.surfaces[s];
     surface.key = keyOf[s];
     Track& t = tracks_[keyOf[s]];
+    holdKind(t, started, surface);
     t.plane = surface.type == core::SurfaceType::Plane;
     t.normal = surface.plane.head<3>();
     t.offset = surface.plane.w();

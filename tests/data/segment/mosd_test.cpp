@@ -69,5 +69,34 @@ TEST(Mosd, TableIsOnePlaneOnNinetyFivePercentOfFrames) {
   EXPECT_GE(overlapSum / n, 0.887);
 }
 
+TEST(Mosd, TheTableIsATableOnNinetyFivePercentOfFrames) {
+  // Issue "what the surfaces are": on the mOSD frames the table is of kind "table" on at least 95 %. mOSD's
+  // frames carry no gravity: the description takes the table's own normal as up (the support, upSource
+  // "support"), and with no floor in view (mOSD crops it), the largest support seen from 0.3-1.1 m above is a table.
+  ARSURF_REQUIRE_DATA(dir, "organized/mosd");
+  const std::vector<std::string> frames = test::mosdFrames();
+  int tables = 0, supportUp = 0;
+  for (const std::string& name : frames) {
+    auto cloud = io::readCloud(dir / (name + ".pcd"));
+    ASSERT_TRUE(cloud.ok()) << cloud.error().message;
+    auto seg = segment::detectSurfaces(cloud.value(), {});
+    ASSERT_TRUE(seg.ok()) << seg.error().message;
+    const eval::EvalReport report = eval::evaluate(eval::mergeMosdParts(cloud->labels), seg->labels);
+    const core::Surface* table = nullptr;
+    for (const auto& r : report.regions)
+      if (r.label == 1 && r.bestMachine > 0) table = &seg->surfaces[r.bestMachine - 1];
+    supportUp += seg->upSource == "support";
+    const bool right = table && table->kind == core::SurfaceKind::Table;
+    tables += right;
+    if (!right)
+      std::printf("%s: the table is %s\n", name.c_str(),
+                  table ? std::string(core::toString(table->kind)).c_str() : "not found");
+  }
+  std::printf("mOSD: the table of kind \"table\" on %d of %zu frames; up from the support on %d\n", tables,
+              frames.size(), supportUp);
+  ASSERT_EQ(frames.size(), 77u);
+  EXPECT_GE(tables, 74) << "95 % of 77 frames is 73.2";
+}
+
 }  // namespace
 }  // namespace arsurf

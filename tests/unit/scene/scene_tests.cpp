@@ -53,6 +53,12 @@ double distanceTo(const GroundTruthSurface& g, const Eigen::Vector3f& pf) {
       const Eigen::Vector3d v = p - g.center.cast<double>();
       return std::abs((v - v.dot(a) * a).norm() - static_cast<double>(g.radius));
     }
+    case Primitive::Cone: {  // a point at height h along the axis from the apex and ρ from it: (ρ cos α − h sin α)
+      const Eigen::Vector3d a = g.axis.cast<double>().normalized();
+      const Eigen::Vector3d v = p - g.center.cast<double>();
+      const double h = v.dot(a), rho = (v - h * a).norm(), alpha = double(g.halfAngle);
+      return std::abs(rho * std::cos(alpha) - h * std::sin(alpha));
+    }
   }
   return 1e9;
 }
@@ -69,6 +75,13 @@ Eigen::Vector3d normalAt(const GroundTruthSurface& g, const Eigen::Vector3d& p) 
       const Eigen::Vector3d v = p - g.center.cast<double>();
       return (v - v.dot(a) * a).normalized();
     }
+    case Primitive::Cone: {  // out from the axis, tilted toward the apex by the half-angle
+      const Eigen::Vector3d a = g.axis.cast<double>().normalized();
+      const Eigen::Vector3d v = p - g.center.cast<double>();
+      const Eigen::Vector3d out = (v - v.dot(a) * a).normalized();
+      const double alpha = double(g.halfAngle);
+      return (std::cos(alpha) * out - std::sin(alpha) * a).normalized();
+    }
   }
   return Eigen::Vector3d::Zero();
 }
@@ -81,9 +94,9 @@ std::vector<std::size_t> labelCounts(const BuiltinScene& s) {
   return counts;
 }
 
-const std::vector<std::string> kAllScenes = {"room", "clutter", "occluded", "twins", "sphere", "cylinder"};
+const std::vector<std::string> kAllScenes = {"room", "clutter", "occluded", "twins", "shapes", "sphere", "cylinder"};
 
-TEST(BuiltinScenes, ListsTheSixScenesWithDescriptions) {
+TEST(BuiltinScenes, ListsTheSevenScenesWithDescriptions) {
   // The scene names are the product's documented ones (builtin.h, the brief of this module).
   std::set<std::string> names;
   for (const auto& s : builtinScenes()) {
@@ -314,8 +327,8 @@ TEST(BuiltinScenes, GroundTruthIsWellFormed) {
   // Definitions of GroundTruthSurface: labels 1..N in order, each used by some valid point; unit normals and axes;
   // plane normals toward the sensor (the origin on the positive side: d > 0).
   for (const std::string spec :
-       {"room", "room?seed=3", "clutter", "clutter?seed=5&walk=20", "occluded", "twins", "sphere", "cylinder",
-        "room?width=16&height=16", "occluded?width=24&height=18&noise=0", "clutter?width=16&height=16"}) {
+       {"room", "room?seed=3", "clutter", "clutter?seed=5&walk=20", "occluded", "twins", "shapes", "shapes?seed=7", "sphere",
+        "cylinder", "room?width=16&height=16", "occluded?width=24&height=18&noise=0", "clutter?width=16&height=16"}) {
     const BuiltinScene s = make(spec);
     ASSERT_FALSE(s.surfaces.empty()) << spec;
     const std::vector<std::size_t> counts = labelCounts(s);
@@ -327,6 +340,10 @@ TEST(BuiltinScenes, GroundTruthIsWellFormed) {
       if (g.primitive == Primitive::Plane) {
         EXPECT_NEAR(g.normal.norm(), 1.0f, 1e-5f) << spec << ": " << g.name;
         EXPECT_GT(g.d, 0.0f) << spec << ": " << g.name;
+      } else if (g.primitive == Primitive::Cone) {
+        EXPECT_GT(g.halfAngle, 0.0f) << spec << ": " << g.name;
+        EXPECT_LT(g.halfAngle, 1.5f) << spec << ": " << g.name;
+        EXPECT_NEAR(g.axis.norm(), 1.0f, 1e-5f) << spec;
       } else {
         EXPECT_GT(g.radius, 0.0f) << spec << ": " << g.name;
       }

@@ -3,5 +3,5 @@ arsurf_test(segment_tests
           octree_supervoxels_test.cpp refinement_test.cpp noise_test.cpp tracking_test.cpp param_table_test.cpp
   LIBS arsurf::segment arsurf::scene arsurf::eval arsurf::io nlohmann_json::nlohmann_json)
 arsurf_test(detect_builtin_tests
-  SOURCES detect_builtin_test.cpp tracking_walk_test.cpp
+  SOURCES detect_builtin_test.cpp tracking_walk_test.cpp primitives_test.cpp
   LIBS arsurf::segment arsurf::scene arsurf::eval)

@@ -45,7 +45,7 @@ class EditsTest : public ::testing::Test {
 TEST_F(EditsTest, DescribingUneditedLabelsReproducesTheDetection) {
   core::Segmentation again = seg_;
   std::vector<LabelledSurface> given;
-  for (const auto& s : seg_.surfaces) given.push_back({s.type, s.key, s.kind});
+  for (const auto& s : seg_.surfaces) given.push_back({s.type, s.key, core::SurfaceKind::Unset});
   describeLabelledPoints(*cloud_, *graph_, given, core::DescribeParams{}, again);
   ASSERT_EQ(again.surfaces.size(), seg_.surfaces.size());
   for (std::size_t k = 0; k < seg_.surfaces.size(); ++k) {
@@ -142,6 +142,13 @@ TEST_F(EditsTest, KindsAndSequencesApplyInOrder) {
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->surfaces.size(), seg_.surfaces.size() - 2);
   EXPECT_EQ(r->surfaces[0].kind, core::SurfaceKind::Floor) << "a kind survives later edits";
+  EXPECT_TRUE(r->surfaces[0].kindByUser);
+  EXPECT_EQ(r->surfaces[0].kindConfidence, 1.0f);
+  // "As the rules say" hands it back: the kind the description gave it, no longer the user's.
+  auto back = applyEdit(*cloud_, *graph_, *r, {Op::SetKind, {1}, {}, core::SurfaceKind::Unset}, {});
+  ASSERT_TRUE(back.ok());
+  EXPECT_FALSE(back->surfaces[0].kindByUser);
+  EXPECT_EQ(back->surfaces[0].kind, seg_.surfaces[0].kind);
   EXPECT_EQ(r->surfaces[1].pointCount, seg_.surfaces[2].pointCount + seg_.surfaces[3].pointCount);
   const std::vector<Edit> bad{{Op::Delete, {1}, {}, {}}, {Op::Delete, {99}, {}, {}}};
   auto f = applyEdits(*cloud_, *graph_, seg_, bad, core::DescribeParams{});

@@ -128,6 +128,24 @@ TEST(Tracking, UnorganizedFramesMatchByVoxel) {
   }
 }
 
+TEST(Tracking, AKindHoldsUntilTheRulesGiveAnotherForThreeFramesRunning) {
+  // One surface over six frames whose rules say table, other, table, other, other, other: the single "other" is
+  // held as table; the run of three takes over on its third frame.
+  SurfaceTracker t;
+  const core::SurfaceKind T = core::SurfaceKind::Table, O = core::SurfaceKind::Other;
+  const std::vector<core::SurfaceKind> said{T, O, T, O, O, O}, held{T, T, T, T, T, O};
+  for (std::size_t k = 0; k < said.size(); ++k) {
+    Frame f = makeFrame({{0, 20}});
+    f.seg.surfaces[0].kind = said[k];
+    f.seg.surfaces[0].kindConfidence = 0.9f;
+    ASSERT_TRUE(t.track(f.cloud, f.seg));
+    EXPECT_EQ(f.seg.surfaces[0].kind, held[k]) << "frame " << k;
+    if (said[k] != held[k]) {
+      EXPECT_EQ(f.seg.surfaces[0].kindConfidence, 0.5f) << "frame " << k;
+    }
+  }
+}
+
 TEST(Tracking, ASegmentationOfAnotherCloudOrBadParametersAreRefused) {
   SurfaceTracker t;
   Frame f = makeFrame({{0, 40}});

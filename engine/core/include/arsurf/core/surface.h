@@ -9,12 +9,38 @@ namespace arsurf::core {
 
 enum class SurfaceType { Plane, Curved };
 enum class Orientation { HorizontalUp, HorizontalDown, Vertical, Sloped };
-// What a user says a surface is (the viewer's editor); the detector leaves it Unset.
-enum class SurfaceKind { Unset, Floor, Wall, Table, Other };
+// What a surface is for a user (docs/method.md §5.2): the description judges it from gravity, size and height
+// (Unset only before that); a user's choice in the viewer's editor overrides it (Surface::kindByUser).
+enum class SurfaceKind { Unset, Floor, Wall, Ceiling, Table, Seat, Other };
+// The shape a surface was fitted as (docs/method.md §5.1): planes are planes; a curved surface is a sphere, a
+// cylinder or a cone, or free-form when none of them fits it within its noise.
+enum class Shape { Plane, Sphere, Cylinder, Cone, FreeForm };
 
 std::string_view toString(SurfaceType t);
 std::string_view toString(Orientation o);
-std::string_view toString(SurfaceKind k);  // "", "floor", "wall", "table", "other"
+std::string_view toString(SurfaceKind k);  // "", "floor", "wall", "ceiling", "table", "seat", "other"
+std::string_view toString(Shape s);        // "plane", "sphere", "cylinder", "cone", "free-form"
+
+// A curved surface's fitted primitive, in the cloud's frame (m, unit vectors, degrees).
+struct Primitive {
+  Shape shape = Shape::Plane;
+  // sphere: its centre; cylinder: the point of the axis at the middle of the points' height range; cone: the apex
+  Eigen::Vector3f center = Eigen::Vector3f::Zero();
+  // cylinder: unit, its sign toward "up" (toward the sensor's right for a level axis); cone: unit, from the apex
+  // toward the opening
+  Eigen::Vector3f axis = Eigen::Vector3f::Zero();
+  // cylinder: unit, perpendicular to the axis, toward the middle of the points' angular range (where 0° is)
+  Eigen::Vector3f reference = Eigen::Vector3f::Zero();
+  float radius = 0.0f;        // sphere, cylinder (m)
+  float halfAngleDeg = 0.0f;  // cone: between its axis and its side
+  // cylinder: the points' range along the axis about `center` (−height/2, +height/2); cone: their distances from
+  // the apex along the axis
+  float axialMin = 0.0f, axialMax = 0.0f;
+  // cylinder: the points' angular range about the axis from `reference`, counter-clockwise seen from the axis's tip
+  float angleMinDeg = 0.0f, angleMaxDeg = 0.0f;
+  float rms = 0.0f;          // m, RMS distance of the fitted points to the primitive (free-form: to the best one)
+  float inlierShare = 0.0f;  // share of the fitted points within 3 σ of it
+};
 
 struct Surface {
   std::uint32_t id = 0;  // the label of its points, 1..N (0 = no surface)
@@ -22,7 +48,10 @@ struct Surface {
   // target's, a split part gets a new one), so colours do not jump. The renderer colours by it.
   std::uint32_t key = 0;
   SurfaceKind kind = SurfaceKind::Unset;
+  float kindConfidence = 0.0f;  // 0..1, how clearly the description's rules chose `kind`; 1 for a user's
+  bool kindByUser = false;      // set in the editor: kept over every later description
   SurfaceType type = SurfaceType::Plane;
+  Primitive primitive;          // curved surfaces: what they were fitted as (planes: Shape::Plane)
   std::uint32_t pointCount = 0;
   std::uint32_t supervoxelCount = 0;
   Eigen::Vector3f centroid = Eigen::Vector3f::Zero();  // m, cloud frame

@@ -12,7 +12,7 @@
 
 namespace arsurf::scene {
 
-enum class Primitive { Plane, Sphere, Cylinder };
+enum class Primitive { Plane, Sphere, Cylinder, Cone };
 
 // One ground-truth surface of a built-in scene: its label in Cloud::labels and its exact geometry.
 struct GroundTruthSurface {
@@ -21,9 +21,10 @@ struct GroundTruthSurface {
   Primitive primitive = Primitive::Plane;
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // planes: unit normal toward the sensor, camera frame
   float d = 0.0f;                                    // planes: normal·x + d = 0
-  Eigen::Vector3f center = Eigen::Vector3f::Zero();  // spheres, cylinders (cylinder: a point on the axis)
-  Eigen::Vector3f axis = Eigen::Vector3f::Zero();    // cylinders: unit axis
+  Eigen::Vector3f center = Eigen::Vector3f::Zero();  // spheres; cylinders: a point on the axis; cones: the apex
+  Eigen::Vector3f axis = Eigen::Vector3f::Zero();    // cylinders: unit axis; cones: unit, from the apex to the base
   float radius = 0.0f;                               // spheres, cylinders (m)
+  float halfAngle = 0.0f;                            // cones: the angle between the axis and the side (radians)
 };
 
 struct BuiltinScene {
@@ -49,6 +50,9 @@ struct SceneInfo {
 //   twins     floor, wall, box1-top, box1-front, box1-side, box2-top, box2-front, box2-side, cylinder,
 //             cylinder-top — two equal boxes 1 m apart and a cylinder behind them, all 0.5 m tall, from eye height:
 //             three tops in ONE plane that are three surfaces, with floor between them.
+//   shapes    floor, wall, sphere, cone, cylinder (lying on its side), cylinder-end, box-top, box-front, box-side —
+//             one of each primitive arsurf types (a ball, a traffic cone, a drum, a box) on a floor 1.5-2 m from a
+//             camera 1.4 m high, pitched down ~30°.
 //   sphere    wall, sphere (radius key, default 0.25 m, 1.7 m ahead, 0.8 m before the wall).
 //   cylinder  wall, cylinder (radius key, default 0.15 m; upright, spanning the image's height; same layout).
 // Every frame has Kinect noise (Nguyen et al. 2012, core::DepthNoise, along each ray, truncated at 3 sigma) and

@@ -15,10 +15,6 @@ namespace arsurf::segment {
 // adjacency edge. A sphere of radius r reads 1/r, a cylinder 1/(2r) on average, a plane 0 (docs/method.md §5).
 std::vector<float> supervoxelCurvature(const SupervoxelGraph& graph, const std::vector<std::uint32_t>& labelOf);
 
-// "Up" for orientations: the parameter, else the cloud's own, else the sensor's −y for camera clouds, else +z
-// (prebuilt models and scans are usually z-up).
-Eigen::Vector3f upDirection(const core::Cloud& cloud, const core::DescribeParams& params);
-
 // Fills labels, curvature and surfaces of a Segmentation (not its stats or timings).
 void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const RefinementResult& refined,
                       const core::DescribeParams& params, core::Segmentation& out);
@@ -27,7 +23,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
 struct LabelledSurface {
   core::SurfaceType type = core::SurfaceType::Plane;
   std::uint32_t key = 0;
-  core::SurfaceKind kind = core::SurfaceKind::Unset;
+  core::SurfaceKind kind = core::SurfaceKind::Unset;  // a user's (Surface::kindByUser); Unset: the rules decide
   float noiseSigma = 0.0f;  // m, as detected (Surface::noiseSigma); a merge keeps the target's
 };
 

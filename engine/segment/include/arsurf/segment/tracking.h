@@ -40,7 +40,8 @@ class SurfaceTracker {
   // Sets every surface's key in `seg` (the detection of `cloud`, this stream's next frame): the key of the live
   // track it continues (matched greedily by the number of shared points, largest first: a surface that split keeps
   // its key in its larger part, two that merged keep the larger one's), else a new key. Ids and labels are
-  // unchanged. Fails, changing nothing, when `seg` does not belong to `cloud` or the parameters are out of range.
+  // unchanged. A track's kind holds until the rules give another for a few frames running (holdKind). Fails,
+  // changing nothing, when `seg` does not belong to `cloud` or the parameters are out of range.
   core::Status track(const core::Cloud& cloud, core::Segmentation& seg);
 
   // Forgets every track (a seek, another source); keys still never repeat.
@@ -62,7 +63,15 @@ class SurfaceTracker {
     // Each track keeps its own, so a surface missed for a frame or two — its place taken by a neighbour meanwhile
     // — is still found where it was.
     std::vector<std::uint64_t> where;
+    // Its kind, held over the stream: another kind takes over only once the rules have given it kKindFrames frames
+    // running (a table seen half hidden for a frame does not become "other" and back).
+    core::SurfaceKind kind = core::SurfaceKind::Unset;
+    core::SurfaceKind pending = core::SurfaceKind::Unset;
+    int pendingFrames = 0;
   };
+  static constexpr int kKindFrames = 3;
+  // Gives `surface` its track's kind (a new track takes the surface's); a user's kind is the surface's own.
+  static void holdKind(Track& t, bool started, core::Surface& surface);
 
   TrackingParams params_;
   std::uint64_t frame_ = 0;

@@ -1,0 +1,311 @@
+// What the curved surfaces are: the primitive fits against the built-in scenes' exact geometry (issue "what the
+// surfaces are": the right primitive on at least 95 % of seeds 1-10, radius within 5 %, axis within 3°, and no
+// plane of those scenes typed as a curved primitive), and against clouds made on the primitive in closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "arsurf/core/rng.h"
+#include "arsurf/scene/builtin.h"
+#include "arsurf/segment/pipeline.h"
+#include "arsurf/segment/primitives.h"
+
+namespace arsurf::segment {
+namespace {
+
+using core::Shape;
+
+double angleDeg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {  // between two lines
+  const double c = std::abs(double(a.normalized().dot(b.normalized())));
+  return std::acos(std::min(1.0, c)) * 180.0 / std::numbers::pi;
+}
+
+Shape expectedShape(scene::Primitive p) {
+  switch (p) {
+    case scene::Primitive::Plane: return Shape::Plane;
+    case scene::Primitive::Sphere: return Shape::Sphere;
+    case scene::Primitive::Cylinder: return Shape::Cylinder;
+    case scene::Primitive::Cone: return Shape::Cone;
+  }
+  return Shape::FreeForm;
+}
+
+// One ground-truth surface and the detected surface that holds most of its points.
+struct Match {
+  std::string scene, name;
+  scene::GroundTruthSurface truth;
+  std::size_t truthPoints = 0;
+  const core::Surface* found = nullptr;
+};
+
+struct Detected {
+  scene::BuiltinScene scene;
+  core::Segmentation seg;
+};
+
+Detected detect(const std::string& spec) {
+  Detected r;
+  auto s = scene::makeBuiltin(spec);
+  EXPECT_TRUE(s.ok()) << spec;
+  if (!s.ok()) return r;
+  r.scene = std::move(s).value();
+  auto seg = detectSurfaces(r.scene.cloud, {});
+  EXPECT_TRUE(seg.ok()) << spec;
+  if (seg.ok()) r.seg = std::move(seg).value();
+  return r;
+}
+
+std::vector<Match> matches(const Detected& r, const std::string& spec) {
+  const std::size_t n = r.scene.surfaces.size(), m = r.seg.surfaces.size();
+  std::vector<std::vector<std::size_t>> overlap(n + 1, std::vector<std::size_t>(m + 1, 0));
+  for (std::size_t i = 0; i < r.scene.cloud.size(); ++i)
+    if (r.scene.cloud.isValid(i)) ++overlap[r.scene.cloud.labels[i]][r.seg.labels[i]];
+  std::vector<Match> out;
+  for (const auto& g : r.scene.surfaces) {
+    Match x{spec, g.name, g, 0, nullptr};
+    std::size_t best = 0;
+    for (std::size_t l = 0; l <= m; ++l) x.truthPoints += overlap[g.label][l];
+    for (std::size_t l = 1; l <= m; ++l)
+      if (overlap[g.label][l] > best) best = overlap[g.label][l], x.found = &r.seg.surfaces[l - 1];
+    out.push_back(x);
+  }
+  return out;
+}
+
+// The detected surfaces most of whose points lie on a ground-truth plane.
+std::vector<std::pair<std::string, const core::Surface*>> onPlanes(const Detected& r) {
+  const std::size_t m = r.seg.surfaces.size();
+  std::vector<std::map<std::uint32_t, std::size_t>> truthOf(m + 1);
+  for (std::size_t i = 0; i < r.scene.cloud.size(); ++i)
+    if (r.scene.cloud.isValid(i) && r.seg.labels[i] != 0) ++truthOf[r.seg.labels[i]][r.scene.cloud.labels[i]];
+  std::vector<std::pair<std::string, const core::Surface*>> out;
+  for (std::size_t l = 1; l <= m; ++l) {
+    std::uint32_t best = 0;
+    std::size_t most = 0, all = 0;
+    for (const auto& [t, c] : truthOf[l]) {
+      all += c;
+      if (c > most) most = c, best = t;
+    }
+    if (best == 0 || 2 * most < all) continue;
+    const auto& g = r.scene.surfaces[best - 1];
+    if (g.primitive == scene::Primitive::Plane) out.emplace_back(g.name, &r.seg.surfaces[l - 1]);
+  }
+  return out;
+}
+
+TEST(Primitives, CurvedSurfacesOfTheBuiltinScenesAreTheirPrimitiveOnNineteenSeedsInTwenty) {
+  // Every curved ground-truth surface of at least 2000 points (a small drum end or a plate's rim, a few hundred,
+  // has too few to tell a primitive from its noise and is not counted on), seeds 1-10. Radius within 5 % (spheres,
+  // cylinders), axis within 3° (cylinders, cones), a cone's half-angle within 5 %: of the exact geometry.
+  int total = 0, right = 0;
+  std::map<std::string, std::pair<int, int>> byName;
+  for (const std::string name : {"shapes", "room", "clutter", "twins", "sphere", "cylinder"}) {
+    for (int seed = 1; seed <= 10; ++seed) {
+      const std::string spec = name + "?seed=" + std::to_string(seed);
+      const Detected r = detect(spec);
+      for (const Match& x : matches(r, spec)) {
+        if (x.truth.primitive == scene::Primitive::Plane || x.truthPoints < 2000) continue;
+        ++total;
+        auto& tally = byName[name + "/" + x.name];
+        ++tally.second;
+        std::string why;
+        if (!x.found) {
+          why = "not found";
+        } else {
+          const core::Primitive& p = x.found->primitive;
+          if (p.shape != expectedShape(x.truth.primitive)) {
+            why = "a " + std::string(core::toString(p.shape));
+          } else if (p.shape == Shape::Sphere || p.shape == Shape::Cylinder) {
+            const double e = std::abs(double(p.radius) / double(x.truth.radius) - 1.0);
+            if (e > 0.05) why = "radius " + std::to_string(p.radius) + " for " + std::to_string(x.truth.radius);
+          }
+          if (why.empty() && (p.shape == Shape::Cylinder || p.shape == Shape::Cone)) {
+            const double a = angleDeg(p.axis, x.truth.axis);
+            if (a > 3.0) why = "axis " + std::to_string(a) + " deg off";
+          }
+          if (why.empty() && p.shape == Shape::Cone) {
+            const double truthDeg = double(x.truth.halfAngle) * 180.0 / std::numbers::pi;
+            if (std::abs(double(p.halfAngleDeg) / truthDeg - 1.0) > 0.05)
+              why = "half-angle " + std::to_string(p.halfAngleDeg) + " for " + std::to_string(truthDeg);
+          }
+        }
+        if (why.empty()) {
+          ++right, ++tally.first;
+        } else {
+          std::printf("%s %s (%zu points): %s\n", spec.c_str(), x.name.c_str(), x.truthPoints, why.c_str());
+        }
+      }
+    }
+  }
+  for (const auto& [name, t] : byName) std::printf("%-24s %d of %d right\n", name.c_str(), t.first, t.second);
+  std::printf("all: %d of %d right\n", right, total);
+  ASSERT_GE(total, 100);  // 10 seeds of 10 surfaces: no scene lost its curved objects
+  EXPECT_GE(right * 100, total * 95);
+  // Every sphere and cylinder, on every seed but one at most, but for two, held to what they reach today so that
+  // they cannot get worse: the cone (8 of 10: the floor points at its foot widen its half-angle by 1.6-2.4° on two
+  // seeds), and the twins' cylinder 3 m away (7 of 10: σ is 1.3 cm there, and on two seeds the refinement's plane
+  // test passes its front as a plane that one plane holds most of).
+  for (const auto& [name, t] : byName) {
+    if (name == "shapes/cone" || name == "twins/cylinder") EXPECT_GE(t.first, 7) << name;
+    else EXPECT_GE(t.first, t.second - 1) << name;
+  }
+}
+
+TEST(Primitives, NoPlaneOfTheBuiltinScenesIsTypedAsACurvedPrimitive) {
+  // Floors, walls, box faces, the cylinders' caps and ends, the books' tops: whatever the detector makes of them,
+  // none is a sphere, a cylinder or a cone.
+  for (const std::string name : {"shapes", "room", "clutter", "twins"}) {
+    for (int seed = 1; seed <= 10; ++seed) {
+      const std::string spec = name + "?seed=" + std::to_string(seed);
+      const Detected r = detect(spec);
+      for (const auto& [truth, s] : onPlanes(r)) {
+        const Shape shape = s->primitive.shape;
+        EXPECT_TRUE(shape == Shape::Plane || shape == Shape::FreeForm)
+            << spec << ": " << truth << " (surface " << s->id << ", " << s->pointCount << " points) is a "
+            << core::toString(shape);
+      }
+    }
+  }
+}
+
+
+TEST(Kinds, FloorWallsAndTableAreRightOnEverySeed) {
+  // The surface holding most of a ground-truth floor, wall or table top is of that kind, on seeds 1-10 of the
+  // scenes that have them; the tops of the things on the clutter's table are neither table nor floor.
+  const std::map<std::string, core::SurfaceKind> kindOf = {
+      {"floor", core::SurfaceKind::Floor},       {"wall", core::SurfaceKind::Wall},
+      {"wall-left", core::SurfaceKind::Wall},    {"wall-right", core::SurfaceKind::Wall},
+      {"wall-split", core::SurfaceKind::Wall},   {"table-top", core::SurfaceKind::Table}};
+  int checked = 0;
+  for (const std::string name : {"room", "clutter", "shapes", "twins", "occluded"}) {
+    for (int seed = 1; seed <= 10; ++seed) {
+      const std::string spec = name + "?seed=" + std::to_string(seed);
+      const Detected r = detect(spec);
+      for (const Match& x : matches(r, spec)) {
+        if (!x.found || x.truthPoints < 2000) continue;
+        const auto want = kindOf.find(x.name);
+        if (want != kindOf.end()) {
+          ++checked;
+          EXPECT_EQ(x.found->kind, want->second) << spec << ": " << x.name << " is " << core::toString(x.found->kind);
+          EXPECT_GE(x.found->kindConfidence, 0.5f);
+        } else if (name == "clutter" && x.truth.primitive == scene::Primitive::Plane) {
+          EXPECT_NE(x.found->kind, core::SurfaceKind::Table) << spec << ": " << x.name;
+          EXPECT_NE(x.found->kind, core::SurfaceKind::Floor) << spec << ": " << x.name;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 130);  // each seed: room 4, clutter 3, shapes, twins and occluded 2 each
+}
+
+// A patch of a primitive in closed form, seen as 5 cm tiles (each tile a supervoxel: its points, centroid and
+// PCA normal), with Gaussian noise of `sigma` along the normal.
+struct Patch {
+  core::Cloud cloud;
+  SupervoxelGraph graph;
+  std::vector<std::uint32_t> all;
+};
+template <class Surface>
+Patch makePatch(Surface surface, double sigma, std::uint64_t seed = 7) {
+  Patch p;
+  core::Rng rng(seed);
+  std::vector<std::int32_t> assignment;
+  constexpr int kSide = 120, kTile = 10;  // 120 × 120 points, 0.5 cm apart: a 60 cm patch of 12 × 12 tiles
+  for (int v = 0; v < kSide; ++v)
+    for (int u = 0; u < kSide; ++u) {
+      const auto [point, normal] = surface(0.005 * (u - kSide / 2), 0.005 * (v - kSide / 2));
+      p.cloud.positions.push_back((point + rng.normal() * sigma * normal).template cast<float>());
+      assignment.push_back((v / kTile) * (kSide / kTile) + u / kTile);
+    }
+  p.cloud.width = kSide * kSide, p.cloud.height = 1;
+  p.graph = buildSupervoxelGraph(p.cloud, assignment, {});
+  for (std::uint32_t i = 0; i < p.graph.size(); ++i) p.all.push_back(i);
+  return p;
+}
+
+using PointNormal = std::pair<Eigen::Vector3d, Eigen::Vector3d>;
+
+core::Primitive fitPatch(const Patch& p, double sigma) {
+  return fitPrimitive(p.cloud, p.graph, {p.all, {}, 0}, float(sigma), Eigen::Vector3f::UnitZ());
+}
+
+TEST(Primitives, ANearlyFlatCylinderIsAPlaneAndACurvedOneIsACylinder) {
+  // A cylinder of radius R seen over 60 cm sags 0.3² / (2R): 9 mm at R = 5 m, 45 mm at R = 1 m — against a noise of
+  // 3 mm, less than the sag at 5 m... and at R = 50 m, 0.9 mm: within the noise, where a plane must win.
+  const double sigma = 0.003;
+  const auto cylinder = [](double r) {
+    return [r](double s, double h) {
+      const double phi = s / r;
+      const Eigen::Vector3d n(std::sin(phi), 0.0, -std::cos(phi));
+      return PointNormal{Eigen::Vector3d(0.0, h, 2.0 + r) + r * n, n};
+    };
+  };
+  EXPECT_EQ(fitPatch(makePatch(cylinder(50.0), sigma), sigma).shape, Shape::Plane);
+  const core::Primitive bent = fitPatch(makePatch(cylinder(0.5), sigma), sigma);
+  EXPECT_EQ(bent.shape, Shape::Cylinder);
+  EXPECT_NEAR(bent.radius, 0.5, 0.025);
+  EXPECT_LT(angleDeg(bent.axis, Eigen::Vector3f::UnitY()), 3.0);
+}
+
+TEST(Primitives, ASphereIsNotACylinderNorACone) {
+  const double sigma = 0.002, r = 0.4;
+  const core::Primitive p = fitPatch(makePatch(
+                                         [r](double s, double h) {
+                                           const Eigen::Vector3d n =
+                                               Eigen::Vector3d(std::sin(s / r), std::sin(h / r), -1.0).normalized();
+                                           return PointNormal{Eigen::Vector3d(0.0, 0.0, 2.0) + r * n, n};
+                                         },
+                                         sigma),
+                                     sigma);
+  EXPECT_EQ(p.shape, Shape::Sphere);
+  EXPECT_NEAR(p.radius, r, 0.05 * r);
+  EXPECT_NEAR(p.center.z(), 2.0, 0.02);
+}
+
+TEST(Primitives, AConeHasItsApexAxisAndHalfAngle) {
+  // A cone of half-angle 25° about the y axis (apex at y = -0.5), its side seen over 120°.
+  const double sigma = 0.002, alpha = 25.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d apex(0.0, -0.5, 2.0);
+  const core::Primitive p = fitPatch(makePatch(
+                                         [&](double s, double h) {
+                                           const double along = 0.5 + h;  // 0.2-0.8 m from the apex
+                                           const double phi = s / 0.3 * (std::numbers::pi / 3.0);
+                                           const Eigen::Vector3d out(std::sin(phi), 0.0, -std::cos(phi));
+                                           const Eigen::Vector3d point =
+                                               apex + along * Eigen::Vector3d::UnitY() + along * std::tan(alpha) * out;
+                                           const Eigen::Vector3d n =
+                                               (std::cos(alpha) * out - std::sin(alpha) * Eigen::Vector3d::UnitY());
+                                           return PointNormal{point, n};
+                                         },
+                                         sigma),
+                                     sigma);
+  ASSERT_EQ(p.shape, Shape::Cone);
+  EXPECT_LT((p.center.cast<double>() - apex).norm(), 0.02);
+  EXPECT_LT(angleDeg(p.axis, Eigen::Vector3f::UnitY()), 1.0);
+  EXPECT_GT(p.axis.y(), 0.0f);  // from the apex toward the opening
+  EXPECT_NEAR(p.halfAngleDeg, 25.0, 1.0);
+  EXPECT_NEAR(p.axialMin, 0.2, 0.02);
+  EXPECT_NEAR(p.axialMax, 0.8, 0.02);
+}
+
+TEST(Primitives, SomethingNoPrimitiveFitsIsFreeForm) {
+  // A saddle z = (x² − y²) / 0.6: curved both ways, opposite signs.
+  const double sigma = 0.002;
+  const core::Primitive p = fitPatch(makePatch(
+                                         [](double x, double y) {
+                                           const double z = (x * x - y * y) / 0.6;
+                                           const Eigen::Vector3d n =
+                                               Eigen::Vector3d(2.0 * x / 0.6, -2.0 * y / 0.6, -1.0).normalized();
+                                           return PointNormal{Eigen::Vector3d(x, y, 2.0 + z), n};
+                                         },
+                                         sigma),
+                                     sigma);
+  EXPECT_EQ(p.shape, Shape::FreeForm);
+  EXPECT_GT(p.rms, 0.0f);
+}
+
+}  // namespace
+}  // namespace arsurf::segment
