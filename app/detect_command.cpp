@@ -10,6 +10,7 @@
 #include "arsurf/io/outputs.h"
 #include "arsurf/io/surfaces_json.h"
 #include "arsurf/scene/builtin.h"
+#include "arsurf/segment/boundary.h"
 #include "arsurf/segment/pipeline.h"
 #include "cli/command_line.h"
 #include "cli/progress.h"
@@ -38,6 +39,7 @@ core::Result<DetectedFile> detectFile(const DetectOptions& o, const std::string&
   const double loadMs = msSince(t0);
   auto detected = segment::detectSurfaces(cloud.value(), o.params, core::Progress(bar.callback()));
   if (!detected) return core::makeError(input + ": " + detected.error().message);
+  segment::outlinePlanes(cloud.value(), detected.value());  // the planes' polygons, for the JSON
   return DetectedFile{std::move(cloud).value(), std::move(detected).value(), loadMs};
 }
 

@@ -6,6 +6,7 @@
 #include "arsurf/io/png.h"
 #include "arsurf/render/headless_context.h"
 #include "arsurf/render/renderer.h"
+#include "arsurf/segment/boundary.h"
 #include "arsurf/segment/pipeline.h"
 #include "cli/command_line.h"
 #include "cli/expect.h"
@@ -73,7 +74,9 @@ core::Result<render::Scene> detectScene(std::shared_ptr<const core::Cloud> cloud
   pipeline.setParams(o.params);
   if (auto s = pipeline.update(progress); !s) return core::makeError(o.input + ": " + s.error().message);
   scene.supervoxels = pipeline.snapshot().supervoxels;
-  scene.segmentation = pipeline.snapshot().result;
+  auto seg = std::make_shared<core::Segmentation>(*pipeline.snapshot().result);
+  segment::outlinePlanes(*scene.cloud, *seg);  // the planes' polygons: the outlines layer, place's JSON
+  scene.segmentation = std::move(seg);
   return scene;
 }
 

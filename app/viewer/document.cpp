@@ -16,6 +16,7 @@
 #include "arsurf/io/text_file.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/scene/models.h"
+#include "arsurf/segment/boundary.h"
 #include "arsurf/segment/description.h"
 #include "arsurf/segment/tracking.h"
 #include "ar_scene.h"
@@ -218,12 +219,19 @@ void Document::takeLive() {
 // edits were made on (same parameters); while a slider is dragged the edits wait.
 void Document::applyEdits() {
   if (!detected_ || live_) return;  // a live stream shows each frame as detected (the edit tools are off)
+  // The planes' polygons (the outlines layer, the exports) are traced once a result, a few ms: the detection's when
+  // it arrives (kept, so that undoing every edit shows the detection itself), an edit's when it is made.
+  const auto outlined = [&](core::Segmentation s) {
+    segment::outlinePlanes(*scene_.cloud, s);
+    return std::make_shared<const core::Segmentation>(std::move(s));
+  };
+  if (!segment::planesOutlined(*detected_)) detected_ = outlined(*detected_);
   std::shared_ptr<const core::Segmentation> seg = detected_;
   const DocumentState& doc = history_.current();
   if (!doc.edits.empty() && shown_.request.params == doc.params) {
     auto r = segment::applyEdits(*scene_.cloud, *scene_.supervoxels, *detected_, doc.edits, doc.params.describe);
     if (r)
-      seg = std::make_shared<const core::Segmentation>(std::move(r.value()));
+      seg = outlined(std::move(r.value()));
     else
       say(r.error().message, true);
   }

@@ -62,7 +62,8 @@ const std::set<std::string> kUnitless = {
     "dropped", "skipped", "tracks", "evaluated_points", "tolerance", "ground_truth_regions", "machine_regions",
     "correct", "over_segmented", "under_segmented", "machine_in_over", "truth_in_under", "missed", "noise",
     "iou_threshold", "matched", "precision", "recall", "f1", "weighted_overlap", "label", "best_machine", "best_iou",
-    "min_region_points", "axis", "reference", "kind_confidence"};
+    "min_region_points", "axis", "reference", "kind_confidence", "x_axis",
+    "z_axis"};
 
 bool hasUnitSuffix(const std::string& key) {
   for (const char* suffix : {"_m", "_m2", "_per_m", "_deg", "_ms", "_s", "_fps"}) {

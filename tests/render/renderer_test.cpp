@@ -66,12 +66,13 @@ TEST_F(RendererTest, LayersUploadOnFirstUse) {
   auto v = render::parseViews("labels,outlines,normals,frames,graph");
   ASSERT_TRUE(v.ok());
   ASSERT_TRUE(draw(v.value()).ok());
-  EXPECT_EQ(renderer->uploads().layers, 5);  // outlines, frames, centroids, adjacency, normals
-  ASSERT_TRUE(draw(v.value()).ok());
-  EXPECT_EQ(renderer->uploads().layers, 5);
-  v->normalLengthM = 0.1f;  // a new length recomputes the normal lines alone
+  // outline points, plane polygons, frames, centroids, adjacency, normals
+  EXPECT_EQ(renderer->uploads().layers, 6);
   ASSERT_TRUE(draw(v.value()).ok());
   EXPECT_EQ(renderer->uploads().layers, 6);
+  v->normalLengthM = 0.1f;  // a new length recomputes the normal lines alone
+  ASSERT_TRUE(draw(v.value()).ok());
+  EXPECT_EQ(renderer->uploads().layers, 7);
 }
 
 // Points land where the camera puts them: in the sensor's view each pixel shows the colour of the point the sensor

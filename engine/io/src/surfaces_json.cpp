@@ -58,6 +58,23 @@ Json primitiveJson(const core::Primitive& p) {
   return j;
 }
 
+// A plane's boundary (docs/json.md): its frame and its polygons, each ring as [x, z] pairs in metres.
+Json boundaryJson(const core::PlaneBoundary& b) {
+  const auto ring = [](const core::Ring& r) {
+    Json a = Json::array();
+    for (const Eigen::Vector2f& p : r) a.push_back({jsonNumber(p.x()), jsonNumber(p.y())});
+    return a;
+  };
+  Json polygons = Json::array();
+  for (const core::Polygon& p : b.polygons) {
+    Json holes = Json::array();
+    for (const core::Ring& h : p.holes) holes.push_back(ring(h));
+    polygons.push_back({{"outer_m", ring(p.outer)}, {"holes_m", holes}});
+  }
+  return {{"origin_m", jsonVector(b.origin)}, {"x_axis", jsonVector(b.xAxis)}, {"z_axis", jsonVector(b.zAxis)},
+          {"area_m2", jsonNumber(b.area)}, {"polygons", polygons}};
+}
+
 }  // namespace
 
 Json surfaceJson(const core::Surface& s) {
@@ -76,6 +93,7 @@ Json surfaceJson(const core::Surface& s) {
             {"extent_m", jsonVector(s.extent)},
             {"orientation", core::toString(s.orientation)}};
   if (!plane) j["primitive"] = primitiveJson(s.primitive);
+  if (plane && s.boundary.traced) j["boundary"] = boundaryJson(s.boundary);  // traced on demand
   if (s.kind != core::SurfaceKind::Unset) {  // set by the description's rules, or by a user in the viewer
     j["kind"] = core::toString(s.kind);
     j["kind_confidence"] = jsonNumber(s.kindConfidence);

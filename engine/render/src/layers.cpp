@@ -136,6 +136,24 @@ PointSet outlinePoints(const core::Cloud& cloud, const core::Segmentation& seg) 
   return out;
 }
 
+LineSet boundaryLines(const core::Segmentation& seg) {
+  LineSet out;
+  for (const auto& s : seg.surfaces) {
+    if (s.type != core::SurfaceType::Plane || !s.boundary.traced) continue;
+    const core::Rgb color = scaled(surfaceColor(s), 0.45f);
+    const Eigen::Vector3f lift = 0.005f * s.normal.normalized();
+    const auto ring = [&](const core::Ring& r) {
+      for (std::size_t k = 0; k < r.size(); ++k)
+        addSegment(out, s.boundary.at(r[k]) + lift, s.boundary.at(r[(k + 1) % r.size()]) + lift, color);
+    };
+    for (const core::Polygon& p : s.boundary.polygons) {
+      ring(p.outer);
+      for (const core::Ring& h : p.holes) ring(h);
+    }
+  }
+  return out;
+}
+
 PointSet supervoxelCentroids(const segment::SupervoxelGraph& graph) {
   PointSet out;
   out.positions = graph.centroids;

@@ -122,6 +122,7 @@ void Renderer::Impl::updateLayers(const ViewOptions& view) {
     ++counts.layers;
   };
   if (view.outlines && seg && !outlines.valid) upload(outlines, outlinePoints(*c, *seg), 0.0f);
+  if (view.outlines && seg && !polygons.valid) upload(polygons, boundaryLines(*seg), 0.0f);
   if (view.frames && seg && !frames.valid) upload(frames, planeFrames(*c, *seg), 0.0f);
   if (view.supervoxelGraph && g && !centroids.valid) upload(centroids, supervoxelCentroids(*g), 0.0f);
   if (view.supervoxelGraph && g && !adjacency.valid) upload(adjacency, supervoxelAdjacency(*g), 0.0f);
@@ -247,6 +248,7 @@ core::Status Renderer::draw(const Camera& camera, const ViewOptions& view, int w
   };
 
   if (view.outlines && m.outlines.valid) drawDots(m.outlines.va, view.pointSizePx + 1.5f, 0.0f);
+  if (view.outlines && m.polygons.valid) drawLines(m.polygons.va, 2.5f, 2 * kDepthBias);
   if (view.supervoxelGraph && m.adjacency.valid) drawLines(m.adjacency.va, 1.0f, kDepthBias);
   if (view.supervoxelGraph && m.centroids.valid) drawDots(m.centroids.va, 5.0f, 0.35f);
   if (view.normals && m.normals.valid) drawLines(m.normals.va, view.lineWidthPx, kDepthBias);

@@ -108,7 +108,7 @@ struct Renderer::Impl {
   Buffer labelPalette, supervoxelPalette;
   Texture labelPaletteTex, supervoxelPaletteTex, colormap, fontAtlas;
 
-  Layer outlines, centroids, adjacency, normals, frames;
+  Layer outlines, polygons, centroids, adjacency, normals, frames;
   VertexArray paths, markers;
   std::vector<PathRange> pathRanges;
   std::vector<Marker> markerList;

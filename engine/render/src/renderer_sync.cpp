@@ -105,7 +105,7 @@ void Renderer::Impl::syncSegmentation() {
   const core::Segmentation* seg = scene.segmentation.get();
   const core::Cloud* c = scene.cloud.get();
   hasSegmentation = seg && c && seg->labels.size() == c->size() && seg->curvature.size() == c->size();
-  outlines.valid = frames.valid = false;
+  outlines.valid = polygons.valid = frames.valid = false;
   Palette palette{{kUnlabelledColor.r, kUnlabelledColor.g, kUnlabelledColor.b, 255}};
   glBindVertexArray(cloud.vao);
   if (hasSegmentation) {

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "arsurf/core/geometry.h"
+#include "arsurf/segment/boundary.h"
 #include "arsurf/segment/kinds.h"
 #include "arsurf/segment/primitives.h"
 #include "lanes.h"
@@ -423,8 +424,12 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     out.surfaces.push_back(s);
   }
 
-  for (std::size_t k = 0; k < m; ++k)
+  std::vector<PointSpan> spans(m);
+  for (std::size_t k = 0; k < m; ++k) {
     if (out.surfaces[k].pointCount > 0) out.surfaces[k].extent = hi[k + 1] - lo[k + 1];
+    spans[k] = {refined.surfaces[k].fit.axes, lo[k + 1], hi[k + 1]};
+  }
+  setPlaneFrames(spans, out);
   settleUpAndKinds(cloud, params, out);
 }
 
@@ -536,8 +541,12 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     lo[l] = lo[l].cwiseMin(q);
     hi[l] = hi[l].cwiseMax(q);
   }
-  for (std::size_t l = 1; l <= m; ++l)
+  std::vector<PointSpan> spans(m);
+  for (std::size_t l = 1; l <= m; ++l) {
     if (out.surfaces[l - 1].pointCount > 0) out.surfaces[l - 1].extent = hi[l] - lo[l];
+    spans[l - 1] = {fits[l].axes, lo[l], hi[l]};
+  }
+  setPlaneFrames(spans, out);
   settleUpAndKinds(cloud, params, out);
   for (std::size_t l = 1; l <= m; ++l)
     if (given[l - 1].kind != core::SurfaceKind::Unset) {

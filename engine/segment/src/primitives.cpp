@@ -13,9 +13,9 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-constexpr std::size_t kFitSamples = 512;    // points the refinement and the criterion use
+constexpr std::size_t kFitSamples = 192;    // points the refinement and the criterion use
 constexpr std::size_t kRangeSamples = 4096;  // points the height and angular ranges are measured on
-constexpr int kIterations = 8;              // Levenberg–Marquardt steps (the linear starts are close: 3–5 suffice)
+constexpr int kIterations = 5;              // Levenberg–Marquardt steps a round (the linear starts are close)
 constexpr double kClip = 3.0;               // σ: a point farther off is an outlier (χ² capped, Huber weight)
 constexpr double kFitRms = 1.5;             // σ: a primitive fits when its inliers' RMS is within this ...
 constexpr double kFitInliers = 0.8;         // ... and at least this share of the points is within kClip σ

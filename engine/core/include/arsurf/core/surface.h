@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 namespace arsurf::core {
 
@@ -42,6 +43,31 @@ struct Primitive {
   float inlierShare = 0.0f;  // share of the fitted points within 3 σ of it
 };
 
+// A plane's boundary in its own frame, as ARCore gives a plane's polygon (docs/method.md §5.3): the frame's origin
+// on the plane, its x axis in the plane, its y axis the plane's normal and its z axis x × y; each polygon in the
+// frame's x-z plane as (x, z) in metres, its outer ring of positive signed area in those coordinates (the shoelace
+// sum of x_i z_{i+1} − x_{i+1} z_i) and its holes of negative. Concave where the surface is, with a hole where the plane is not seen (an object
+// standing on a table); a surface seen in parts (a wall behind a pillar) has a polygon a part.
+using Ring = std::vector<Eigen::Vector2f>;
+struct Polygon {
+  Ring outer;
+  std::vector<Ring> holes;
+};
+struct PlaneBoundary {
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();  // m, cloud frame: the surface's centroid
+  Eigen::Vector3f xAxis = Eigen::Vector3f::UnitX();  // unit, in the plane: level for a wall, the cloud's x for a floor
+  Eigen::Vector3f zAxis = Eigen::Vector3f::UnitZ();  // unit, xAxis × normal
+  // Where the points lie in the frame: x in [xMin, xMax], z in [zMin, zMax] (m). The description sets the frame
+  // and the span; the polygons are traced on demand (segment::outlinePlanes), since they cost about as much as
+  // the rest of the description.
+  float xMin = 0.0f, xMax = 0.0f, zMin = 0.0f, zMax = 0.0f;
+  std::vector<Polygon> polygons;
+  float area = 0.0f;  // m², of the polygons (outer rings less their holes)
+  bool traced = false;
+  // The point of the frame's x-z plane at (x, z), in the cloud's frame.
+  Eigen::Vector3f at(const Eigen::Vector2f& xz) const { return origin + xz.x() * xAxis + xz.y() * zAxis; }
+};
+
 struct Surface {
   std::uint32_t id = 0;  // the label of its points, 1..N (0 = no surface)
   // A stable identity: equal to id after detection; edits keep it when ids are renumbered (a merge keeps the
@@ -52,6 +78,7 @@ struct Surface {
   bool kindByUser = false;      // set in the editor: kept over every later description
   SurfaceType type = SurfaceType::Plane;
   Primitive primitive;          // curved surfaces: what they were fitted as (planes: Shape::Plane)
+  PlaneBoundary boundary;       // planes: their outline (empty for curved surfaces)
   std::uint32_t pointCount = 0;
   std::uint32_t supervoxelCount = 0;
   Eigen::Vector3f centroid = Eigen::Vector3f::Zero();  // m, cloud frame

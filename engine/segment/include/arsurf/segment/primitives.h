@@ -27,7 +27,7 @@ struct SurfacePoints {
 // cone, since the simpler model wins when the richer one explains no more than the noise. When the preferred model
 // leaves its points farther than the noise allows (RMS over 1.5 σ, or fewer than 80 % within 3 σ), the surface is
 // free-form. The fits start from the supervoxels' centroids and normals (a linear solve each) and are refined by
-// Levenberg–Marquardt on at most 512 of the points, so a surface costs the same whatever its size. `up` signs a
+// Levenberg–Marquardt on at most 192 of the points, so a surface costs the same whatever its size. `up` signs a
 // cylinder's axis; `sigma` is the surface's noise (m).
 core::Primitive fitPrimitive(const core::Cloud& cloud, const SupervoxelGraph& graph, const SurfacePoints& points,
                              float sigma, const Eigen::Vector3f& up);

@@ -1,0 +1,390 @@
+// Plane boundaries: an occupancy grid in each plane's frame, closed, its holes and outlines traced along the cells'
+// edges and simplified (docs/method.md §5.3).
+#include "arsurf/segment/boundary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <bit>
+
+namespace arsurf::segment {
+namespace {
+
+constexpr std::size_t kMaxCells = std::size_t(1) << 22;  // a plane's grid: 4 M cells at most (16 MB)
+constexpr float kMinCell = 0.002f, kMaxCell = 0.25f;      // m
+constexpr double kMinHole = 0.0025;                       // m²: 5 × 5 cm
+constexpr std::size_t kMinHoleCells = 25, kMinPartCells = 4;
+// Cells: the closing's reach. The grid's side is 1.2 times the points' mean spacing, so that the outline lies
+// little beyond the points (half a cell on average); the closing fills the gaps between cells where the points are
+// sparser than that (a plane seen obliquely, whose spacing is larger across the rays' direction).
+constexpr float kCellSpacings = 1.2f;
+constexpr int kClosing = 2;
+
+// A plane's grid: cell (i, j) covers x in [x0 + i c, x0 + (i + 1) c), z likewise; one bit a cell, rows of `words`
+// 64-bit words, so that the closing and the fills work on 64 cells at a time.
+struct Grid {
+  float cell = 0.0f, x0 = 0.0f, z0 = 0.0f;
+  int w = 0, h = 0, words = 0;
+  std::vector<std::uint64_t> bits;
+  void resize(int width, int height) {
+    w = width, h = height, words = (w + 63) / 64;
+    bits.assign(std::size_t(words) * std::size_t(h), 0);
+  }
+  bool empty() const { return bits.empty(); }
+  std::uint64_t* row(int j) { return bits.data() + std::size_t(j) * std::size_t(words); }
+  const std::uint64_t* row(int j) const { return bits.data() + std::size_t(j) * std::size_t(words); }
+  void set(int i, int j) { row(j)[i >> 6] |= std::uint64_t(1) << (i & 63); }
+  bool at(int i, int j) const {
+    return i >= 0 && j >= 0 && i < w && j < h && (row(j)[i >> 6] >> (i & 63) & 1);
+  }
+  // The bits of row j's word k that are cells of the grid (the last word's tail is not).
+  std::uint64_t valid(int k) const {
+    const int tail = w - 64 * k;
+    return tail >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << tail) - 1;
+  }
+};
+
+using Bits = std::vector<std::uint64_t>;
+
+// Each cell OR (grow) or AND (shrink) its left and right neighbours, within rows; beyond the grid is empty.
+void alongRows(const Grid& g, const Bits& in, Bits& out, bool grow) {
+  for (int j = 0; j < g.h; ++j) {
+    const std::uint64_t* r = in.data() + std::size_t(j) * std::size_t(g.words);
+    std::uint64_t* o = out.data() + std::size_t(j) * std::size_t(g.words);
+    for (int k = 0; k < g.words; ++k) {
+      const std::uint64_t left = (r[k] << 1) | (k > 0 ? r[k - 1] >> 63 : 0);            // cell i − 1 at bit i
+      const std::uint64_t right = (r[k] >> 1) | (k + 1 < g.words ? r[k + 1] << 63 : 0);  // cell i + 1 at bit i
+      o[k] = (grow ? (r[k] | left | right) : (r[k] & left & right)) & g.valid(k);
+    }
+  }
+}
+
+// Each cell OR (grow) or AND (shrink) the cells above and below it.
+void acrossRows(const Grid& g, const Bits& in, Bits& out, bool grow) {
+  const std::size_t n = std::size_t(g.words);
+  for (int j = 0; j < g.h; ++j)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint64_t c = in[std::size_t(j) * n + k];
+      const std::uint64_t up = j > 0 ? in[std::size_t(j - 1) * n + k] : 0, down = j + 1 < g.h ? in[std::size_t(j + 1) * n + k] : 0;
+      out[std::size_t(j) * n + k] = grow ? (c | up | down) : (c & up & down);
+    }
+}
+
+// The closing: kClosing dilations by the 3 × 3 square, then as many erosions.
+void close(Grid& g) {
+  Bits tmp(g.bits.size());
+  for (int pass = 0; pass < 2 * kClosing; ++pass) {
+    const bool grow = pass < kClosing;
+    alongRows(g, g.bits, tmp, grow);
+    acrossRows(g, tmp, g.bits, grow);
+  }
+}
+
+// Grows `x` (within `e`) along each run of e's bits toward higher bits, then toward lower (the "occluded fill" of
+// bitboard engines: six shifted steps a word), carrying across the row's words.
+std::uint64_t smearUp(std::uint64_t x, std::uint64_t e) {
+  for (int s = 1; s < 64; s *= 2) x |= e & (x << s), e &= e << s;
+  return x;
+}
+std::uint64_t smearDown(std::uint64_t x, std::uint64_t e) {
+  for (int s = 1; s < 64; s *= 2) x |= e & (x >> s), e &= e >> s;
+  return x;
+}
+void fillRow(std::uint64_t* x, const std::uint64_t* e, int words) {
+  std::uint64_t carry = 0;
+  for (int k = 0; k < words; ++k) {
+    x[k] = smearUp(x[k] | (carry & e[k] & 1), e[k]);
+    carry = x[k] >> 63;
+  }
+  carry = 0;
+  for (int k = words - 1; k >= 0; --k) {
+    x[k] = smearDown(x[k] | ((carry << 63) & e[k]), e[k]);
+    carry = x[k] & 1;
+  }
+}
+
+// Fills the holes (empty cells that no 4-connected path of empty cells joins to the grid's edge) of fewer than
+// `minCells` cells. The outside grows from the edge's empty cells by sweeps down and up the rows, each row filled
+// along its runs, until a round of both sweeps adds nothing.
+void fillSmallHoles(Grid& g, std::size_t minCells) {
+  const std::size_t n = std::size_t(g.words);
+  Bits emptyCells(g.bits.size()), outside(g.bits.size(), 0);
+  for (int j = 0; j < g.h; ++j)
+    for (int k = 0; k < g.words; ++k) {
+      const std::size_t at = std::size_t(j) * n + std::size_t(k);
+      emptyCells[at] = ~g.bits[at] & g.valid(k);
+      if (j == 0 || j == g.h - 1) outside[at] = emptyCells[at];
+    }
+  for (int j = 0; j < g.h; ++j) {  // the first and last columns
+    if (!g.at(0, j)) outside[std::size_t(j) * n] |= 1;
+    if (!g.at(g.w - 1, j)) outside[std::size_t(j) * n + std::size_t((g.w - 1) >> 6)] |= std::uint64_t(1) << ((g.w - 1) & 63);
+  }
+  for (bool changed = true; changed;) {
+    const Bits before = outside;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int t = 0; t < g.h; ++t) {
+        const int j = pass == 0 ? t : g.h - 1 - t, from = pass == 0 ? j - 1 : j + 1;
+        std::uint64_t* o = outside.data() + std::size_t(j) * n;
+        const std::uint64_t* e = emptyCells.data() + std::size_t(j) * n;
+        if (from >= 0 && from < g.h)
+          for (std::size_t k = 0; k < n; ++k) o[k] |= outside[std::size_t(from) * n + k] & e[k];
+        fillRow(o, e, g.words);
+      }
+    changed = outside != before;
+  }
+  // The holes: each group of them measured, and the small ones filled.
+  Bits seen(g.bits.size(), 0);
+  std::vector<std::pair<int, int>> group, stack;
+  for (int j = 0; j < g.h; ++j)
+    for (int k = 0; k < g.words; ++k) {
+      for (std::uint64_t holes = emptyCells[std::size_t(j) * n + std::size_t(k)] & ~outside[std::size_t(j) * n + std::size_t(k)] &
+                                 ~seen[std::size_t(j) * n + std::size_t(k)];
+           holes;) {
+        const int i = 64 * k + std::countr_zero(holes);
+        group.clear();
+        stack.assign(1, {i, j});
+        seen[std::size_t(j) * n + std::size_t(i >> 6)] |= std::uint64_t(1) << (i & 63);
+        while (!stack.empty()) {
+          const auto [ci, cj] = stack.back();
+          stack.pop_back();
+          group.emplace_back(ci, cj);
+          const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+          for (int d = 0; d < 4; ++d) {
+            const int ii = ci + di[d], jj = cj + dj[d];
+            if (ii < 0 || jj < 0 || ii >= g.w || jj >= g.h) continue;
+            const std::size_t word = std::size_t(jj) * n + std::size_t(ii >> 6);
+            const std::uint64_t bit = std::uint64_t(1) << (ii & 63);
+            if ((emptyCells[word] & ~outside[word] & bit) && !(seen[word] & bit)) seen[word] |= bit, stack.emplace_back(ii, jj);
+          }
+        }
+        if (group.size() < minCells)
+          for (const auto& [ci, cj] : group) g.set(ci, cj);
+        holes &= ~seen[std::size_t(j) * n + std::size_t(k)];
+      }
+    }
+}
+
+// The outlines of the occupied cells along their edges, each a closed ring of grid vertices (i, j), the occupied
+// side on its left: outer rings counter-clockwise, holes clockwise. Where two cells meet at a corner only, the walk
+// turns left, so that each 4-connected group has rings of its own.
+std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
+  struct Edge {
+    Eigen::Vector2i from, to;
+  };
+  std::vector<Edge> edges;
+  for (int j = 0; j < g.h; ++j)
+    for (int k = 0; k < g.words; ++k)
+     for (std::uint64_t cells = g.row(j)[k]; cells; cells &= cells - 1) {
+      const int i = 64 * k + std::countr_zero(cells);
+      if (!g.at(i, j - 1)) edges.push_back({{i, j}, {i + 1, j}});
+      if (!g.at(i + 1, j)) edges.push_back({{i + 1, j}, {i + 1, j + 1}});
+      if (!g.at(i, j + 1)) edges.push_back({{i + 1, j + 1}, {i, j + 1}});
+      if (!g.at(i - 1, j)) edges.push_back({{i, j + 1}, {i, j}});
+    }
+  const auto key = [&](const Eigen::Vector2i& v) { return std::int64_t(v.y()) * (g.w + 1) + v.x(); };
+  std::sort(edges.begin(), edges.end(), [&](const Edge& a, const Edge& b) { return key(a.from) < key(b.from); });
+  std::vector<char> used(edges.size(), 0);
+  const auto outgoing = [&](const Eigen::Vector2i& v) {
+    const auto lo = std::lower_bound(edges.begin(), edges.end(), key(v),
+                                     [&](const Edge& e, std::int64_t k) { return key(e.from) < k; });
+    return std::size_t(lo - edges.begin());
+  };
+  std::vector<std::vector<Eigen::Vector2i>> rings;
+  for (std::size_t s = 0; s < edges.size(); ++s) {
+    if (used[s]) continue;
+    std::vector<Eigen::Vector2i> ring;
+    std::size_t e = s;
+    for (;;) {
+      used[e] = 1;
+      ring.push_back(edges[e].from);
+      const Eigen::Vector2i dir = edges[e].to - edges[e].from;
+      std::size_t next = edges.size();
+      int bestTurn = -2;
+      for (std::size_t k = outgoing(edges[e].to); k < edges.size() && key(edges[k].from) == key(edges[e].to); ++k) {
+        if (used[k]) continue;
+        const Eigen::Vector2i d = edges[k].to - edges[k].from;
+        const int turn = dir.x() * d.y() - dir.y() * d.x();  // +1 left, 0 straight, -1 right
+        if (turn > bestTurn) bestTurn = turn, next = k;
+      }
+      if (next == edges.size()) break;  // back at the start
+      e = next;
+    }
+    rings.push_back(std::move(ring));
+  }
+  return rings;
+}
+
+// Douglas–Peucker on a chain pts[a..b], keeping the vertices farther than `eps` from the chord.
+void simplifyChain(const std::vector<Eigen::Vector2f>& pts, std::size_t a, std::size_t b, float eps,
+                   std::vector<char>& keep) {
+  if (b <= a + 1) return;
+  const Eigen::Vector2f p = pts[a], d = pts[b % pts.size()] - p;
+  const float len = d.norm();
+  float worst = -1.0f;
+  std::size_t at = a;
+  for (std::size_t k = a + 1; k < b; ++k) {
+    const Eigen::Vector2f q = pts[k] - p;
+    const float dist = len > 0.0f ? std::abs(d.x() * q.y() - d.y() * q.x()) / len : q.norm();
+    if (dist > worst) worst = dist, at = k;
+  }
+  if (worst <= eps) return;
+  keep[at] = 1;
+  simplifyChain(pts, a, at, eps, keep);
+  simplifyChain(pts, at, b, eps, keep);
+}
+
+// A closed ring simplified: its straight runs to their ends, then Douglas–Peucker between the first vertex and the
+// one farthest from it.
+core::Ring simplifyRing(const std::vector<Eigen::Vector2f>& in, float eps) {
+  std::vector<Eigen::Vector2f> pts;
+  const std::size_t n = in.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2f a = in[(k + n - 1) % n], b = in[k], c = in[(k + 1) % n];
+    const Eigen::Vector2f u = b - a, v = c - b;
+    if (std::abs(u.x() * v.y() - u.y() * v.x()) > 1e-9f) pts.push_back(b);  // a corner
+  }
+  if (pts.size() < 4) return pts;
+  std::size_t far = 0;
+  for (std::size_t k = 1; k < pts.size(); ++k)
+    if ((pts[k] - pts[0]).squaredNorm() > (pts[far] - pts[0]).squaredNorm()) far = k;
+  std::vector<char> keep(pts.size(), 0);
+  keep[0] = keep[far] = 1;
+  simplifyChain(pts, 0, far, eps, keep);
+  simplifyChain(pts, far, pts.size(), eps, keep);
+  core::Ring out;
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    if (keep[k]) out.push_back(pts[k]);
+  return out;
+}
+
+double signedArea(const core::Ring& r) {
+  double a = 0.0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const Eigen::Vector2f& p = r[k];
+    const Eigen::Vector2f& q = r[(k + 1) % r.size()];
+    a += double(p.x()) * double(q.y()) - double(q.x()) * double(p.y());
+  }
+  return 0.5 * a;
+}
+
+bool insideRing(const core::Ring& r, const Eigen::Vector2f& p) {
+  bool in = false;
+  for (std::size_t k = 0, l = r.size() - 1; k < r.size(); l = k++) {
+    const Eigen::Vector2f &a = r[k], &b = r[l];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+}  // namespace
+
+bool insideBoundary(const core::PlaneBoundary& b, const Eigen::Vector2f& xz) {
+  bool in = false;
+  for (const core::Polygon& p : b.polygons) {
+    if (!insideRing(p.outer, xz)) continue;
+    in = true;
+    for (const core::Ring& h : p.holes)
+      if (insideRing(h, xz)) in = false;
+    if (in) return true;
+  }
+  return false;
+}
+
+void setPlaneFrames(const std::vector<PointSpan>& spans, core::Segmentation& seg) {
+  for (std::size_t k = 0; k < seg.surfaces.size() && k < spans.size(); ++k) {
+    core::Surface& s = seg.surfaces[k];
+    s.boundary = {};
+    if (s.type != core::SurfaceType::Plane || s.pointCount == 0) continue;
+    const PointSpan& span = spans[k];
+    core::PlaneBoundary& b = s.boundary;
+    b.origin = s.centroid;
+    b.xAxis = span.axes.col(0).normalized();
+    b.zAxis = b.xAxis.cross(s.normal).normalized();
+    const bool flip = b.zAxis.dot(span.axes.col(1)) < 0.0f;  // z = x × n is ± the middle axis: its span flips too
+    b.xMin = span.lo.x(), b.xMax = span.hi.x();
+    b.zMin = flip ? -span.hi.y() : span.lo.y(), b.zMax = flip ? -span.lo.y() : span.hi.y();
+  }
+}
+
+bool planesOutlined(const core::Segmentation& seg) {
+  return std::all_of(seg.surfaces.begin(), seg.surfaces.end(), [](const core::Surface& s) {
+    return s.type != core::SurfaceType::Plane || s.pointCount == 0 || s.boundary.traced;
+  });
+}
+
+void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
+  const std::size_t m = seg.surfaces.size();
+  const std::vector<std::uint32_t>& labels = seg.labels;
+  std::vector<Grid> grids(m + 1);
+  for (std::size_t k = 0; k < m; ++k) {
+    core::Surface& s = seg.surfaces[k];
+    core::PlaneBoundary& b = s.boundary;
+    if (s.type != core::SurfaceType::Plane || s.pointCount == 0 || b.traced) continue;
+    b.polygons.clear();
+    b.area = 0.0f;
+    b.traced = true;
+    Grid& g = grids[k + 1];
+    const float spacing = s.area > 0.0f ? std::sqrt(s.area / float(s.pointCount)) : kMinCell;
+    const float w = b.xMax - b.xMin, h = b.zMax - b.zMin;
+    g.cell = std::clamp(kCellSpacings * spacing, kMinCell, kMaxCell);
+    g.cell = std::max(g.cell, std::sqrt((w + 0.1f) * (h + 0.1f) / float(kMaxCells)));
+    g.x0 = b.xMin - 3.0f * g.cell, g.z0 = b.zMin - 3.0f * g.cell;  // a margin: the closing needs kClosing
+    g.resize(int(std::ceil(w / g.cell)) + 7, int(std::ceil(h / g.cell)) + 7);
+  }
+
+  // One pass over the points, run by run (consecutive points of one label), marking each plane's cells.
+  const std::size_t n = std::min(labels.size(), cloud.size());
+  for (std::size_t i = 0; i < n;) {
+    const std::uint32_t l = labels[i];
+    std::size_t j = i + 1;
+    while (j < n && labels[j] == l) ++j;
+    if (l != 0 && l <= m && !grids[l].empty()) {
+      Grid& g = grids[l];
+      const core::PlaneBoundary& b = seg.surfaces[l - 1].boundary;
+      const Eigen::Vector3f x = b.xAxis / g.cell, z = b.zAxis / g.cell;
+      const float ox = x.dot(b.origin) + g.x0 / g.cell, oz = z.dot(b.origin) + g.z0 / g.cell;
+      for (std::size_t k = i; k < j; ++k) {
+        const Eigen::Vector3f& p = cloud.positions[k];
+        const int ci = int(x.dot(p) - ox), cj = int(z.dot(p) - oz);
+        if (ci >= 0 && cj >= 0 && ci < g.w && cj < g.h) g.set(ci, cj);
+      }
+    }
+    i = j;
+  }
+
+  for (std::size_t k = 0; k < m; ++k) {
+    Grid& g = grids[k + 1];
+    if (g.empty()) continue;
+    core::Surface& s = seg.surfaces[k];
+    close(g);
+    fillSmallHoles(g, std::max(kMinHoleCells, std::size_t(kMinHole / (double(g.cell) * double(g.cell)))));
+    const float eps = std::min(0.5f * g.cell, std::max(s.noiseSigma, 0.25f * g.cell));
+    std::vector<core::Ring> outers, holes;
+    for (const auto& ring : traceRings(g)) {
+      std::vector<Eigen::Vector2f> metres;
+      metres.reserve(ring.size());
+      for (const Eigen::Vector2i& v : ring) metres.emplace_back(g.x0 + float(v.x()) * g.cell, g.z0 + float(v.y()) * g.cell);
+      core::Ring r = simplifyRing(metres, eps);
+      if (r.size() < 3) continue;
+      const double a = signedArea(r);
+      if (a > 0.0 && a < double(kMinPartCells) * double(g.cell) * double(g.cell)) continue;  // stray points
+      (a > 0.0 ? outers : holes).push_back(std::move(r));
+    }
+    double area = 0.0;
+    for (core::Ring& o : outers) {
+      area += signedArea(o);
+      s.boundary.polygons.push_back({std::move(o), {}});
+    }
+    for (core::Ring& h : holes)
+      for (core::Polygon& p : s.boundary.polygons)
+        if (insideRing(p.outer, h.front())) {
+          area += signedArea(h);
+          p.holes.push_back(std::move(h));
+          break;
+        }
+    s.boundary.area = float(area);
+  }
+}
+
+}  // namespace arsurf::segment
