@@ -133,7 +133,9 @@ World makeShapesWorld(std::uint64_t seed) {
   assert(footprintGap(ball, ballRadius, cone, coneRadius) > 0.1 && "shapes: the ball touches the cone");
   assert(footprintGap(cone, coneRadius, drum, 0.5 * drumLength) > 0.05 && "shapes: the cone touches the drum");
   assert(footprintGap(drum, 0.5 * drumLength, box, boxHalf.head<2>().norm()) > 0.05 && "shapes: the drum touches the box");
-  assert(ballInView(w, ball, ballRadius) && ballInView(w, box, boxHalf.norm()) && "shapes: an object out of view");
+  // Each object's middle in view, with a margin of its smaller half-size (the box's corners may reach the edge).
+  assert(ballInView(w, ball, 0.5 * ballRadius) && ballInView(w, cone + Eigen::Vector3d(0, 0, 0.5 * coneHeight), coneRadius) &&
+         ballInView(w, drum, drumRadius) && ballInView(w, box, boxHalf.z()) && "shapes: an object out of view");
   return w;
 }
 

@@ -532,6 +532,19 @@ const std::map<std::string, Primitive> kClutterSurfaces = {
 // The tops of the books and the box: what a detector must tell from the table top.
 const std::vector<std::string> kClutterTops = {"book1-top", "book2-top", "book3-top", "box1-top"};
 
+TEST(BuiltinScenes, ShapesShowsEveryObjectOnSeedsOneToTen) {
+  // The ball, the cone, the drum's side and the box's top are each seen by a few thousand pixels at 1.5-2 m on
+  // every seed (the drum's end and the box's sides, seen edge-on on some seeds, are not counted on).
+  for (int seed = 1; seed <= 10; ++seed) {
+    const std::string spec = "shapes?seed=" + std::to_string(seed);
+    const BuiltinScene s = make(spec);
+    const std::vector<std::size_t> counts = labelCounts(s);
+    for (const char* name : {"floor", "wall", "sphere", "cone", "cylinder", "box-top"})
+      EXPECT_GE(counts[get(s, name).label], 2000u) << spec << ": " << name;
+    EXPECT_EQ(get(s, "cone").primitive, Primitive::Cone) << spec;
+  }
+}
+
 TEST(BuiltinScenes, ClutterShowsTheTableAndEveryObjectOnSeedsOneToTen) {
   // Every surface is a documented one with its primitive. The table and every object are seen on every seed with
   // a plausible share of the 640x480 frame: the table top is most of the picture, more than all the objects
