@@ -54,6 +54,15 @@ int runPlace(const PlaceOptions& o) {
   const Eigen::Vector3f eye = cloud->sensorOrigin() ? *cloud->sensorOrigin() : camera.eye();
   auto placed = ar::placeOnSurface(*cloud, *seg, id, at, eye);
   if (!placed) return fail(o.detect.input + ": " + placed.error().message);
+  std::uint32_t snappedTo = 0;
+  if (o.snap == "axis") {
+    const auto snap = ar::snapToAxis(*seg, placed.value());
+    if (!snap)
+      return fail(o.detect.input + ": --snap axis: no cylinder's axis meets surface #" + std::to_string(id) +
+                  " within 1.5 radii of the point (the top of a drum or a can is one)");
+    placed = snap->placement;
+    snappedTo = snap->cylinder;
+  }
   const ar::Placement& p = placed.value();
   const core::Surface& s = seg->surfaces[id - 1];
   std::printf("%s: surface #%u (%s, %s, %u points)\n", o.detect.input.c_str(), id,
@@ -64,6 +73,9 @@ int runPlace(const PlaceOptions& o) {
               model->name.c_str(), double(p.position.x()), double(p.position.y()), double(p.position.z()),
               double(p.normal.x()), double(p.normal.y()), double(p.normal.z()), 100.0 * double(p.inlierRatio),
               p.pointsFitted, 1000.0 * double(p.rmsM), p.local ? " (local fit around the point)" : "");
+  if (snappedTo)
+    std::printf("snapped to the axis of surface #%u (a cylinder of radius %.1f cm)\n", snappedTo,
+                100.0 * double(seg->surfaces[snappedTo - 1].primitive.radius));
 
   const Eigen::Matrix4f pose = ar::modelPose(*model, p, o.heightM, o.yawDeg);
   std::vector<std::string> wrote;
@@ -109,6 +121,7 @@ int runPlace(const PlaceOptions& o) {
     j["model"] = model->name;
     j["surface"] = io::surfaceJson(s);
     j["position_m"] = io::jsonVector(p.position);
+    j["snapped_to"] = snappedTo ? io::Json(snappedTo) : io::Json(nullptr);
     j["normal"] = io::jsonVector(p.normal);
     j["inlier_share"] = io::jsonNumber(p.inlierRatio);
     j["points_fitted"] = p.pointsFitted;
@@ -147,6 +160,9 @@ cli::Command cli::addPlaceCommand(CLI::App& app) {
   cmd->add_option("--at", st->o.at, "x,y,z on the surface, metres in the cloud's frame (default: its centre)");
   cmd->add_option("--scale", st->o.heightM, "the model's height in metres (default: its own size)");
   cmd->add_option("--yaw", st->o.yawDeg, "turn about the surface normal, degrees")->capture_default_str();
+  cmd->add_option("--snap", st->o.snap, "axis: onto the axis of the cylinder whose top the model stands on")
+      ->check(CLI::IsMember({"none", "axis"}))
+      ->capture_default_str();
   cmd->add_option("--screenshot", st->o.screenshot, "draw the placed model over the cloud into this PNG");
   cmd->add_option("--out", st->o.out, "the AR scene as glTF binary (.glb): the cloud with labels, the model");
   cmd->add_option("--cloud-out", st->o.cloudOut, "the augmented cloud (.ply or .pcd)");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "cli_fixture.h"
 
@@ -22,6 +23,31 @@ TEST_F(CliTest, PlaceRefusesAPointOffTheSurfaceAndABrokenModel) {
   const CliRun unknown = run({"place", kRoomInput, "builtin:dragon"});
   EXPECT_EQ(unknown.exitCode, 1);
   EXPECT_TRUE(contains(unknown.err, "tower, walker")) << unknown.err;
+}
+
+TEST_F(CliTest, PlaceSnapsToACylindersAxisOnItsTopAndSaysWhenNoAxisMeetsTheSurface) {
+  // The room's small plane facing up that a cylinder stands under is its top: placed there with --snap axis, the
+  // model goes onto the axis of the detected cylinder (its accuracy against the exact axis is in
+  // Placement.SnapAxis…). On the floor no cylinder's axis meets the plane near the point: an error that says so.
+  const CliRun detect = run({"detect", kRoomInput, "--json", "-"});
+  ASSERT_EQ(detect.exitCode, 0) << detect.err;
+  const auto doc = nlohmann::json::parse(detect.out);
+  int top = 0, cylinder = 0;
+  for (const auto& s : doc["surfaces"]) {
+    if (s.contains("primitive") && s["primitive"]["shape"] == "cylinder") cylinder = s["id"];
+    if (s["orientation"] == "horizontal-up" && s["points"].get<int>() < 3000) top = s["id"];
+  }
+  ASSERT_GT(top, 0);
+  ASSERT_GT(cylinder, 0);
+  const CliRun on = run({"place", kRoomInput, "--surface", std::to_string(top), "--snap", "axis", "--json", "-"});
+  ASSERT_EQ(on.exitCode, 0) << on.err;
+  const auto placed = nlohmann::json::parse(on.out);
+  EXPECT_EQ(placed["snapped_to"], cylinder);
+  const CliRun floor = run({"place", kRoomInput, "--snap", "axis"});
+  EXPECT_EQ(floor.exitCode, 1);
+  EXPECT_TRUE(contains(floor.err, "--snap axis: no cylinder's axis meets surface #1")) << floor.err;
+  const CliRun bad = run({"place", kRoomInput, "--snap", "centre"});
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
 }
 
 }  // namespace

@@ -129,6 +129,29 @@ core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Seg
   return out;
 }
 
+std::optional<AxisSnap> snapToAxis(const core::Segmentation& seg, const Placement& placement) {
+  const float minCos = std::cos(10.0f * std::numbers::pi_v<float> / 180.0f);
+  const Eigen::Vector3f n = placement.normal.normalized(), p = placement.position;
+  std::optional<AxisSnap> best;
+  float bestDistance = std::numeric_limits<float>::max();
+  for (const core::Surface& s : seg.surfaces) {
+    const core::Primitive& c = s.primitive;
+    if (s.type != core::SurfaceType::Curved || c.shape != core::Shape::Cylinder || c.radius <= 0.0f) continue;
+    const Eigen::Vector3f a = c.axis.normalized();
+    const float along = a.dot(n);
+    if (std::abs(along) < minCos) continue;
+    const Eigen::Vector3f hit = c.center + (n.dot(p - c.center) / along) * a;  // the axis meets the plane
+    const float distance = (hit - p).norm();
+    if (distance > 1.5f * c.radius || distance >= bestDistance) continue;
+    bestDistance = distance;
+    AxisSnap snap{s.id, placement};
+    snap.placement.position = hit;
+    snap.placement.pose.block<3, 1>(0, 3) = hit;
+    best = snap;
+  }
+  return best;
+}
+
 Eigen::Matrix4f modelPose(const core::Model& model, const Placement& placement, float heightM, float yawDeg) {
   const auto [lo, hi] = core::modelBounds(model);
   const float height = hi.y() - lo.y();

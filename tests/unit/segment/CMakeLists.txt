@@ -4,4 +4,4 @@ arsurf_test(segment_tests
   LIBS arsurf::segment arsurf::scene arsurf::eval arsurf::io nlohmann_json::nlohmann_json)
 arsurf_test(detect_builtin_tests
   SOURCES detect_builtin_test.cpp tracking_walk_test.cpp primitives_test.cpp
-  LIBS arsurf::segment arsurf::scene arsurf::eval)
+  LIBS arsurf::segment arsurf::scene arsurf::eval arsurf::ar)

@@ -8,6 +8,7 @@
 #include <map>
 #include <numbers>
 
+#include "arsurf/ar/placement.h"
 #include "arsurf/core/rng.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/segment/boundary.h"
@@ -267,6 +268,43 @@ TEST(Boundaries, APlanesPolygonHoldsItsPointsAndItsArea) {
   EXPECT_GE(compared, 250);
   EXPECT_GE(sized * 100, compared * 85);
   EXPECT_LE(worstArea, 0.15);
+}
+
+TEST(Placement, SnapAxisStandsAModelOnACylindersTopWithinTwoCentimetresOfItsAxis) {
+  // Issue "what the surfaces are": a model dropped near the edge of the room's cylinder's top stands on the cap
+  // centred on the axis within 2 cm with --snap axis (ar::snapToAxis), on seeds 1-10; the exact axis is the
+  // scene's. Dropped there without it, it stays near the rim, 5 cm and more off the axis.
+  for (int seed = 1; seed <= 10; ++seed) {
+    const std::string spec = "room?seed=" + std::to_string(seed);
+    const Detected r = detect(spec);
+    const scene::GroundTruthSurface *top = nullptr, *side = nullptr;
+    for (const auto& g : r.scene.surfaces) {
+      if (g.name == "cylinder-top") top = &g;
+      if (g.name == "cylinder") side = &g;
+    }
+    ASSERT_TRUE(top && side) << spec;
+    const core::Surface* cap = nullptr;
+    for (const Match& x : matches(r, spec))
+      if (x.name == "cylinder-top") cap = x.found;
+    ASSERT_NE(cap, nullptr) << spec;
+    // The cap's point farthest from its centroid: a drop near the rim.
+    Eigen::Vector3f drop = cap->centroid;
+    for (std::size_t i = 0; i < r.scene.cloud.size(); ++i)
+      if (r.seg.labels[i] == cap->id && (r.scene.cloud.positions[i] - cap->centroid).norm() > (drop - cap->centroid).norm())
+        drop = r.scene.cloud.positions[i];
+    const auto offAxis = [&](const Eigen::Vector3f& p) {
+      const Eigen::Vector3f v = p - side->center, a = side->axis.normalized();
+      return double((v - v.dot(a) * a).norm());
+    };
+    auto placed = ar::placeOnSurface(r.scene.cloud, r.seg, cap->id, drop, Eigen::Vector3f::Zero());
+    ASSERT_TRUE(placed.ok()) << spec << ": " << placed.error().message;
+    EXPECT_GT(offAxis(placed->position), 0.05) << spec;
+    const auto snapped = ar::snapToAxis(r.seg, placed.value());
+    ASSERT_TRUE(snapped.has_value()) << spec;
+    EXPECT_EQ(r.seg.surfaces[snapped->cylinder - 1].primitive.shape, Shape::Cylinder);
+    EXPECT_LT(offAxis(snapped->placement.position), 0.02) << spec;
+    EXPECT_LT(std::abs(double(placed->normal.dot(snapped->placement.position - placed->position))), 1e-4) << spec;
+  }
 }
 
 // A patch of a primitive in closed form, seen as 5 cm tiles (each tile a supervoxel: its points, centroid and

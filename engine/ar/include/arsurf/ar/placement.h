@@ -44,6 +44,17 @@ core::Result<Placement> placeOnSurface(const core::Cloud& cloud, const core::Seg
                                        std::uint32_t surfaceId, const std::optional<Eigen::Vector3f>& at,
                                        const Eigen::Vector3f& eye, const PlacementParams& params = {});
 
+// A placement moved onto the axis of the cylinder it stands on the top of (`--snap axis`): of the surfaces fitted
+// as cylinders (Surface::primitive), the one whose axis is within 10° of the placement's normal and meets its
+// plane nearest the placement, within 1.5 of its radii (a model dropped on a drum's or a can's top, anywhere on
+// it). The position goes to where the axis meets the plane; the frame's axes stay. Returns the cylinder's id and the
+// moved placement; nothing when no cylinder's axis meets the plane there.
+struct AxisSnap {
+  std::uint32_t cylinder = 0;
+  Placement placement;
+};
+std::optional<AxisSnap> snapToAxis(const core::Segmentation& seg, const Placement& placement);
+
 // The surface to stand things on: the largest facing up (Orientation::HorizontalUp), e.g. the floor; failing that
 // the largest plane whose normal is within `maxTiltDeg` of `up` (a tilted camera's "up" guess is off by its tilt:
 // a Kinect looking down at a table sees the table as sloped); 0 when there is none.
