@@ -68,6 +68,7 @@ struct PlaceOptions {
   float heightM = 0.0f;                 // the model's height in metres; 0 = its own size
   float yawDeg = 0.0f;                  // turn about the surface normal, degrees
   std::string snap = "none";            // none | axis: onto the axis of the cylinder whose top it stands on
+  bool upright = false;                 // stand upright against the surface (a wall), its back to it
   std::string screenshot;               // PNG of the placed model over the cloud; empty = none
   std::string out;                      // .glb of the AR scene (cloud with labels + the placed model); empty = none
   std::string cloudOut;                 // .ply/.pcd of the augmented cloud; empty = none

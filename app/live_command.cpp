@@ -42,12 +42,16 @@ io::Json frameJson(const LiveFrame& f) {
     j["track"] = s.key;
     surfaces.push_back(std::move(j));
   }
+  io::Json subsumed = io::Json::array();
+  for (const auto& [absorbed, parent] : f.snapshot.result->subsumed)
+    subsumed.push_back({{"track", absorbed}, {"by", parent}});
   return {{"index", f.frame.index},
           {"name", f.frame.name},
           {"time_s", io::jsonNumber(f.frame.time)},
           {"latency_ms", io::jsonNumber(f.latencyMs)},
           {"detect_ms", io::jsonNumber(f.detectMs)},
-          {"surfaces", std::move(surfaces)}};
+          {"surfaces", std::move(surfaces)},
+          {"subsumed", std::move(subsumed)}};
 }
 
 // The folder --record made, when this run made it and recorded nothing into it.

@@ -63,6 +63,12 @@ int runPlace(const PlaceOptions& o) {
     placed = snap->placement;
     snappedTo = snap->cylinder;
   }
+  if (o.upright) {
+    if (o.yawDeg != 0.0f) return fail("--yaw turns a model about a surface's normal; --upright stands it with its back to the surface");
+    auto against = ar::uprightAgainst(placed.value(), *seg, seg->up);
+    if (!against) return fail(o.detect.input + ": --upright: surface #" + std::to_string(id) + ": " + against.error().message);
+    placed = std::move(against);
+  }
   const ar::Placement& p = placed.value();
   const core::Surface& s = seg->surfaces[id - 1];
   std::printf("%s: surface #%u (%s, %s, %u points)\n", o.detect.input.c_str(), id,
@@ -160,6 +166,8 @@ cli::Command cli::addPlaceCommand(CLI::App& app) {
   cmd->add_option("--at", st->o.at, "x,y,z on the surface, metres in the cloud's frame (default: its centre)");
   cmd->add_option("--scale", st->o.heightM, "the model's height in metres (default: its own size)");
   cmd->add_option("--yaw", st->o.yawDeg, "turn about the surface normal, degrees")->capture_default_str();
+  cmd->add_flag("--upright", st->o.upright, "stand the model upright against the surface (a wall), its back to it, "
+                                          "on the floor below");
   cmd->add_option("--snap", st->o.snap, "axis: onto the axis of the cylinder whose top the model stands on")
       ->check(CLI::IsMember({"none", "axis"}))
       ->capture_default_str();

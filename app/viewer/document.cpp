@@ -204,6 +204,9 @@ void Document::takeLive() {
       for (const auto& sf : seg->surfaces)
         if (sf.key == key) selection_.push_back(sf.id);
     for (PlacedModel& p : placed_) {
+      // A model on a surface another absorbed moves to the one that absorbed it (the tracker's subsumption).
+      for (const auto& [absorbed, parent] : seg->subsumed)
+        if (p.surfaceKey == absorbed) p.surfaceKey = parent;
       p.surface = 0;
       for (const auto& sf : seg->surfaces)
         if (sf.key == p.surfaceKey) p.surface = sf.id;

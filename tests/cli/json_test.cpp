@@ -63,7 +63,7 @@ const std::set<std::string> kUnitless = {
     "correct", "over_segmented", "under_segmented", "machine_in_over", "truth_in_under", "missed", "noise",
     "iou_threshold", "matched", "precision", "recall", "f1", "weighted_overlap", "label", "best_machine", "best_iou",
     "min_region_points", "axis", "reference", "kind_confidence", "x_axis",
-    "z_axis", "snapped_to"};
+    "z_axis", "snapped_to", "by"};
 
 bool hasUnitSuffix(const std::string& key) {
   for (const char* suffix : {"_m", "_m2", "_per_m", "_deg", "_ms", "_s", "_fps"}) {

@@ -160,8 +160,39 @@ Eigen::Matrix4f modelPose(const core::Model& model, const Placement& placement, 
   Eigen::Affine3f m = Eigen::Affine3f::Identity();
   m.rotate(Eigen::AngleAxisf(yawDeg * std::numbers::pi_v<float> / 180.0f, Eigen::Vector3f::UnitY()));
   m.scale(s);
-  m.translate(Eigen::Vector3f(-0.5f * (lo.x() + hi.x()), -lo.y(), -0.5f * (lo.z() + hi.z())));
+  m.translate(Eigen::Vector3f(-0.5f * (lo.x() + hi.x()), -lo.y(), placement.backToPlane ? -lo.z() : -0.5f * (lo.z() + hi.z())));
   return placement.pose * m.matrix();
+}
+
+core::Result<Placement> uprightAgainst(const Placement& onPlane, const core::Segmentation& seg,
+                                       const Eigen::Vector3f& upIn) {
+  const Eigen::Vector3f up = upIn.normalized();
+  Eigen::Vector3f z = onPlane.normal - onPlane.normal.dot(up) * up;
+  if (z.norm() < std::sin(30.0f * std::numbers::pi_v<float> / 180.0f))
+    return core::makeError("the surface is within 30 degrees of level: there is no wall to stand against");
+  z.normalize();
+  Placement out = onPlane;
+  out.backToPlane = true;
+  out.normal = up;
+  // Down onto the floor: the highest floor plane below the point that the vertical line meets.
+  float drop = 0.0f;
+  bool found = false;
+  for (const core::Surface& s : seg.surfaces) {
+    if (s.kind != core::SurfaceKind::Floor || s.type != core::SurfaceType::Plane) continue;
+    const Eigen::Vector3f n = s.plane.head<3>();
+    const float along = n.dot(up);
+    if (std::abs(along) < 0.5f) continue;
+    const float t = -(n.dot(onPlane.position) + s.plane.w()) / along;  // position + t·up lies on the floor
+    if (t <= 0.0f && (!found || t > drop)) drop = t, found = true;
+  }
+  out.position = onPlane.position + drop * up;
+  const Eigen::Vector3f x = up.cross(z).normalized();
+  out.pose = Eigen::Matrix4f::Identity();
+  out.pose.block<3, 1>(0, 0) = x;
+  out.pose.block<3, 1>(0, 1) = up;
+  out.pose.block<3, 1>(0, 2) = z;
+  out.pose.block<3, 1>(0, 3) = out.position;
+  return out;
 }
 
 }  // namespace arsurf::ar

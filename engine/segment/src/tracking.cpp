@@ -146,6 +146,28 @@ core::Status SurfaceTracker::track(const core::Cloud& cloud, core::Segmentation&
     columnTaken[c] = 1;
     ++counts_.continued;
   }
+  // Subsumption: a track that retires this frame (missed for maxMissedFrames), most of whose last places
+  // (kSubsumedShare) one surface holds that continued another track, was merged into that one (two planes joined
+  // by the refinement, a wall seen whole at last). Planes must pass the same gates as a continuation. It names its
+  // parent. Not before it retires: a surface missed for a frame or two, its place held by a neighbour meanwhile,
+  // comes back with its key.
+  seg.subsumed.clear();
+  for (std::size_t c = 0; c < nTracks; ++c) {
+    const Track& t = tracks_.at(trackKeys[c]);
+    if (columnTaken[c] || t.lastFrame + std::uint64_t(p.maxMissedFrames) >= frame_) continue;
+    std::uint32_t most = 0, by = 0;
+    for (std::uint32_t s = 0; s < nSurfaces; ++s)
+      if (overlap[std::size_t(s) * nTracks + c] > most) most = overlap[std::size_t(s) * nTracks + c], by = s;
+    if (most == 0 || keyOf[by] == 0 || double(most) < kSubsumedShare * double(t.where.size())) continue;
+    const core::Surface& surface = seg.surfaces[by];
+    if (t.plane && surface.type == core::SurfaceType::Plane &&
+        (double(surface.plane.head<3>().dot(t.normal)) < cosMax ||
+         std::abs(double(t.normal.dot(surface.centroid) + t.offset)) > p.maxOffset))
+      continue;
+    seg.subsumed.emplace_back(trackKeys[c], keyOf[by]);
+  }
+  for (const auto& [absorbed, parent] : seg.subsumed) tracks_.erase(absorbed), ++counts_.retired;
+
   for (std::uint32_t s = 0; s < nSurfaces; ++s) {
     const bool started = keyOf[s] == 0;
     if (started) keyOf[s] = nextKey_++, ++counts_.started;

@@ -3,6 +3,8 @@
 // plane of those scenes typed as a curved primitive), and against clouds made on the primitive in closed form.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -11,6 +13,7 @@
 #include "arsurf/ar/placement.h"
 #include "arsurf/core/rng.h"
 #include "arsurf/scene/builtin.h"
+#include "arsurf/scene/models.h"
 #include "arsurf/segment/boundary.h"
 #include "arsurf/segment/pipeline.h"
 #include "arsurf/segment/primitives.h"
@@ -305,6 +308,61 @@ TEST(Placement, SnapAxisStandsAModelOnACylindersTopWithinTwoCentimetresOfItsAxis
     EXPECT_LT(offAxis(snapped->placement.position), 0.02) << spec;
     EXPECT_LT(std::abs(double(placed->normal.dot(snapped->placement.position - placed->position))), 1e-4) << spec;
   }
+}
+
+TEST(Placement, UprightAgainstAWallStandsOnTheFloorWithItsBackToTheWall) {
+  // `place --upright` on the room's left wall, a metre above the floor: the tower stands upright (its +Y the
+  // scene's up within 1°), its back within 1 cm of the exact wall plane and facing out of it, its base within 2 cm
+  // of the exact floor plane; seeds 1-5.
+  auto tower = scene::builtinModel("tower");
+  ASSERT_TRUE(tower.ok());
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::string spec = "room?seed=" + std::to_string(seed);
+    const Detected r = detect(spec);
+    const scene::GroundTruthSurface *wallTruth = nullptr, *floorTruth = nullptr;
+    for (const auto& g : r.scene.surfaces) {
+      if (g.name == "wall-left") wallTruth = &g;
+      if (g.name == "floor") floorTruth = &g;
+    }
+    const core::Surface* wall = nullptr;
+    for (const Match& x : matches(r, spec))
+      if (x.name == "wall-left") wall = x.found;
+    ASSERT_TRUE(wall && wallTruth && floorTruth) << spec;
+    const Eigen::Vector3f up = r.scene.cloud.up->normalized();
+    // A wall point about 1 m above the floor: the one nearest that height.
+    Eigen::Vector3f at = wall->centroid;
+    double bestGap = 1e9;
+    for (std::size_t i = 0; i < r.scene.cloud.size(); ++i) {
+      if (r.seg.labels[i] != wall->id) continue;
+      const double height = -double(floorTruth->normal.dot(r.scene.cloud.positions[i]) + floorTruth->d);
+      if (std::abs(std::abs(height) - 1.0) < bestGap) bestGap = std::abs(std::abs(height) - 1.0), at = r.scene.cloud.positions[i];
+    }
+    auto onWall = ar::placeOnSurface(r.scene.cloud, r.seg, wall->id, at, Eigen::Vector3f::Zero());
+    ASSERT_TRUE(onWall.ok()) << spec;
+    auto upright = ar::uprightAgainst(onWall.value(), r.seg, r.seg.up);
+    ASSERT_TRUE(upright.ok()) << spec << ": " << upright.error().message;
+    const Eigen::Matrix4f pose = ar::modelPose(tower.value(), upright.value());
+    const Eigen::Vector3f modelUp = pose.block<3, 1>(0, 1);
+    EXPECT_LT(angleDeg(modelUp, up), 1.0) << spec;
+    const Eigen::Vector3f front = pose.block<3, 1>(0, 2);
+    EXPECT_GT(front.dot(wallTruth->normal), 0.98f) << spec << ": facing out of the wall";
+    // The model's points: the least distance to the wall's plane (its back) and to the floor's (its base).
+    double back = 1e9, base = 1e9;
+    for (const auto& part : tower->parts)
+      for (const auto& v : part.positions) {
+        const Eigen::Vector4f h = pose * part.transform * Eigen::Vector4f(v.x(), v.y(), v.z(), 1.0f);
+        const Eigen::Vector3f p = h.head<3>();
+        back = std::min(back, double(wallTruth->normal.dot(p) + wallTruth->d));
+        base = std::min(base, std::abs(double(floorTruth->normal.dot(p) + floorTruth->d)));
+      }
+    EXPECT_LT(std::abs(back), 0.01) << spec << ": the back " << back << " m from the wall";
+    EXPECT_LT(base, 0.02) << spec << ": the base " << base << " m above the floor";
+  }
+  // A floor is no wall: refused.
+  const Detected r = detect("room");
+  auto onFloor = ar::placeOnSurface(r.scene.cloud, r.seg, 1, std::nullopt, Eigen::Vector3f::Zero());
+  ASSERT_TRUE(onFloor.ok());
+  EXPECT_FALSE(ar::uprightAgainst(onFloor.value(), r.seg, r.seg.up).ok());
 }
 
 // A patch of a primitive in closed form, seen as 5 cm tiles (each tile a supervoxel: its points, centroid and

@@ -128,6 +128,38 @@ TEST(Tracking, UnorganizedFramesMatchByVoxel) {
   }
 }
 
+TEST(Tracking, TwoTracksMergedIntoOneSurfaceNameTheOneThatAbsorbedThem) {
+  // Two planes side by side, then one surface over both (the refinement joined them): the larger track continues;
+  // the smaller, once it retires (missed for maxMissedFrames = 5, its place held by the larger all along), is
+  // subsumed by it, said once. One that is simply not seen retires without a parent.
+  SurfaceTracker t;
+  const auto first = track(t, {{0, 24}, {24, 36}});
+  for (int k = 1; k <= 6; ++k) {
+    Frame merged = makeFrame({{0, 36}});
+    ASSERT_TRUE(t.track(merged.cloud, merged.seg));
+    EXPECT_EQ(merged.seg.surfaces[0].key, first[0]);
+    if (k < 6) {
+      EXPECT_TRUE(merged.seg.subsumed.empty()) << "frame " << k << ": it may still come back";
+    } else {
+      ASSERT_EQ(merged.seg.subsumed.size(), 1u);
+      EXPECT_EQ(merged.seg.subsumed[0], std::make_pair(first[1], first[0]));
+      EXPECT_EQ(t.lastCounts().retired, 1u);
+    }
+  }
+  Frame again = makeFrame({{0, 36}});
+  ASSERT_TRUE(t.track(again.cloud, again.seg));
+  EXPECT_TRUE(again.seg.subsumed.empty()) << "it is said once";
+
+  SurfaceTracker u;
+  track(u, {{0, 10}, {20, 30}});
+  for (int k = 1; k <= 6; ++k) {
+    Frame gone = makeFrame({{0, 10}});  // the second surface's pixels are seen by no surface
+    ASSERT_TRUE(u.track(gone.cloud, gone.seg));
+    EXPECT_TRUE(gone.seg.subsumed.empty());
+  }
+  EXPECT_EQ(u.lastCounts().retired, 1u);
+}
+
 TEST(Tracking, AKindHoldsUntilTheRulesGiveAnotherForThreeFramesRunning) {
   // One surface over six frames whose rules say table, other, table, other, other, other: the single "other" is
   // held as table; the run of three takes over on its third frame.

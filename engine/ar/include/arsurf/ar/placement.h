@@ -34,6 +34,9 @@ struct Placement {
   float rmsM = 0.0f;         // RMS distance of the inliers to the refined plane
   std::size_t pointsFitted = 0;
   bool local = false;        // fitted around the hit point (a curved surface)
+  // Standing upright against the surface (uprightAgainst): the pose's Z leaves the plane and modelPose puts the
+  // model's back, not its middle, at the position.
+  bool backToPlane = false;
 };
 
 // Places on surface `surfaceId` of `seg`: at `at` (projected onto the fitted plane) or, without it, at the centre of
@@ -55,6 +58,13 @@ struct AxisSnap {
 };
 std::optional<AxisSnap> snapToAxis(const core::Segmentation& seg, const Placement& placement);
 
+// A model standing upright against a placement's plane (`place --upright`: a wall), its back to it: the pose's +Y
+// `up`, its +Z the plane's normal made level (out of the wall), X = Y × Z; the position dropped along up onto the
+// floor (the lowest plane of kind Floor below it, where the vertical line meets its plane), or the placement's own
+// when there is none. Fails when the plane is within 30° of level (there is no wall to lean on).
+core::Result<Placement> uprightAgainst(const Placement& onPlane, const core::Segmentation& seg,
+                                       const Eigen::Vector3f& up);
+
 // The surface to stand things on: the largest facing up (Orientation::HorizontalUp), e.g. the floor; failing that
 // the largest plane whose normal is within `maxTiltDeg` of `up` (a tilted camera's "up" guess is off by its tilt:
 // a Kinect looking down at a table sees the table as sloped); 0 when there is none.
@@ -63,7 +73,7 @@ std::uint32_t largestHorizontalSurface(const core::Segmentation& seg,
 
 // The model → cloud matrix that stands `model` on a placement: scaled uniformly to `heightM` metres tall (along its
 // +Y; 0 keeps its own size, glTF's units being metres), turned by `yawDeg` about the normal, its lowest point (its
-// base) on the plane, its X/Z centre at the placement's position.
+// base) on the plane, its X/Z centre at the placement's position (with backToPlane, its back: its least Z).
 Eigen::Matrix4f modelPose(const core::Model& model, const Placement& placement, float heightM = 0.0f,
                           float yawDeg = 0.0f);
 

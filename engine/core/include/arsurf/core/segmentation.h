@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arsurf/core/surface.h"
@@ -49,6 +50,9 @@ struct Segmentation {
   // the "centre" of a cloud without one).
   Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
   std::string upSource;
+  // Over a stream (segment::SurfaceTracker), the tracks this frame's surfaces absorbed, as ARCore's subsumption
+  // says it: (the absorbed track's key, the key of the track that absorbed it). Empty outside a stream.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> subsumed;
   std::string normalsFace;
 
   double totalMs() const {

@@ -40,7 +40,9 @@ class SurfaceTracker {
   // Sets every surface's key in `seg` (the detection of `cloud`, this stream's next frame): the key of the live
   // track it continues (matched greedily by the number of shared points, largest first: a surface that split keeps
   // its key in its larger part, two that merged keep the larger one's), else a new key. Ids and labels are
-  // unchanged. A track's kind holds until the rules give another for a few frames running (holdKind). Fails,
+  // unchanged. A track that retires (missed for maxMissedFrames) while one that continued another track holds its
+  // place was merged into it: seg.subsumed names both (ARCore's subsumption). A track's kind holds until the
+  // rules give another for a few frames running (holdKind). Fails,
   // changing nothing, when `seg` does not belong to `cloud` or the parameters are out of range.
   core::Status track(const core::Cloud& cloud, core::Segmentation& seg);
 
@@ -70,6 +72,7 @@ class SurfaceTracker {
     int pendingFrames = 0;
   };
   static constexpr int kKindFrames = 3;
+  static constexpr double kSubsumedShare = 0.6;  // of an unmatched track's last places, for its subsumption
   // Gives `surface` its track's kind (a new track takes the surface's); a user's kind is the surface's own.
   static void holdKind(Track& t, bool started, core::Surface& surface);
 
