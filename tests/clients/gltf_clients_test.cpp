@@ -117,6 +117,13 @@ TEST(GltfClients, ThreeJsShowsThePlacedSceneStandingOnItsFloor) {
   EXPECT_NEAR((*tower)["min"][1].get<float>(), 0.0f, 0.01f) << "its base on the floor";
   EXPECT_GT((*tower)["max"][1].get<float>(), 0.1f) << "and the rest above it";
 
+  // The floor's outline (its traced boundary, a LINES primitive) lies on the floor, y = 0.
+  const nlohmann::json* outline = nodeNamed(loaded, "outline-" + std::to_string(placed.surface));
+  ASSERT_TRUE(outline) << "no outline of surface #" << placed.surface;
+  EXPECT_NEAR((*outline)["min"][1].get<float>(), 0.0f, 0.005f);
+  EXPECT_NEAR((*outline)["max"][1].get<float>(), 0.0f, 0.005f);
+  EXPECT_GT((*outline)["max"][0].get<float>() - (*outline)["min"][0].get<float>(), 1.0f) << "the floor is metres wide";
+
   const nlohmann::json* sensor = nodeNamed(loaded, "sensor");
   ASSERT_TRUE(sensor);
   EXPECT_EQ(loaded["nodes"][0]["name"], "sensor") << "the one root";

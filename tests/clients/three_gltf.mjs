@@ -1,6 +1,6 @@
 // Opens a .glb with three.js's GLTFLoader, as a Y-up viewer does, and prints what a test needs to know of it as
 // JSON: each node's name, world matrix (column-major, three.js's Matrix4.elements) and world bounding box with its
-// children (Box3.setFromObject), and, per value of the points' _LABEL attribute, the count, mean and covariance (xx
+// children (Box3.setFromObject, precise: over every vertex), and, per value of the points' _LABEL attribute, the count, mean and covariance (xx
 // xy xz yy yz zz) of the points in world coordinates.
 //   node three_gltf.mjs NODE_MODULES FILE.glb
 import fs from 'node:fs';
@@ -26,7 +26,7 @@ const labels = {};
 const p = new THREE.Vector3();
 gltf.scene.traverse((o) => {
   if (o !== gltf.scene) {
-    const box = new THREE.Box3().setFromObject(o);
+    const box = new THREE.Box3().setFromObject(o, true);  // precise: every vertex, not the local box's corners
     nodes.push({ name: o.name, type: o.type, matrixWorld: Array.from(o.matrixWorld.elements),
                  min: box.min.toArray(), max: box.max.toArray() });
   }

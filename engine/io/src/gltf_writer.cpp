@@ -195,6 +195,37 @@ class Document {
 
   tinygltf::Model& model() { return m_; }
 
+  // Each traced plane boundary (Surface::boundary) as line segments, a node "outline-ID" under the sensor, so that
+  // the outline sits in the cloud's frame like the points.
+  void addOutlines(const core::Segmentation& seg) {
+    for (const core::Surface& s : seg.surfaces) {
+      if (s.type != core::SurfaceType::Plane || !s.boundary.traced || s.boundary.polygons.empty()) continue;
+      std::vector<Eigen::Vector3f> ends;
+      const auto ring = [&](const core::Ring& r) {
+        for (std::size_t k = 0; k < r.size(); ++k) {
+          ends.push_back(s.boundary.at(r[k]));
+          ends.push_back(s.boundary.at(r[(k + 1) % r.size()]));
+        }
+      };
+      for (const core::Polygon& p : s.boundary.polygons) {
+        ring(p.outer);
+        for (const core::Ring& h : p.holes) ring(h);
+      }
+      if (ends.empty()) continue;
+      tinygltf::Primitive prim;
+      prim.mode = TINYGLTF_MODE_LINE;
+      prim.attributes["POSITION"] = positions(ends);
+      tinygltf::Mesh mesh;
+      mesh.name = "outline-" + std::to_string(s.id);
+      mesh.primitives.push_back(prim);
+      m_.meshes.push_back(mesh);
+      tinygltf::Node n;
+      n.name = mesh.name;
+      n.mesh = static_cast<int>(m_.meshes.size()) - 1;
+      node(n, -1);
+    }
+  }
+
  private:
   tinygltf::Model m_;
   int root_ = -1;  // the sensor node
@@ -212,6 +243,7 @@ Writer glbWriter(const GlbScene& scene) {
       doc.addSensor(scene.worldFromCloud);
       if (auto s = doc.addCloud(*scene.cloud, scene.segmentation); !s)
         return core::makeError(name + ": " + s.error().message);
+      if (scene.segmentation) doc.addOutlines(*scene.segmentation);
     }
     for (const PlacedModel& pm : scene.models)
       if (pm.model)
