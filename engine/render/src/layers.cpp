@@ -233,8 +233,12 @@ std::vector<LegendEntry> labelLegend(const core::Segmentation& seg, std::size_t 
   for (std::size_t i = 0; i < bySize.size() && i < maxEntries; ++i) {
     const core::Surface& s = *bySize[i];
     const bool isCurved = s.type == core::SurfaceType::Curved;
-    std::snprintf(line, sizeof line, "#%u %s  %u pts  %.2f m\xc2\xb2", s.id, isCurved ? "curved" : "plane",
-                  s.pointCount, static_cast<double>(s.area));
+    // "#3 other, sphere": its kind when it has one, then its shape (a plane, or the primitive it was fitted as;
+    // "curved" for a curved surface not fitted yet).
+    const std::string kind(core::toString(s.kind));
+    const std::string shape(isCurved && s.primitive.shape == core::Shape::Plane ? "curved" : core::toString(s.primitive.shape));
+    std::snprintf(line, sizeof line, "#%u %s%s%s  %u pts  %.2f m\xc2\xb2", s.id, kind.c_str(), kind.empty() ? "" : ", ",
+                  shape.c_str(), s.pointCount, static_cast<double>(s.area));
     out.push_back({surfaceColor(s), isCurved, true, line});
   }
   if (bySize.size() > maxEntries) {

@@ -118,13 +118,16 @@ TEST(Legend, CountsByTypeAndListsTheLargestFirst) {
     s.id = id;
     s.pointCount = id * 100;
     s.type = id == 2 ? core::SurfaceType::Curved : core::SurfaceType::Plane;
+    if (id == 4) s.type = core::SurfaceType::Curved, s.primitive.shape = core::Shape::Cylinder;
+    if (id == 5) s.kind = core::SurfaceKind::Floor;
     seg.surfaces.push_back(s);
   }
   const auto l = labelLegend(seg, 3);
   ASSERT_EQ(l.size(), 5u);  // heading, three surfaces, "and 2 more"
-  EXPECT_EQ(l[0].text, "5 surfaces: 4 planes, 1 curved");
+  EXPECT_EQ(l[0].text, "5 surfaces: 3 planes, 2 curved");
   EXPECT_FALSE(l[0].swatch);
-  EXPECT_EQ(l[1].text.rfind("#5 plane", 0), 0u);
+  EXPECT_EQ(l[1].text.rfind("#5 floor, plane  500 pts", 0), 0u) << l[1].text;
+  EXPECT_EQ(l[2].text.rfind("#4 cylinder  400 pts", 0), 0u) << l[2].text;
   EXPECT_EQ(l[1].color, labelColor(5));
   EXPECT_EQ(l[4].text, "... and 2 more");
 }

@@ -54,7 +54,8 @@ LineSet planeFrames(const core::Cloud& cloud, const core::Segmentation& seg);
 float autoCurvatureMax(const core::Segmentation& seg);
 
 // The label legend's lines: the number of planes and curved surfaces, then the largest surfaces first (up to
-// `maxEntries`), each "#id plane|curved  N pts  A m²" with its colour.
+// `maxEntries`), each "#id kind, shape  N pts  A m²" (its kind when it has one; its shape: plane, sphere, cylinder,
+// cone or free-form) with its colour.
 struct LegendEntry {
   core::Rgb color;
   bool curved = false;  // drawn with the curved surfaces' hatching
