@@ -294,16 +294,13 @@ struct Flat {
   double residual(const Vec3& p) const { return n.dot(p - c); }
 };
 Flat fitFlat(const std::vector<Vec3>& pts) {
-  Flat f;
-  for (const Vec3& p : pts) f.c += p;
-  f.c /= double(pts.size());
-  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : pts) s += (p - f.c) * (p - f.c).transpose();
-  f.n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s).eigenvectors().col(0);
-  return f;
+  core::Moments m;  // the project's least-squares plane (geometry.h)
+  for (const Vec3& p : pts) m.add(p.cast<float>());
+  const core::PcaFit fit = m.pca();
+  return {fit.centroid.cast<double>(), fit.normal.cast<double>()};
 }
 
-// How well a model explains the points: the criterion (capped χ² + ln N per parameter), the inliers' RMS (m) and
+// How well a model explains the points: the criterion (capped χ² + kPenalty ln N per parameter), the inliers' RMS (m) and
 // share.
 struct Score {
   double criterion = std::numeric_limits<double>::infinity();
