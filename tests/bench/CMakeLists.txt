@@ -10,14 +10,28 @@ target_link_libraries(arsurf_bench_methods PUBLIC arsurf::core arsurf::segment)
 arsurf_use_pcl(arsurf_bench_methods)
 arsurf_warnings(arsurf_bench_methods)
 
-add_executable(arsurf_bench bench_main.cpp bench_clouds.cpp isolated_run.cpp bench_report.cpp)
-target_link_libraries(arsurf_bench PRIVATE arsurf_bench_methods arsurf::core arsurf::segment arsurf::io arsurf::scene
-                                           arsurf::eval CLI11::CLI11)
-target_compile_definitions(arsurf_bench PRIVATE
-  ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}"
-  ARSURF_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-arsurf_use_pcl(arsurf_bench)
+# The clouds, the isolated runs and the report, shared by arsurf_bench and arsurf_type_bench.
+add_library(arsurf_bench_report STATIC bench_clouds.cpp isolated_run.cpp bench_report.cpp)
+target_link_libraries(arsurf_bench_report PUBLIC arsurf_bench_methods arsurf::core arsurf::segment arsurf::io
+                                                 arsurf::scene arsurf::eval)
+target_compile_definitions(arsurf_bench_report PRIVATE ARSURF_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+arsurf_use_pcl(arsurf_bench_report)
+arsurf_warnings(arsurf_bench_report)
+
+add_executable(arsurf_bench bench_main.cpp)
+target_link_libraries(arsurf_bench PRIVATE arsurf_bench_report CLI11::CLI11)
+target_compile_definitions(arsurf_bench PRIVATE ARSURF_DATA_DIR_DEFAULT="${ARSURF_DATA_DIR}")
 arsurf_warnings(arsurf_bench)
+
+# arsurf_type_bench: what each surface is, arsurf against CGAL's Efficient RANSAC on the built-in scenes (Debian's
+# libcgal-dev, header-only; cgal_ransac.cpp is the only file that includes it). Not a test.
+find_package(CGAL 5 REQUIRED)
+add_executable(arsurf_type_bench type_bench.cpp cgal_ransac.cpp)
+target_link_libraries(arsurf_type_bench PRIVATE arsurf_bench_report CGAL::CGAL CLI11::CLI11)
+target_include_directories(arsurf_type_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+arsurf_warnings(arsurf_type_bench)
+# GCC 12 warns of a null dereference inside CGAL's own cost function (a vector resize it inlines), not in our code.
+set_source_files_properties(cgal_ransac.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 
 # arsurf_render_bench: the renderer's frame and upload times (Google Benchmark). Not a test.
 find_package(benchmark REQUIRED)

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "arsurf/segment/boundary.h"
 #include "arsurf/segment/pipeline.h"
 
 namespace arsurf::bench {
@@ -31,16 +32,19 @@ class Ours final : public Method {
     out.segments = static_cast<std::uint32_t>(seg->surfaces.size());
     std::size_t planes = 0;
     for (const auto& s : seg->surfaces) planes += s.type == core::SurfaceType::Plane ? 1 : 0;
+    char typing[64];
+    std::snprintf(typing, sizeof typing, "; of the description, fits and kinds %.2f ms", seg->stats.typingMs);
     out.note = std::to_string(seg->stats.supervoxels) + " supervoxels, " + std::to_string(seg->stats.seeds) +
                " seeds, " + std::to_string(planes) + " planes + " + std::to_string(seg->surfaces.size() - planes) +
-               " curved";
+               " curved" + typing;
     out.labels = std::move(seg->labels);
     return out;
   }
 
   // What a viewer user waits for after moving the μ slider: the pipeline re-runs growing and refinement on the
   // cached supervoxels (and the description, which turns the result into per-point labels). Median of 21 changes
-  // between μ = 0.2 and 0.3.
+  // between μ = 0.2 and 0.3. Then what the planes' boundaries cost when asked (segment::outlinePlanes, which
+  // detect, render and the viewer call and the detection does not): median of 21 tracings.
   std::string afterRuns() override {
     segment::Pipeline p;
     p.setCloud(std::shared_ptr<const core::Cloud>(std::shared_ptr<const core::Cloud>(), cloud_));
@@ -59,11 +63,20 @@ class Ours final : public Method {
       }
       relabel.push_back(ms);
     }
+    std::vector<double> outline;
+    for (int i = 0; i < 21; ++i) {
+      core::Segmentation seg = *p.result();
+      const auto t0 = std::chrono::steady_clock::now();
+      segment::outlinePlanes(*cloud_, seg);
+      outline.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
     std::sort(relabel.begin(), relabel.end());
     std::sort(describe.begin(), describe.end());
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "after a μ change: growing + refinement %.2f ms, description %.2f ms",
-                  relabel[relabel.size() / 2], describe[describe.size() / 2]);
+    std::sort(outline.begin(), outline.end());
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "after a μ change: growing + refinement %.2f ms, description %.2f ms; boundaries when asked %.2f ms",
+                  relabel[relabel.size() / 2], describe[describe.size() / 2], outline[outline.size() / 2]);
     return buf;
   }
 

@@ -1,6 +1,8 @@
 // A benchmarked segmentation method: an untimed preparation of its input, then timed runs giving labels per point.
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -12,6 +14,17 @@
 #include "arsurf/core/result.h"
 
 namespace arsurf::bench {
+
+using Clock = std::chrono::steady_clock;
+inline double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+// The upper median (the middle one of an odd count); 0 for none.
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
 
 struct StageTime {
   std::string name;  // "supervoxels", "vccs", "normals", ...

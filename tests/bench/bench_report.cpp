@@ -11,10 +11,8 @@
 #include <thread>
 
 namespace arsurf::bench {
-namespace {
 
-// printf-style formatting (GCC 12 has no std::format).
-[[gnu::format(printf, 1, 2)]] std::string fmt(const char* f, ...) {
+std::string fmt(const char* f, ...) {
   char buf[512];
   va_list args;
   va_start(args, f);
@@ -22,6 +20,8 @@ namespace {
   va_end(args);
   return buf;
 }
+
+namespace {
 
 std::string cpuModel() {
   std::ifstream f("/proc/cpuinfo");
@@ -86,7 +86,7 @@ std::string truthText(const CloudResult& r) {
 
 }  // namespace
 
-std::vector<std::string> machineLines(int repeats) {
+std::vector<std::string> systemLines() {
   cpu_set_t set;
   CPU_ZERO(&set);
   const int usable = sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 0;
@@ -103,10 +103,16 @@ std::vector<std::string> machineLines(int repeats) {
           ", load average " + loadAverage() + " when the run started",
       std::string("System: ") + u.sysname + " " + u.release + ", " + "GCC " + __VERSION__ + ", " + pclVersion() +
           ", build " + ARSURF_BENCH_BUILD_TYPE + " " + build,
-      fmt("Every method single-threaded but \"2 threads\"; median of %d run%s; loading and conversion to the method's input "
-          "excluded; each (cloud, method) in its own process for its peak memory.",
-          repeats, repeats == 1 ? "" : "s"),
   };
+}
+
+std::vector<std::string> machineLines(int repeats) {
+  auto lines = systemLines();
+  lines.push_back(
+      fmt("Every method single-threaded but \"2 threads\"; median of %d run%s; loading and conversion to the method's "
+          "input excluded; each (cloud, method) in its own process for its peak memory.",
+          repeats, repeats == 1 ? "" : "s"));
+  return lines;
 }
 
 void printCloudBlock(std::ostream& out, const CloudResult& r) {

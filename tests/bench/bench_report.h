@@ -11,6 +11,9 @@
 
 namespace arsurf::bench {
 
+// printf-style formatting (GCC 12 has no std::format), up to 511 characters.
+[[gnu::format(printf, 1, 2)]] std::string fmt(const char* f, ...);
+
 struct MethodResult {
   MethodInfo method;
   Measurement measurement;
@@ -21,6 +24,9 @@ struct CloudResult {
   std::string skipped;                // non-empty: why no method was run on it
   std::vector<MethodResult> methods;  // in --methods order
 };
+
+// The machine, one line each: CPU model (/proc/cpuinfo), logical CPUs, load average; system, compiler, PCL, build.
+std::vector<std::string> systemLines();
 
 // The machine and the settings, one line each: CPU model (/proc/cpuinfo), logical CPUs, load average, build, PCL,
 // repeats.

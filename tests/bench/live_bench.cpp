@@ -25,15 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace arsurf;
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::Clock;
+using bench::median;
+using bench::msSince;
 double mean(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;

@@ -25,10 +25,6 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 std::uint32_t countSegments(const std::vector<std::uint32_t>& labels) {
   std::set<std::uint32_t> distinct(labels.begin(), labels.end());

@@ -172,15 +172,29 @@ std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
     Eigen::Vector2i from, to;
   };
   std::vector<Edge> edges;
-  for (int j = 0; j < g.h; ++j)
-    for (int k = 0; k < g.words; ++k)
-     for (std::uint64_t cells = g.row(j)[k]; cells; cells &= cells - 1) {
-      const int i = 64 * k + std::countr_zero(cells);
-      if (!g.at(i, j - 1)) edges.push_back({{i, j}, {i + 1, j}});
-      if (!g.at(i + 1, j)) edges.push_back({{i + 1, j}, {i + 1, j + 1}});
-      if (!g.at(i, j + 1)) edges.push_back({{i + 1, j + 1}, {i, j + 1}});
-      if (!g.at(i - 1, j)) edges.push_back({{i, j + 1}, {i, j}});
+  // Word by word, the cells with an empty neighbour on each side; only those have edges (interior cells are
+  // skipped 64 at a time).
+  for (int j = 0; j < g.h; ++j) {
+    const std::uint64_t* r = g.row(j);
+    const std::uint64_t* above = j > 0 ? g.row(j - 1) : nullptr;
+    const std::uint64_t* below = j + 1 < g.h ? g.row(j + 1) : nullptr;
+    for (int k = 0; k < g.words; ++k) {
+      const std::uint64_t c = r[k];
+      if (!c) continue;
+      const std::uint64_t left = (c << 1) | (k > 0 ? r[k - 1] >> 63 : 0);            // cell i − 1 at bit i
+      const std::uint64_t right = (c >> 1) | (k + 1 < g.words ? r[k + 1] << 63 : 0);  // cell i + 1 at bit i
+      const std::uint64_t top = c & ~(above ? above[k] : 0), bottom = c & ~(below ? below[k] : 0);
+      const std::uint64_t east = c & ~right, west = c & ~left;
+      for (std::uint64_t cells = top | bottom | east | west; cells; cells &= cells - 1) {
+        const int b = std::countr_zero(cells), i = 64 * k + b;
+        const std::uint64_t bit = std::uint64_t(1) << b;
+        if (top & bit) edges.push_back({{i, j}, {i + 1, j}});
+        if (east & bit) edges.push_back({{i + 1, j}, {i + 1, j + 1}});
+        if (bottom & bit) edges.push_back({{i + 1, j + 1}, {i, j + 1}});
+        if (west & bit) edges.push_back({{i, j + 1}, {i, j}});
+      }
     }
+  }
   const auto key = [&](const Eigen::Vector2i& v) { return std::int64_t(v.y()) * (g.w + 1) + v.x(); };
   std::sort(edges.begin(), edges.end(), [&](const Edge& a, const Edge& b) { return key(a.from) < key(b.from); });
   std::vector<char> used(edges.size(), 0);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -20,6 +21,10 @@ namespace arsurf::segment {
 namespace {
 
 using core::Orientation;
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
 
 // The normal curvature along one adjacency edge: (n_j − n_i)·(c_j − c_i) / |c_j − c_i|², in 1/m. On a sphere of
 // radius r, n = (p − o) / r, so every edge reads exactly 1/r; on a cylinder an edge at angle φ to the axis's
@@ -401,6 +406,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
 
   out.surfaces.clear();
   out.surfaces.reserve(m);
+  double typingMs = 0.0;
   for (std::size_t k = 0; k < m; ++k) {
     const RefinedSurface& r = refined.surfaces[k];
     core::Surface s;
@@ -419,8 +425,10 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
                                    : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
     s.area = static_cast<float>(area[k + 1]);
     s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
+    const auto t0 = std::chrono::steady_clock::now();
     if (s.type == core::SurfaceType::Curved || planeMayBeCurved(graph, r.supervoxels, s))
       fitShape(cloud, graph, {r.supervoxels, {}, 0}, up, s);
+    typingMs += msSince(t0);
     out.surfaces.push_back(s);
   }
 
@@ -430,7 +438,9 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     spans[k] = {refined.surfaces[k].fit.axes, lo[k + 1], hi[k + 1]};
   }
   setPlaneFrames(spans, out);
+  const auto t0 = std::chrono::steady_clock::now();
   settleUpAndKinds(cloud, params, out);
+  out.stats.typingMs = typingMs + msSince(t0);
 }
 
 }  // namespace arsurf::segment
@@ -529,9 +539,11 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
   std::vector<std::vector<std::uint32_t>> members(m + 1);  // each surface's majority supervoxels, for the fits
   for (std::size_t sv = 0; sv < graph.size(); ++sv)
     if (majority[sv] != 0) members[majority[sv]].push_back(static_cast<std::uint32_t>(sv));
+  const auto fitsStart = std::chrono::steady_clock::now();
   for (std::size_t l = 1; l <= m; ++l)
     if (out.surfaces[l - 1].type == core::SurfaceType::Curved && out.surfaces[l - 1].pointCount > 0)
       fitShape(cloud, graph, {members[l], out.labels, static_cast<std::uint32_t>(l)}, up, out.surfaces[l - 1]);
+  const double fitsMs = msSince(fitsStart);
   std::vector<Eigen::Vector3f> lo(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
   std::vector<Eigen::Vector3f> hi(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
   for (std::size_t i = 0; i < n; ++i) {
@@ -547,7 +559,9 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     spans[l - 1] = {fits[l].axes, lo[l], hi[l]};
   }
   setPlaneFrames(spans, out);
+  const auto kindsStart = std::chrono::steady_clock::now();
   settleUpAndKinds(cloud, params, out);
+  out.stats.typingMs = fitsMs + msSince(kindsStart);
   for (std::size_t l = 1; l <= m; ++l)
     if (given[l - 1].kind != core::SurfaceKind::Unset) {
       out.surfaces[l - 1].kind = given[l - 1].kind;

@@ -19,13 +19,13 @@ constexpr int kIterations = 5;              // Levenberg–Marquardt steps a rou
 constexpr double kClip = 3.0;               // σ: a point farther off is an outlier (χ² capped, Huber weight)
 constexpr double kFitRms = 1.5;             // σ: a primitive fits when its inliers' RMS is within this ...
 constexpr double kFitInliers = 0.8;         // ... and at least this share of the points is within kClip σ
-constexpr double kMaxRadius = 20.0;
-constexpr double kAgreeDeg = 15.0;
+constexpr double kMaxRadius = 20.0;  // m: a larger sphere or cylinder is a plane to any AR use
+constexpr double kAgreeDeg = 15.0;   // a supervoxel whose normal is farther from the fit's is not its own
 // The criterion's price of a parameter, in units of ln N: twice the Bayesian information criterion's, since the
 // residuals are not independent (neighbouring points share the sensor's structured error and, at a surface's edge,
 // the few points of its neighbour): on the room's upright cylinder (seed 6), with 1.5 % of floor points at its
 // foot, a cone of 1.2° bought 4.4 of χ² for its one more parameter, under the ln N = 6.2 it then cost.
-constexpr double kPenalty = 2.0;          // a supervoxel whose normal is farther from the fit's is not its own         // m: a larger sphere or cylinder is a plane to any AR use
+constexpr double kPenalty = 2.0;
 
 // Every `step`-th point of the surface, at most `limit` of them (and when `from` is given, the index in
 // sp.supervoxels of each one's supervoxel).
@@ -37,13 +37,23 @@ std::vector<Vec3> samplePoints(const core::Cloud& cloud, const SupervoxelGraph& 
   std::vector<Vec3> out;
   out.reserve(std::min(total, limit) + 1);
   std::size_t k = 0;
-  for (std::size_t i = 0; i < sp.supervoxels.size(); ++i)
-    for (std::uint32_t p : graph.points(sp.supervoxels[i])) {
-      if (!sp.labels.empty() && sp.labels[p] != sp.label) continue;
+  for (std::size_t i = 0; i < sp.supervoxels.size(); ++i) {
+    const auto members = graph.points(sp.supervoxels[i]);
+    if (sp.labels.empty()) {  // every point is the surface's: straight to every step-th (per supervoxel, not point)
+      for (std::size_t j = (step - k % step) % step; j < members.size(); j += step) {
+        out.push_back(cloud.positions[members[j]].cast<double>());
+        if (from) from->push_back(std::uint32_t(i));
+      }
+      k += members.size();
+      continue;
+    }
+    for (std::uint32_t p : members) {
+      if (sp.labels[p] != sp.label) continue;
       if (k++ % step != 0) continue;
       out.push_back(cloud.positions[p].cast<double>());
       if (from) from->push_back(std::uint32_t(i));
     }
+  }
   return out;
 }
 

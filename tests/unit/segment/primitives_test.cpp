@@ -12,11 +12,13 @@
 
 #include "arsurf/ar/placement.h"
 #include "arsurf/core/rng.h"
+#include "arsurf/eval/typing.h"
 #include "arsurf/scene/builtin.h"
 #include "arsurf/scene/models.h"
 #include "arsurf/segment/boundary.h"
 #include "arsurf/segment/pipeline.h"
 #include "arsurf/segment/primitives.h"
+#include "arsurf_test/typed_shapes.h"
 
 namespace arsurf::segment {
 namespace {
@@ -26,16 +28,6 @@ using core::Shape;
 double angleDeg(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {  // between two lines
   const double c = std::abs(double(a.normalized().dot(b.normalized())));
   return std::acos(std::min(1.0, c)) * 180.0 / std::numbers::pi;
-}
-
-Shape expectedShape(scene::Primitive p) {
-  switch (p) {
-    case scene::Primitive::Plane: return Shape::Plane;
-    case scene::Primitive::Sphere: return Shape::Sphere;
-    case scene::Primitive::Cylinder: return Shape::Cylinder;
-    case scene::Primitive::Cone: return Shape::Cone;
-  }
-  return Shape::FreeForm;
 }
 
 // One ground-truth surface and the detected surface that holds most of its points.
@@ -111,38 +103,18 @@ TEST(Primitives, CurvedSurfacesOfTheBuiltinScenesAreTheirPrimitiveOnNineteenSeed
     for (int seed = 1; seed <= 10; ++seed) {
       const std::string spec = name + "?seed=" + std::to_string(seed);
       const Detected r = detect(spec);
-      for (const Match& x : matches(r, spec)) {
-        if (x.truth.primitive == scene::Primitive::Plane || x.truthPoints < 2000) continue;
-        ++total;
-        auto& tally = byName[name + "/" + x.name];
+      const auto report = eval::scoreTypes(r.scene.cloud.labels, r.seg.labels, test::truthShapes(r.scene),
+                                           test::surfaceShapes(r.seg));
+      for (const eval::TypeVerdict& v : report.surfaces) {
+        if (v.truthShape == Shape::Plane) continue;
+        const std::string& truthName = r.scene.surfaces[v.truthLabel - 1].name;
+        auto& tally = byName[name + "/" + truthName];
         ++tally.second;
-        std::string why;
-        if (!x.found) {
-          why = "not found";
-        } else {
-          const core::Primitive& p = x.found->primitive;
-          if (p.shape != expectedShape(x.truth.primitive)) {
-            why = "a " + std::string(core::toString(p.shape));
-          } else if (p.shape == Shape::Sphere || p.shape == Shape::Cylinder) {
-            const double e = std::abs(double(p.radius) / double(x.truth.radius) - 1.0);
-            if (e > 0.05) why = "radius " + std::to_string(p.radius) + " for " + std::to_string(x.truth.radius);
-          }
-          if (why.empty() && (p.shape == Shape::Cylinder || p.shape == Shape::Cone)) {
-            const double a = angleDeg(p.axis, x.truth.axis);
-            if (a > 3.0) why = "axis " + std::to_string(a) + " deg off";
-          }
-          if (why.empty() && p.shape == Shape::Cone) {
-            const double truthDeg = double(x.truth.halfAngle) * 180.0 / std::numbers::pi;
-            if (std::abs(double(p.halfAngleDeg) / truthDeg - 1.0) > 0.05)
-              why = "half-angle " + std::to_string(p.halfAngleDeg) + " for " + std::to_string(truthDeg);
-          }
-        }
-        if (why.empty()) {
-          ++right, ++tally.first;
-        } else {
-          std::printf("%s %s (%zu points): %s\n", spec.c_str(), x.name.c_str(), x.truthPoints, why.c_str());
-        }
+        if (v.right) ++tally.first;
+        else std::printf("%s %s (%u points): %s\n", spec.c_str(), truthName.c_str(), v.truthPoints, v.why.c_str());
       }
+      total += report.curved;
+      right += report.curvedRight;
     }
   }
   for (const auto& [name, t] : byName) std::printf("%-24s %d of %d right\n", name.c_str(), t.first, t.second);

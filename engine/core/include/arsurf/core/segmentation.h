@@ -31,6 +31,7 @@ struct SegmentationStats {
   std::uint32_t recombined = 0;       // planes merged into another by planar recombination
   std::uint64_t criterionTests = 0;   // evaluations of equation (1)/(2): bounded by 2·edges, whatever μ is
   NoiseStats noise;
+  double typingMs = 0.0;              // of the description: the primitives' fits and the kinds (docs/method.md §5)
   // The scales a cloud that is not a frame was taken at: each level's side (m) and the points its supervoxels took
   // — the fast builder's octree cells (the first level's are seedResolution, the next four times as wide where the
   // first's are too sparse), or VCCS's seed resolution in its runs (the second at four times the resolutions, on
