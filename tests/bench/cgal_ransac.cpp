@@ -2,6 +2,7 @@
 #include "cgal_ransac.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Random.h>
 #include <CGAL/Shape_detection/Efficient_RANSAC.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
@@ -13,6 +14,8 @@
 #include <numbers>
 #include <tuple>
 #include <utility>
+
+#include "bench_method.h"
 
 namespace arsurf::bench {
 namespace {
@@ -32,8 +35,6 @@ using Cylinder = CGAL::Shape_detection::Cylinder<Traits>;
 using Cone = CGAL::Shape_detection::Cone<Traits>;
 using Torus = CGAL::Shape_detection::Torus<Traits>;
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 Eigen::Vector3f toEigen(const Kernel::Vector_3& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
 
@@ -84,6 +85,8 @@ core::Result<CgalShapes> runCgalRansac(const core::Cloud& cloud, const CgalParam
         CGAL::parameters::point_map(PointMap()).normal_map(NormalMap()));
     out.normalsMs = msSince(t0);
 
+    // The RANSAC draws from CGAL's process-wide generator, seeded from the clock: reseeded, a run is repeatable.
+    CGAL::get_default_random() = CGAL::Random(params.seed);
     t0 = Clock::now();
     Ransac ransac;
     ransac.set_input(points);

@@ -23,6 +23,7 @@ struct CgalParams {
   double clusterEpsilon = 0.03;   // m, the greatest gap within one shape's points (5 pixels' spacing at 3 m)
   double normalThreshold = 0.9;   // cos of the greatest angle between a point's normal and its shape's (25.8°)
   int normalNeighbours = 12;      // k of CGAL::pca_estimate_normals
+  unsigned seed = 1;              // of CGAL's default random generator, which the RANSAC draws from
 };
 
 struct CgalShapes {

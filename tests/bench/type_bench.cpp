@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
   header.push_back(bench::cgalVersion() +
                    fmt(": Efficient RANSAC (plane, sphere, cylinder, cone, torus), probability %.2f, min_points %zu, "
                        "epsilon %.3f m, cluster_epsilon %.3f m, normal_threshold %.2f; normals by "
-                       "CGAL::pca_estimate_normals, k = %d",
+                       "CGAL::pca_estimate_normals, k = %d; CGAL's generator seeded with the scene's seed",
                        cgal.probability, cgal.minPoints, cgal.epsilon, cgal.clusterEpsilon, cgal.normalThreshold,
                        cgal.normalNeighbours));
   header.push_back(fmt("arsurf: detectSurfaces at default parameters. Seeds 1-%d of each scene; single-threaded; "
@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
       row.ours.add(eval::scoreTypes(s.cloud.labels, seg.value().labels, truth, test::surfaceShapes(seg.value())), s);
 
       if (!noCgal) {
+        cgal.seed = unsigned(seed);  // CGAL's draws, repeatable frame by frame
         auto found = bench::runCgalRansac(s.cloud, cgal);
         if (!found) {
           std::cerr << "arsurf_type_bench: error: " << spec << ": " << found.error().message << "\n";

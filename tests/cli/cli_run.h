@@ -103,6 +103,12 @@ inline Spawned spawnArsurf(const std::vector<std::string>& args, const std::file
     const int err = ::open(s.errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (in < 0 || out < 0 || err < 0) ::_exit(126);
     ::dup2(in, 0), ::dup2(out, 1), ::dup2(err, 2);
+    // As from a terminal: the signals that end a run at their defaults and unblocked, whatever the test runner
+    // inherited (a shell's background job ignores SIGINT, and arsurf rightly leaves an ignored signal ignored).
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::signal(sig, SIG_DFL);
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
     ::unsetenv("DISPLAY");
     ::unsetenv("WAYLAND_DISPLAY");
     ::execvp(cargs[0], cargs.data());

@@ -147,7 +147,9 @@ TEST_F(Hostile, ARunStoppedByASignalLeavesNoTemporaryFile) {
     ASSERT_EQ(::kill(s.pid, sig), 0);
     const CliRun r = arsurf::test::waitArsurf(s);
     EXPECT_EQ(r.signal, sig) << "the run ends as the signal ends it: " << r.err;
-    EXPECT_TRUE(listFolder(out_).empty()) << "no output and no temporary left";
+    std::string left;
+    for (const auto& name : listFolder(out_)) left += " " + name;
+    EXPECT_TRUE(left.empty()) << "no output and no temporary left, but:" << left;
   }
 }
 

@@ -2,6 +2,8 @@
 #include "arsurf/io/outputs.h"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -130,6 +132,28 @@ void installTempCleanup() {
   });
 }
 
+// Blocks the signals the handler above handles, for the life of the guard: between a temporary file's creation and
+// its entry in the table (a signal there left the file behind: a test that kills the run as soon as its files exist
+// saw it on a loaded machine), and while a commit renames its files into place (a signal between two renames left
+// one output written and not the other). A signal sent meanwhile is delivered when the guard ends. Signals are
+// blocked for the calling thread: arsurf claims and commits outputs on the thread that runs the command, before
+// it starts others or after they end.
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+    ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~SignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t old_;
+};
+
 int registerTemp(const std::string& path) {
   if (path.size() >= sizeof pendingTemps[0]) return -1;
   for (int i = 0; i < kMaxPendingTemps; ++i) {
@@ -224,12 +248,13 @@ core::Status OutputSet::claim(const fs::path& path) {
       if (!fs::is_directory(folder, ec))
         return core::makeError(name + ": cannot write: folder '" + path.parent_path().string() + "' does not exist");
       std::string temp = (folder / ".arsurf-XXXXXX").string();
+      installTempCleanup();
+      const SignalsHeld held;  // the file exists only once the handler knows it
       const int fd = ::mkostemp(temp.data(), O_CLOEXEC);
       if (fd < 0)
         return core::makeError(name + ": cannot create a file in '" + folder.string() + "': " + std::strerror(errno));
       slot->fd = detail::UniqueFd(fd);
       slot->temp = temp;
-      installTempCleanup();
       slot->registered = registerTemp(temp);
       // mkstemp makes the file 0600; the output gets the mode a new file gets (or the replaced file's).
       ::fchmod(fd, exists ? (st.st_mode & 07777) : (0666 & ~currentUmask()));
@@ -284,6 +309,7 @@ core::Status OutputSet::commit() {
     if (s->stream) continue;
     if (::close(s->fd.release()) != 0) return core::makeError(s->name + ": writing failed: " + std::strerror(errno));
   }
+  const SignalsHeld held;  // every output moves into place, or (a signal before this) none
   for (auto& s : slots_) {
     if (s->stream) continue;
     if (::rename(s->temp.c_str(), s->target.c_str()) != 0)
