@@ -64,7 +64,6 @@ int runPlace(const PlaceOptions& o) {
     snappedTo = snap->cylinder;
   }
   if (o.upright) {
-    if (o.yawDeg != 0.0f) return fail("--yaw turns a model about a surface's normal; --upright stands it with its back to the surface");
     auto against = ar::uprightAgainst(placed.value(), *seg, seg->up);
     if (!against) return fail(o.detect.input + ": --upright: surface #" + std::to_string(id) + ": " + against.error().message);
     placed = std::move(against);
@@ -189,6 +188,13 @@ cli::Command cli::addPlaceCommand(CLI::App& app) {
             if (auto bad = applyDetectArgs(st->args, o.detect)) return usage(*bad);
             if (!(o.heightM >= 0.0f && o.heightM <= 100.0f)) return usage("--scale must be a height in (0, 100] m");
             if (auto bad = sizeError(o.width, o.height, 1)) return usage(*bad);
+            // Each of these decides the model's pose by itself; given together, one would silently undo the other.
+            if (o.upright && o.yawDeg != 0.0f)
+              return usage("--yaw turns a model about a surface's normal; --upright stands it with its back to the "
+                           "surface: give one");
+            if (o.upright && o.snap == "axis")
+              return usage("--snap axis stands a model on a cylinder's top; --upright stands it against a wall: "
+                           "give one");
             return runPlace(o);
           }};
 }

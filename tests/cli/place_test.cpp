@@ -50,4 +50,26 @@ TEST_F(CliTest, PlaceSnapsToACylindersAxisOnItsTopAndSaysWhenNoAxisMeetsTheSurfa
   EXPECT_EQ(bad.exitCode, 2) << bad.err;
 }
 
+TEST_F(CliTest, PlaceUprightRefusesWhatContradictsItAndALevelSurfaceAndWritesNothing) {
+  // --yaw and --snap axis each set the pose --upright sets: usage errors (exit 2) before any work. On the floor
+  // (the default surface) there is no wall to stand against: exit 1 naming the surface. None writes an output.
+  const fs::path glb = out_ / "scene.glb", json = out_ / "placed.json";
+  const std::vector<std::string> outputs = {"--out", glb.string(), "--json", json.string()};
+  const auto with = [&](std::vector<std::string> args) {
+    args.insert(args.end(), outputs.begin(), outputs.end());
+    return run(args);
+  };
+  const CliRun yaw = with({"place", kRoomInput, "--upright", "--yaw", "30"});
+  EXPECT_EQ(yaw.exitCode, 2) << yaw.err;
+  EXPECT_TRUE(contains(yaw.err, "--yaw")) << yaw.err;
+  const CliRun snap = with({"place", kRoomInput, "--upright", "--snap", "axis"});
+  EXPECT_EQ(snap.exitCode, 2) << snap.err;
+  EXPECT_TRUE(contains(snap.err, "--snap axis")) << snap.err;
+  const CliRun floor = with({"place", kRoomInput, "--upright"});
+  EXPECT_EQ(floor.exitCode, 1) << floor.err;
+  EXPECT_TRUE(contains(floor.err, "--upright: surface #1")) << floor.err;
+  EXPECT_TRUE(contains(floor.err, "no wall to stand against")) << floor.err;
+  EXPECT_TRUE(listFolder(out_).empty()) << "nothing written, no temporary left";
+}
+
 }  // namespace
