@@ -1,8 +1,10 @@
 // arsurf_type_bench: what each surface is, arsurf against CGAL's Efficient RANSAC, on the built-in scenes whose
 // exact geometry says what every surface is. For each ground-truth surface of 2000 points or more, the region
 // (arsurf's surface, CGAL's shape) that holds most of its points must have its shape, its radius within 5 %, its
-// axis or normal within 3° and a cone's half-angle within 5 % (eval::scoreTypes, the primitive tests' rule). Both
-// run single-threaded in this process on the same clouds; the times are medians over the seeds.
+// axis within 3° (a plane's normal within 10°) and a cone's half-angle within 5 % (eval::scoreTypes, the primitive
+// tests' rule). Both run single-threaded in this process on the same clouds; the times are medians over the seeds.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
   app.add_option("--markdown", markdown, "also write the Markdown table to this file");
   CLI11_PARSE(app, argc, argv);
 
+  const bool tty = isatty(STDERR_FILENO) != 0;  // progress on a terminal only, so that a redirected report stays clean
   std::vector<std::string> names;
   {
     std::istringstream in(scenes);
@@ -141,7 +144,7 @@ int main(int argc, char** argv) {
         for (int k = 0; k < 5; ++k) row.cgalCounts[k] += f.counts[k];
         row.theirs.add(eval::scoreTypes(s.cloud.labels, f.labels, truth, f.shapes), s);
       }
-      std::cerr << "  " << spec << " done\n";
+      if (tty) std::cerr << "  " << spec << " done\n";
     }
 
     std::cout << "=== " << name << " (seeds 1-" << seeds << ")\n";
