@@ -105,7 +105,7 @@ void fillRow(std::uint64_t* x, const std::uint64_t* e, int words) {
 
 // Fills the holes (empty cells that no 4-connected path of empty cells joins to the grid's edge) of fewer than
 // `minCells` cells. The outside grows from the edge's empty cells by sweeps down and up the rows, each row filled
-// along its runs, until a round of both sweeps adds nothing.
+// along its runs, until a round of both sweeps adds nothing; the holes are then measured by their runs.
 void fillSmallHoles(Grid& g, std::size_t minCells) {
   const std::size_t n = std::size_t(g.words);
   Bits emptyCells(g.bits.size()), outside(g.bits.size(), 0);
@@ -132,37 +132,56 @@ void fillSmallHoles(Grid& g, std::size_t minCells) {
       }
     changed = outside != before;
   }
-  // The holes: each group of them measured, and the small ones filled.
-  Bits seen(g.bits.size(), 0);
-  std::vector<std::pair<int, int>> group, stack;
-  for (int j = 0; j < g.h; ++j)
-    for (int k = 0; k < g.words; ++k) {
-      for (std::uint64_t holes = emptyCells[std::size_t(j) * n + std::size_t(k)] & ~outside[std::size_t(j) * n + std::size_t(k)] &
-                                 ~seen[std::size_t(j) * n + std::size_t(k)];
-           holes;) {
-        const int i = 64 * k + std::countr_zero(holes);
-        group.clear();
-        stack.assign(1, {i, j});
-        seen[std::size_t(j) * n + std::size_t(i >> 6)] |= std::uint64_t(1) << (i & 63);
-        while (!stack.empty()) {
-          const auto [ci, cj] = stack.back();
-          stack.pop_back();
-          group.emplace_back(ci, cj);
-          const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
-          for (int d = 0; d < 4; ++d) {
-            const int ii = ci + di[d], jj = cj + dj[d];
-            if (ii < 0 || jj < 0 || ii >= g.w || jj >= g.h) continue;
-            const std::size_t word = std::size_t(jj) * n + std::size_t(ii >> 6);
-            const std::uint64_t bit = std::uint64_t(1) << (ii & 63);
-            if ((emptyCells[word] & ~outside[word] & bit) && !(seen[word] & bit)) seen[word] |= bit, stack.emplace_back(ii, jj);
-          }
-        }
-        if (group.size() < minCells)
-          for (const auto& [ci, cj] : group) g.set(ci, cj);
-        holes &= ~seen[std::size_t(j) * n + std::size_t(k)];
+
+  // The holes: their cells' runs along the rows, joined where they overlap a run of the row above (4-connected),
+  // each group's cells counted at its root, and the groups of fewer than minCells filled. Work by runs, not cells.
+  struct Run {
+    int j, i0, i1;       // cells i0 .. i1 − 1 of row j
+    std::size_t parent;  // union-find
+    std::size_t cells;   // at a root: its group's
+  };
+  std::vector<Run> runs;
+  std::vector<std::size_t> rowFirst(std::size_t(g.h) + 1, 0);
+  std::vector<std::uint64_t> row(n);
+  for (int j = 0; j < g.h; ++j) {
+    rowFirst[std::size_t(j)] = runs.size();
+    for (std::size_t k = 0; k < n; ++k) row[k] = emptyCells[std::size_t(j) * n + k] & ~outside[std::size_t(j) * n + k];
+    for (int i = 0;;) {
+      int k = i >> 6;  // the next hole cell at or after i ...
+      if (k >= g.words) break;
+      std::uint64_t w = row[std::size_t(k)] & (~std::uint64_t(0) << (i & 63));
+      while (!w && ++k < g.words) w = row[std::size_t(k)];
+      if (!w) break;
+      const int start = 64 * k + std::countr_zero(w);
+      k = start >> 6;  // ... and the next cell after it that is not one
+      std::uint64_t z = ~row[std::size_t(k)] & (~std::uint64_t(0) << (start & 63));
+      while (!z && ++k < g.words) z = ~row[std::size_t(k)];
+      const int stop = std::min(g.w, z ? 64 * k + std::countr_zero(z) : 64 * g.words);
+      runs.push_back({j, start, stop, runs.size(), std::size_t(stop - start)});
+      i = stop;
+    }
+  }
+  rowFirst[std::size_t(g.h)] = runs.size();
+  const auto root = [&](std::size_t r) {
+    while (runs[r].parent != r) r = runs[r].parent = runs[runs[r].parent].parent;
+    return r;
+  };
+  for (int j = 1; j < g.h; ++j) {  // join each run to the runs of the row above that it overlaps
+    std::size_t a = rowFirst[std::size_t(j - 1)];
+    const std::size_t aEnd = rowFirst[std::size_t(j)];
+    for (std::size_t r = rowFirst[std::size_t(j)]; r < rowFirst[std::size_t(j) + 1]; ++r) {
+      while (a < aEnd && runs[a].i1 <= runs[r].i0) ++a;
+      for (std::size_t q = a; q < aEnd && runs[q].i0 < runs[r].i1; ++q) {
+        const std::size_t x = root(q), y = root(r);
+        if (x != y) runs[y].parent = x, runs[x].cells += runs[y].cells;
       }
     }
+  }
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    if (runs[root(r)].cells < minCells)
+      for (int i = runs[r].i0; i < runs[r].i1; ++i) g.set(i, runs[r].j);
 }
+
 
 // The outlines of the occupied cells along their edges, each a closed ring of grid vertices (i, j), the occupied
 // side on its left: outer rings counter-clockwise, holes clockwise. Where two cells meet at a corner only, the walk
@@ -195,13 +214,26 @@ std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
       }
     }
   }
-  const auto key = [&](const Eigen::Vector2i& v) { return std::int64_t(v.y()) * (g.w + 1) + v.x(); };
-  std::sort(edges.begin(), edges.end(), [&](const Edge& a, const Edge& b) { return key(a.from) < key(b.from); });
+  // Edges by their start vertex, (y, x): counted into vertex rows (an edge starts on its cell's row or the next),
+  // then each row's few sorted by x. A vertex's outgoing edges are then found within its row.
+  std::vector<std::size_t> rowStart(std::size_t(g.h) + 2, 0);
+  for (const Edge& e : edges) ++rowStart[std::size_t(e.from.y()) + 1];
+  for (std::size_t y = 1; y < rowStart.size(); ++y) rowStart[y] += rowStart[y - 1];
+  {
+    std::vector<Edge> byRow(edges.size());
+    std::vector<std::size_t> at(rowStart.begin(), rowStart.end() - 1);
+    for (const Edge& e : edges) byRow[at[std::size_t(e.from.y())]++] = e;
+    edges = std::move(byRow);
+  }
+  for (std::size_t y = 0; y + 1 < rowStart.size(); ++y)
+    std::sort(edges.begin() + std::ptrdiff_t(rowStart[y]), edges.begin() + std::ptrdiff_t(rowStart[y + 1]),
+              [](const Edge& a, const Edge& b) { return a.from.x() < b.from.x(); });
   std::vector<char> used(edges.size(), 0);
   const auto outgoing = [&](const Eigen::Vector2i& v) {
-    const auto lo = std::lower_bound(edges.begin(), edges.end(), key(v),
-                                     [&](const Edge& e, std::int64_t k) { return key(e.from) < k; });
-    return std::size_t(lo - edges.begin());
+    const auto first = edges.begin() + std::ptrdiff_t(rowStart[std::size_t(v.y())]);
+    const auto last = edges.begin() + std::ptrdiff_t(rowStart[std::size_t(v.y()) + 1]);
+    return std::size_t(std::lower_bound(first, last, v.x(), [](const Edge& e, int x) { return e.from.x() < x; }) -
+                       edges.begin());
   };
   std::vector<std::vector<Eigen::Vector2i>> rings;
   for (std::size_t s = 0; s < edges.size(); ++s) {
@@ -214,7 +246,7 @@ std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
       const Eigen::Vector2i dir = edges[e].to - edges[e].from;
       std::size_t next = edges.size();
       int bestTurn = -2;
-      for (std::size_t k = outgoing(edges[e].to); k < edges.size() && key(edges[k].from) == key(edges[e].to); ++k) {
+      for (std::size_t k = outgoing(edges[e].to); k < edges.size() && edges[k].from == edges[e].to; ++k) {
         if (used[k]) continue;
         const Eigen::Vector2i d = edges[k].to - edges[k].from;
         const int turn = dir.x() * d.y() - dir.y() * d.x();  // +1 left, 0 straight, -1 right
