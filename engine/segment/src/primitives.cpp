@@ -185,7 +185,9 @@ M refineAt(M m, const std::vector<Vec3>& pts, const std::vector<double>& weight,
       const M next = m.moved(step);
       const double c = robustCost(next, pts, weight, sigma);
       if (c < cost) {
-        const bool converged = cost - c < 1e-9 * cost;
+        // Done when a step gains less than 10⁻⁴ of the cost: the χ² criterion compares costs that differ by
+        // ln N ≈ 5 per parameter on costs of a few hundred, so a smaller gain cannot change the choice.
+        const bool converged = cost - c < 1e-4 * cost;
         m = next, cost = c, lambda = std::max(1e-7, lambda / 10.0), improved = true;
         if (converged) return m;
       } else {
