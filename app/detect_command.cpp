@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "arsurf/core/clock.h"
 #include "arsurf/io/cloud_io.h"
 #include "arsurf/io/outputs.h"
 #include "arsurf/io/surfaces_json.h"
@@ -20,9 +21,7 @@
 namespace arsurf::app {
 namespace {
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+using core::msSince;
 
 struct DetectedFile {
   core::Cloud cloud;

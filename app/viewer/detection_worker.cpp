@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../input.h"
+#include "arsurf/core/clock.h"
 #include "arsurf/core/progress.h"
 
 namespace arsurf::app {
@@ -77,7 +78,7 @@ DetectOutcome executeUnguarded(Job& job) {
   if (!w.cloud || req.input != w.input || !(req.rgbd == w.rgbd)) {
     const auto t0 = std::chrono::steady_clock::now();
     auto loaded = loadInput(req.input, req.rgbd);
-    out.loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.loadMs = core::msSince(t0);
     if (!loaded) {
       out.error = loaded.error().message;
     } else {

@@ -68,7 +68,7 @@ class Ours final : public Method {
       core::Segmentation seg = *p.result();
       const auto t0 = std::chrono::steady_clock::now();
       segment::outlinePlanes(*cloud_, seg);
-      outline.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      outline.push_back(msSince(t0));
     }
     std::sort(relabel.begin(), relabel.end());
     std::sort(describe.begin(), describe.end());

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "arsurf/core/clock.h"
 #include "arsurf/core/cloud.h"
 #include "arsurf/core/params.h"
 #include "arsurf/core/result.h"
@@ -16,9 +17,7 @@
 namespace arsurf::bench {
 
 using Clock = std::chrono::steady_clock;
-inline double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using core::msSince;
 // The upper median (the middle one of an odd count); 0 for none.
 inline double median(std::vector<double> v) {
   if (v.empty()) return 0.0;

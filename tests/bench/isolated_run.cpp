@@ -14,6 +14,7 @@
 #include <map>
 #include <sstream>
 
+#include "arsurf/core/clock.h"
 #include "arsurf/eval/metrics.h"
 
 namespace arsurf::bench {
@@ -92,7 +93,7 @@ void measureHere(const CloudSpec& spec, const MethodInfo& info, int repeats, Rep
   for (int i = 0; i < repeats; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     auto run = method->run();
-    totals.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    totals.push_back(core::msSince(t0));
     if (!run) return r.put("error", run.error().message);
     for (const auto& s : run->stages) {
       if (!stageMs.count(s.name)) order.push_back(s.name);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "arsurf/core/clock.h"
 #include "arsurf/core/memory.h"
 #include "arsurf/core/params.h"
 #include "arsurf/eval/metrics.h"
@@ -107,7 +108,7 @@ void scoreScenes(const std::filesystem::path& data, const std::vector<std::strin
       params.growing.mu = mu;
       const auto t0 = std::chrono::steady_clock::now();
       auto seg = segment::detectSurfaces(cloud, params);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const double ms = core::msSince(t0);
       if (!seg) {
         std::fprintf(stderr, "%s: %s\n", src, seg.error().message.c_str());
         continue;
@@ -176,7 +177,7 @@ void scoreLaserModels(const std::vector<std::string>& methods, float mu, int see
           params.growing.mu = mu;
           const auto t0 = std::chrono::steady_clock::now();
           auto seg = segment::detectSurfaces(model, params);
-          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+          ms.push_back(core::msSince(t0));
           if (!seg) {
             std::fprintf(stderr, "%s: %s\n", spec.c_str(), seg.error().message.c_str());
             continue;
@@ -261,7 +262,7 @@ int main(int argc, char** argv) {
         params.growing.mu = mu;
         const auto t0 = std::chrono::steady_clock::now();
         auto seg = segment::detectSurfaces(item.cloud, params);
-        t.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        t.ms.push_back(core::msSince(t0));
         if (!seg) {
           std::fprintf(stderr, "%s: %s\n", item.name.c_str(), seg.error().message.c_str());
           continue;

@@ -1,7 +1,7 @@
 // Opens a .glb with three.js's GLTFLoader, as a Y-up viewer does, and prints what a test needs to know of it as
 // JSON: each node's name, world matrix (column-major, three.js's Matrix4.elements) and world bounding box with its
-// children (Box3.setFromObject, precise: over every vertex), and, per value of the points' _LABEL attribute, the count, mean and covariance (xx
-// xy xz yy yz zz) of the points in world coordinates.
+// children (Box3.setFromObject, precise: over every vertex), and, per value of the points' _LABEL attribute, the
+// count, mean and covariance (xx xy xz yy yz zz) of the points in world coordinates.
 //   node three_gltf.mjs NODE_MODULES FILE.glb
 import fs from 'node:fs';
 import path from 'node:path';

@@ -3,6 +3,21 @@
 
 namespace arsurf::core {
 
+std::vector<Eigen::Vector3f> PlaneBoundary::edgeEnds() const {
+  std::vector<Eigen::Vector3f> ends;
+  const auto ring = [&](const Ring& r) {
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      ends.push_back(at(r[k]));
+      ends.push_back(at(r[(k + 1) % r.size()]));
+    }
+  };
+  for (const Polygon& p : polygons) {
+    ring(p.outer);
+    for (const Ring& h : p.holes) ring(h);
+  }
+  return ends;
+}
+
 std::string_view toString(SurfaceType t) { return t == SurfaceType::Plane ? "plane" : "curved"; }
 
 std::string_view toString(Orientation o) {

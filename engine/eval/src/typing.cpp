@@ -30,7 +30,8 @@ std::string difference(const TypedShape& truth, const TypedShape& found, const T
   using core::Shape;
   if (found.shape != truth.shape) {
     std::string what = "a " + std::string(core::toString(found.shape));
-    if (found.shape == Shape::Sphere || found.shape == Shape::Cylinder) what += number(" of radius %.2f m", found.radius);
+    if (found.shape == Shape::Sphere || found.shape == Shape::Cylinder)
+      what += number(" of radius %.2f m", found.radius);
     if (found.shape == Shape::Cone) what += number(" of half-angle %.0f deg", found.halfAngleDeg);
     return what;
   }

@@ -199,18 +199,8 @@ class Document {
   // the outline sits in the cloud's frame like the points.
   void addOutlines(const core::Segmentation& seg) {
     for (const core::Surface& s : seg.surfaces) {
-      if (s.type != core::SurfaceType::Plane || !s.boundary.traced || s.boundary.polygons.empty()) continue;
-      std::vector<Eigen::Vector3f> ends;
-      const auto ring = [&](const core::Ring& r) {
-        for (std::size_t k = 0; k < r.size(); ++k) {
-          ends.push_back(s.boundary.at(r[k]));
-          ends.push_back(s.boundary.at(r[(k + 1) % r.size()]));
-        }
-      };
-      for (const core::Polygon& p : s.boundary.polygons) {
-        ring(p.outer);
-        for (const core::Ring& h : p.holes) ring(h);
-      }
+      if (s.type != core::SurfaceType::Plane || !s.boundary.traced) continue;
+      const std::vector<Eigen::Vector3f> ends = s.boundary.edgeEnds();
       if (ends.empty()) continue;
       tinygltf::Primitive prim;
       prim.mode = TINYGLTF_MODE_LINE;

@@ -142,14 +142,8 @@ LineSet boundaryLines(const core::Segmentation& seg) {
     if (s.type != core::SurfaceType::Plane || !s.boundary.traced) continue;
     const core::Rgb color = scaled(surfaceColor(s), 0.45f);
     const Eigen::Vector3f lift = 0.005f * s.normal.normalized();
-    const auto ring = [&](const core::Ring& r) {
-      for (std::size_t k = 0; k < r.size(); ++k)
-        addSegment(out, s.boundary.at(r[k]) + lift, s.boundary.at(r[(k + 1) % r.size()]) + lift, color);
-    };
-    for (const core::Polygon& p : s.boundary.polygons) {
-      ring(p.outer);
-      for (const core::Ring& h : p.holes) ring(h);
-    }
+    const std::vector<Eigen::Vector3f> ends = s.boundary.edgeEnds();
+    for (std::size_t k = 0; k + 1 < ends.size(); k += 2) addSegment(out, ends[k] + lift, ends[k + 1] + lift, color);
   }
   return out;
 }
@@ -236,7 +230,8 @@ std::vector<LegendEntry> labelLegend(const core::Segmentation& seg, std::size_t 
     // "#3 other, sphere": its kind when it has one, then its shape (a plane, or the primitive it was fitted as;
     // "curved" for a curved surface not fitted yet).
     const std::string kind(core::toString(s.kind));
-    const std::string shape(isCurved && s.primitive.shape == core::Shape::Plane ? "curved" : core::toString(s.primitive.shape));
+    const std::string shape(isCurved && s.primitive.shape == core::Shape::Plane ? "curved"
+                                                                                 : core::toString(s.primitive.shape));
     std::snprintf(line, sizeof line, "#%u %s%s%s  %u pts  %.2f m\xc2\xb2", s.id, kind.c_str(), kind.empty() ? "" : ", ",
                   shape.c_str(), s.pointCount, static_cast<double>(s.area));
     out.push_back({surfaceColor(s), isCurved, true, line});

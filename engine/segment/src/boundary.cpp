@@ -182,7 +182,6 @@ void fillSmallHoles(Grid& g, std::size_t minCells) {
       for (int i = runs[r].i0; i < runs[r].i1; ++i) g.set(i, runs[r].j);
 }
 
-
 // The outlines of the occupied cells along their edges, each a closed ring of grid vertices (i, j), the occupied
 // side on its left: outer rings counter-clockwise, holes clockwise. Where two cells meet at a corner only, the walk
 // turns left, so that each 4-connected group has rings of its own.

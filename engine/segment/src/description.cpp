@@ -11,6 +11,7 @@
 #include <limits>
 #include <thread>
 
+#include "arsurf/core/clock.h"
 #include "arsurf/core/geometry.h"
 #include "arsurf/segment/boundary.h"
 #include "arsurf/segment/kinds.h"
@@ -22,9 +23,7 @@ namespace {
 
 using core::Orientation;
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+using core::msSince;
 
 // The normal curvature along one adjacency edge: (n_j − n_i)·(c_j − c_i) / |c_j − c_i|², in 1/m. On a sphere of
 // radius r, n = (p − o) / r, so every edge reads exactly 1/r; on a cylinder an edge at angle φ to the axis's

@@ -6,15 +6,14 @@
 #include <cmath>
 #include <new>
 
+#include "arsurf/core/clock.h"
 #include "arsurf/segment/description.h"
 #include "arsurf/segment/noise.h"
 
 namespace arsurf::segment {
 namespace {
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+using core::msSince;
 
 // A stage's output, made mutable and handed out const: takeResult() moves the description's back out.
 template <class O>

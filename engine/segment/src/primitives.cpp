@@ -312,8 +312,8 @@ Flat fitFlat(const std::vector<Vec3>& pts) {
   return {fit.centroid.cast<double>(), fit.normal.cast<double>()};
 }
 
-// How well a model explains the points: the criterion (capped χ² + kPenalty ln N per parameter), the inliers' RMS (m) and
-// share.
+// How well a model explains the points: the criterion (capped χ² + kPenalty ln N per parameter), the inliers' RMS
+// (m) and share.
 struct Score {
   double criterion = std::numeric_limits<double>::infinity();
   double rms = 0.0, inliers = 0.0;

@@ -66,6 +66,9 @@ struct PlaneBoundary {
   bool traced = false;
   // The point of the frame's x-z plane at (x, z), in the cloud's frame.
   Eigen::Vector3f at(const Eigen::Vector2f& xz) const { return origin + xz.x() * xAxis + xz.y() * zAxis; }
+  // Every ring's edges, outer rings and holes, each as its two end points in the cloud's frame, one after the
+  // other (what a line list draws: the outlines layer, the .glb's outline nodes).
+  std::vector<Eigen::Vector3f> edgeEnds() const;
 };
 
 struct Surface {
