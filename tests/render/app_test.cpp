@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
@@ -173,6 +174,133 @@ TEST(AppLive, ModelsFollowTheirSurfacesAsTheCameraMoves) {
     const Eigen::Vector3f pathStart = nav.mapToCurrent * nav.map->graph.position[nav.path->nodes.front()];
     EXPECT_LT((pathStart - *nav.spawnAt).norm(), 0.09f) << "frame " << k;
   }
+}
+
+// builtin:twins with a board laid across both box tops, in their plane: every pixel whose ray meets the board (the
+// rectangle in the tops' plane that bounds both tops' points, along the line between their centres and across it)
+// before what it saw now sees the board, without noise. The two tops and the floor between them become one plane.
+core::Cloud twinsWithABoard(const scene::BuiltinScene& twins) {
+  core::Cloud c = twins.cloud;
+  const scene::GroundTruthSurface *a = nullptr, *b = nullptr;
+  for (const auto& g : twins.surfaces) {
+    if (g.name == "box1-top") a = &g;
+    if (g.name == "box2-top") b = &g;
+  }
+  EXPECT_TRUE(a && b && c.intrinsics);
+  if (!a || !b || !c.intrinsics) return c;
+  const Eigen::Vector3f n = a->normal;
+  const float d = a->d;
+  EXPECT_LT(std::abs(a->d - b->d), 1e-4f) << "the tops are in one plane";
+  std::vector<Eigen::Vector3f> pts;
+  Eigen::Vector3f ca = Eigen::Vector3f::Zero(), cb = Eigen::Vector3f::Zero();
+  std::size_t na = 0, nb = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (c.labels[i] == a->label) ca += c.positions[i], ++na, pts.push_back(c.positions[i]);
+    if (c.labels[i] == b->label) cb += c.positions[i], ++nb, pts.push_back(c.positions[i]);
+  }
+  EXPECT_TRUE(na > 0 && nb > 0);
+  if (na == 0 || nb == 0) return c;
+  ca /= float(na), cb /= float(nb);
+  Eigen::Vector3f u = (cb - ca) - (cb - ca).dot(n) * n;
+  u.normalize();
+  const Eigen::Vector3f v = n.cross(u);
+  Eigen::Vector2f lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
+  for (const auto& p : pts) {
+    const Eigen::Vector2f q(u.dot(p - ca), v.dot(p - ca));
+    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  }
+  const core::Intrinsics& k = *c.intrinsics;
+  for (std::uint32_t y = 0; y < c.height; ++y)
+    for (std::uint32_t x = 0; x < c.width; ++x) {
+      const Eigen::Vector3f ray(float((x - k.cx) / k.fx), float((y - k.cy) / k.fy), 1.0f);
+      const float t = -d / n.dot(ray);  // the board's depth along the ray
+      const std::size_t i = std::size_t(y) * c.width + x;
+      const Eigen::Vector3f& seen = c.positions[i];
+      if (!(t > 0.0f) || (std::isfinite(seen.z()) && seen.z() < t)) continue;
+      const Eigen::Vector3f p = t * ray;
+      const Eigen::Vector2f q(u.dot(p - ca), v.dot(p - ca));
+      if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
+      c.positions[i] = p;
+      c.colors[i] = {150, 120, 90};
+      c.labels[i] = a->label;
+    }
+  return c;
+}
+
+// A tower stood on the smaller of two box tops that a board then joins into one surface: while the joined surface
+// holds the smaller top's place, its track is kept (it may come back); once it retires, the tracker says which
+// surface subsumed it (ARCore's subsumption) and the tower moves to that surface, where it stood (a still camera).
+TEST(AppLive, AModelOnASurfaceAnotherAbsorbsMovesToIt) {
+  const auto dir = scratchDir("app-live-subsumed");
+  auto twins = scene::makeBuiltin("twins");
+  ASSERT_TRUE(twins) << twins.error().message;
+  constexpr int kApart = 2, kJoined = 8;  // the smaller top's track retires after 5 frames missed
+  {
+    auto rec = io::SequenceRecorder::create(dir / "board");
+    ASSERT_TRUE(rec) << rec.error().message;
+    const core::Cloud joined = twinsWithABoard(twins.value());
+    for (int k = 0; k < kApart + kJoined; ++k) ASSERT_TRUE(rec->write(k < kApart ? twins->cloud : joined, k / 30.0));
+  }
+  auto ctx = render::HeadlessContext::create(64, 64);
+  ASSERT_TRUE(ctx.ok());
+  app::ViewerOptions o = roomViewer();
+  o.start.params.supervoxels.method = core::SupervoxelParams::Method::Fast;
+  app::SourceOptions so;
+  so.pace = app::SequencePlayer::Pace::AsFastAsPossible;
+  o.live = app::ViewerOptions::Live{(dir / "board").string(), so, "", true};
+  app::Viewer v(o);
+  ASSERT_TRUE(v.init(render::HeadlessContext::procLoader()).ok());
+  ASSERT_TRUE(v.waitLive(1, 120.0));
+
+  // The two tops as detected: the surfaces most of each top's points have.
+  const auto surfaceOf = [&](const core::Segmentation& seg, const core::Cloud& cloud, const char* name) {
+    std::map<std::uint32_t, std::size_t> votes;
+    for (const auto& g : twins->surfaces)
+      if (g.name == name)
+        for (std::size_t i = 0; i < cloud.size(); ++i)
+          if (cloud.labels[i] == g.label && seg.labels[i] != 0) ++votes[seg.labels[i]];
+    std::pair<std::uint32_t, std::size_t> best{0, 0};
+    for (const auto& kv : votes)
+      if (kv.second > best.second) best = kv;
+    return best.first;
+  };
+  const auto first = v.shown();
+  const std::uint32_t top1 = surfaceOf(*first, twins->cloud, "box1-top");
+  const std::uint32_t top2 = surfaceOf(*first, twins->cloud, "box2-top");
+  ASSERT_TRUE(top1 != 0 && top2 != 0 && top1 != top2) << "the tops are two surfaces before the board";
+  const core::Surface& small =
+      first->surfaces[(first->surfaces[top1 - 1].pointCount < first->surfaces[top2 - 1].pointCount ? top1 : top2) - 1];
+  const core::Surface& large = first->surfaces[(small.id == top1 ? top2 : top1) - 1];
+  ASSERT_TRUE(v.placeModel("builtin:tower", small.centroid).ok());
+  const app::Viewer::PlacedModel start = v.placedModels().at(0);
+  ASSERT_EQ(start.surfaceKey, small.key);
+
+  for (int k = 1; k < kApart + kJoined; ++k) {
+    ASSERT_TRUE(v.liveStep());
+    ASSERT_TRUE(v.waitLive(std::uint64_t(k + 1), 120.0));
+    const app::Viewer::PlacedModel now = v.placedModels().at(0);
+    EXPECT_LT((now.placement.position - start.placement.position).norm(), 0.02f) << "frame " << k;
+    if (k < kApart) {
+      EXPECT_EQ(now.surfaceKey, small.key) << "frame " << k;
+      continue;
+    }
+    const auto seg = v.shown();
+    const std::uint32_t joined = surfaceOf(*seg, twins->cloud, "box1-top");
+    ASSERT_NE(joined, 0u) << "frame " << k;
+    ASSERT_EQ(joined, surfaceOf(*seg, twins->cloud, "box2-top")) << "frame " << k << ": the board joins the tops";
+    EXPECT_EQ(seg->surfaces[joined - 1].key, large.key) << "frame " << k << ": the larger top's track goes on";
+    if (now.surfaceKey == small.key) {
+      EXPECT_EQ(now.surface, 0u) << "frame " << k << ": its surface is not in this frame";
+      continue;
+    }
+    std::printf("frame %d: the tower moved to the surface that subsumed its own\n", k);
+    EXPECT_GE(k, kApart + 5) << "not before the smaller track retires";
+    EXPECT_EQ(now.surfaceKey, large.key) << "frame " << k;
+    EXPECT_EQ(now.surface, joined) << "frame " << k;
+  }
+  const app::Viewer::PlacedModel last = v.placedModels().at(0);
+  EXPECT_EQ(last.surfaceKey, large.key) << "the tower follows the surface that absorbed its own";
+  EXPECT_GT(std::abs(last.placement.normal.dot(small.normal)), std::cos(3.0f * 3.14159265f / 180.0f));
 }
 
 // Run by ctest under xvfb-run: the real executable opens a GLFW window on the built-in room, draws three frames,
