@@ -80,108 +80,6 @@ void close(Grid& g) {
   }
 }
 
-// Grows `x` (within `e`) along each run of e's bits toward higher bits, then toward lower (the "occluded fill" of
-// bitboard engines: six shifted steps a word), carrying across the row's words.
-std::uint64_t smearUp(std::uint64_t x, std::uint64_t e) {
-  for (int s = 1; s < 64; s *= 2) x |= e & (x << s), e &= e << s;
-  return x;
-}
-std::uint64_t smearDown(std::uint64_t x, std::uint64_t e) {
-  for (int s = 1; s < 64; s *= 2) x |= e & (x >> s), e &= e >> s;
-  return x;
-}
-void fillRow(std::uint64_t* x, const std::uint64_t* e, int words) {
-  std::uint64_t carry = 0;
-  for (int k = 0; k < words; ++k) {
-    x[k] = smearUp(x[k] | (carry & e[k] & 1), e[k]);
-    carry = x[k] >> 63;
-  }
-  carry = 0;
-  for (int k = words - 1; k >= 0; --k) {
-    x[k] = smearDown(x[k] | ((carry << 63) & e[k]), e[k]);
-    carry = x[k] & 1;
-  }
-}
-
-// Fills the holes (empty cells that no 4-connected path of empty cells joins to the grid's edge) of fewer than
-// `minCells` cells. The outside grows from the edge's empty cells by sweeps down and up the rows, each row filled
-// along its runs, until a round of both sweeps adds nothing; the holes are then measured by their runs.
-void fillSmallHoles(Grid& g, std::size_t minCells) {
-  const std::size_t n = std::size_t(g.words);
-  Bits emptyCells(g.bits.size()), outside(g.bits.size(), 0);
-  for (int j = 0; j < g.h; ++j)
-    for (int k = 0; k < g.words; ++k) {
-      const std::size_t at = std::size_t(j) * n + std::size_t(k);
-      emptyCells[at] = ~g.bits[at] & g.valid(k);
-      if (j == 0 || j == g.h - 1) outside[at] = emptyCells[at];
-    }
-  for (int j = 0; j < g.h; ++j) {  // the first and last columns
-    if (!g.at(0, j)) outside[std::size_t(j) * n] |= 1;
-    if (!g.at(g.w - 1, j)) outside[std::size_t(j) * n + std::size_t((g.w - 1) >> 6)] |= std::uint64_t(1) << ((g.w - 1) & 63);
-  }
-  for (bool changed = true; changed;) {
-    const Bits before = outside;
-    for (int pass = 0; pass < 2; ++pass)
-      for (int t = 0; t < g.h; ++t) {
-        const int j = pass == 0 ? t : g.h - 1 - t, from = pass == 0 ? j - 1 : j + 1;
-        std::uint64_t* o = outside.data() + std::size_t(j) * n;
-        const std::uint64_t* e = emptyCells.data() + std::size_t(j) * n;
-        if (from >= 0 && from < g.h)
-          for (std::size_t k = 0; k < n; ++k) o[k] |= outside[std::size_t(from) * n + k] & e[k];
-        fillRow(o, e, g.words);
-      }
-    changed = outside != before;
-  }
-
-  // The holes: their cells' runs along the rows, joined where they overlap a run of the row above (4-connected),
-  // each group's cells counted at its root, and the groups of fewer than minCells filled. Work by runs, not cells.
-  struct Run {
-    int j, i0, i1;       // cells i0 .. i1 − 1 of row j
-    std::size_t parent;  // union-find
-    std::size_t cells;   // at a root: its group's
-  };
-  std::vector<Run> runs;
-  std::vector<std::size_t> rowFirst(std::size_t(g.h) + 1, 0);
-  std::vector<std::uint64_t> row(n);
-  for (int j = 0; j < g.h; ++j) {
-    rowFirst[std::size_t(j)] = runs.size();
-    for (std::size_t k = 0; k < n; ++k) row[k] = emptyCells[std::size_t(j) * n + k] & ~outside[std::size_t(j) * n + k];
-    for (int i = 0;;) {
-      int k = i >> 6;  // the next hole cell at or after i ...
-      if (k >= g.words) break;
-      std::uint64_t w = row[std::size_t(k)] & (~std::uint64_t(0) << (i & 63));
-      while (!w && ++k < g.words) w = row[std::size_t(k)];
-      if (!w) break;
-      const int start = 64 * k + std::countr_zero(w);
-      k = start >> 6;  // ... and the next cell after it that is not one
-      std::uint64_t z = ~row[std::size_t(k)] & (~std::uint64_t(0) << (start & 63));
-      while (!z && ++k < g.words) z = ~row[std::size_t(k)];
-      const int stop = std::min(g.w, z ? 64 * k + std::countr_zero(z) : 64 * g.words);
-      runs.push_back({j, start, stop, runs.size(), std::size_t(stop - start)});
-      i = stop;
-    }
-  }
-  rowFirst[std::size_t(g.h)] = runs.size();
-  const auto root = [&](std::size_t r) {
-    while (runs[r].parent != r) r = runs[r].parent = runs[runs[r].parent].parent;
-    return r;
-  };
-  for (int j = 1; j < g.h; ++j) {  // join each run to the runs of the row above that it overlaps
-    std::size_t a = rowFirst[std::size_t(j - 1)];
-    const std::size_t aEnd = rowFirst[std::size_t(j)];
-    for (std::size_t r = rowFirst[std::size_t(j)]; r < rowFirst[std::size_t(j) + 1]; ++r) {
-      while (a < aEnd && runs[a].i1 <= runs[r].i0) ++a;
-      for (std::size_t q = a; q < aEnd && runs[q].i0 < runs[r].i1; ++q) {
-        const std::size_t x = root(q), y = root(r);
-        if (x != y) runs[y].parent = x, runs[x].cells += runs[y].cells;
-      }
-    }
-  }
-  for (std::size_t r = 0; r < runs.size(); ++r)
-    if (runs[root(r)].cells < minCells)
-      for (int i = runs[r].i0; i < runs[r].i1; ++i) g.set(i, runs[r].j);
-}
-
 // The outlines of the occupied cells along their edges, each a closed ring of grid vertices (i, j), the occupied
 // side on its left: outer rings counter-clockwise, holes clockwise. Where two cells meet at a corner only, the walk
 // turns left, so that each 4-connected group has rings of its own.
@@ -302,6 +200,17 @@ core::Ring simplifyRing(const std::vector<Eigen::Vector2f>& in, float eps) {
   return out;
 }
 
+// Twice a ring of grid vertices' signed area, in cells (positive counter-clockwise).
+long cellArea2(const std::vector<Eigen::Vector2i>& r) {
+  long a = 0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const Eigen::Vector2i& p = r[k];
+    const Eigen::Vector2i& q = r[(k + 1) % r.size()];
+    a += long(p.x()) * long(q.y()) - long(q.x()) * long(p.y());
+  }
+  return a;
+}
+
 double signedArea(const core::Ring& r) {
   double a = 0.0;
   for (std::size_t k = 0; k < r.size(); ++k) {
@@ -403,10 +312,14 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
     if (g.empty()) continue;
     core::Surface& s = seg.surfaces[k];
     close(g);
-    fillSmallHoles(g, std::max(kMinHoleCells, std::size_t(kMinHole / (double(g.cell) * double(g.cell)))));
+    const long minHoleCells = long(std::max(kMinHoleCells, std::size_t(kMinHole / (double(g.cell) * double(g.cell)))));
     const float eps = std::min(0.5f * g.cell, std::max(s.noiseSigma, 0.25f * g.cell));
     std::vector<core::Ring> outers, holes;
     for (const auto& ring : traceRings(g)) {
+      // A hole's ring encloses exactly its empty cells (twice its signed area, in cells, is the shoelace sum of
+      // its vertices): a small one is left out, as if filled.
+      const long twice = cellArea2(ring);
+      if (twice < 0 && twice > -2 * minHoleCells) continue;
       std::vector<Eigen::Vector2f> metres;
       metres.reserve(ring.size());
       for (const Eigen::Vector2i& v : ring) metres.emplace_back(g.x0 + float(v.x()) * g.cell, g.z0 + float(v.y()) * g.cell);
@@ -416,18 +329,35 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
       if (a > 0.0 && a < double(kMinPartCells) * double(g.cell) * double(g.cell)) continue;  // stray points
       (a > 0.0 ? outers : holes).push_back(std::move(r));
     }
-    double area = 0.0;
-    for (core::Ring& o : outers) {
-      area += signedArea(o);
-      s.boundary.polygons.push_back({std::move(o), {}});
-    }
+    std::vector<core::Polygon>& polygons = s.boundary.polygons;
+    for (core::Ring& o : outers) polygons.push_back({std::move(o), {}});
     for (core::Ring& h : holes)
-      for (core::Polygon& p : s.boundary.polygons)
+      for (core::Polygon& p : polygons)
         if (insideRing(p.outer, h.front())) {
-          area += signedArea(h);
           p.holes.push_back(std::move(h));
           break;
         }
+    // A part inside another's outline and in none of its holes stood in a small hole left out: it is covered.
+    // Only a part smaller than such a hole can be.
+    const double minHoleArea = double(minHoleCells) * double(g.cell) * double(g.cell);
+    std::vector<char> covered(polygons.size(), 0);
+    for (std::size_t a = 0; a < polygons.size(); ++a) {
+      if (signedArea(polygons[a].outer) >= minHoleArea) continue;
+      const Eigen::Vector2f& at = polygons[a].outer.front();
+      for (std::size_t c = 0; c < polygons.size() && !covered[a]; ++c)
+        covered[a] = c != a && !covered[c] && insideRing(polygons[c].outer, at) &&
+                     std::none_of(polygons[c].holes.begin(), polygons[c].holes.end(),
+                                  [&](const core::Ring& h) { return insideRing(h, at); });
+    }
+    double area = 0.0;
+    for (std::size_t a = 0, kept = 0; a < polygons.size(); ++a) {
+      if (covered[a]) continue;
+      area += signedArea(polygons[a].outer);
+      for (const core::Ring& h : polygons[a].holes) area += signedArea(h);
+      if (kept != a) polygons[kept] = std::move(polygons[a]);
+      ++kept;
+    }
+    polygons.resize(polygons.size() - std::size_t(std::count(covered.begin(), covered.end(), 1)));
     s.boundary.area = float(area);
   }
 }
