@@ -26,6 +26,8 @@ constexpr double kAgreeDeg = 15.0;   // a supervoxel whose normal is farther fro
 // the few points of its neighbour): on the room's upright cylinder (seed 6), with 1.5 % of floor points at its
 // foot, a cone of 1.2° bought 4.4 of χ² for its one more parameter, under the ln N = 6.2 it then cost.
 constexpr double kPenalty = 2.0;
+constexpr double kContender = 2.0;  // × the best criterion after the first rounds: the models refined further
+constexpr double kNever = std::numeric_limits<double>::infinity();
 
 // Every `step`-th point of the surface, at most `limit` of them (and when `from` is given, the index in
 // sp.supervoxels of each one's supervoxel).
@@ -215,16 +217,20 @@ struct Sample {
   std::vector<std::uint32_t> from;
 };
 
-// Three rounds. First at the surface's σ from the linear start; then at the residuals' own scale where that is
-// smaller (the sensor model's σ bounds the noise along the rays; off a surface seen obliquely it is less); then
-// without the supervoxels that disagree with the fit — a centroid more than 3 scales off it, or a normal more than 15°
-// from its normal there. Those are the few supervoxels of a neighbouring surface that the detection gave it, or
-// that straddle the edge where an object stands on the floor: near the contact, the floor's points lie within the
-// noise of the object's side, and kept, they widen a cone or a lying drum by several per cent.
+// Three rounds. First at the surface's σ from the linear start (refineFirst); then (refineRest) at the residuals'
+// own scale where that is smaller (the sensor model's σ bounds the noise along the rays; off a surface seen
+// obliquely it is less); then without the supervoxels that disagree with the fit — a centroid more than 3 scales off
+// it, or a normal more than 15° from its normal there. Those are the few supervoxels of a neighbouring surface that
+// the detection gave it, or that straddle the edge where an object stands on the floor: near the contact, the
+// floor's points lie within the noise of the object's side, and kept, they widen a cone or a lying drum by several
+// per cent.
 template <class M>
-M refine(M m, const Sample& s, const Patches& patches, double sigma) {
+M refineFirst(const M& m, const Sample& s, double sigma) {
+  return refineAt(m, s.p, std::vector<double>(s.p.size(), 1.0), sigma);
+}
+template <class M>
+M refineRest(M m, const Sample& s, const Patches& patches, double sigma) {
   std::vector<double> weight(s.p.size(), 1.0);
-  m = refineAt(m, s.p, weight, sigma);
   const double scale = std::max(std::min(residualScale(m, s.p), sigma), 0.25 * sigma);
   m = refineAt(m, s.p, weight, scale);
   const double cosMax = std::cos(kAgreeDeg * M_PI / 180.0);
@@ -408,26 +414,32 @@ core::Primitive fitPrimitive(const core::Cloud& cloud, const SupervoxelGraph& gr
     core::Shape shape;
     Score s;
   };
-  std::vector<Candidate> tried;
-  tried.push_back({core::Shape::Plane, score(fitFlat(pts), pts, sigma, 3)});
+  // Each model's first round, then the other two for the models within kContender of the best criterion so far:
+  // a model twice as far from the points as another after its first round is not the one they are (on the curved
+  // surfaces of the built-in scenes, seeds 1-10, none of the 255 models so left out was the one chosen with all
+  // its rounds), and a wrong model is the slowest to converge.
+  const Score plane = score(fitFlat(pts), pts, sigma, 3);
   std::optional<Sphere> sphere = startSphere(patches);
-  if (sphere) {
-    sphere = refine(*sphere, sample, patches, sigma);
-    if (sphere->r > 0.0 && sphere->r < kMaxRadius) tried.push_back({core::Shape::Sphere, score(*sphere, pts, sigma, 4)});
-  }
   std::optional<Axial<false>> cylinder = startAxial<false>(patches);
-  if (cylinder) {
-    cylinder = refine(*cylinder, sample, patches, sigma);
-    if (cylinder->r > 0.0 && cylinder->r < kMaxRadius)
-      tried.push_back({core::Shape::Cylinder, score(*cylinder, pts, sigma, 5)});
-  }
   std::optional<Axial<true>> cone = startAxial<true>(patches);
-  if (cone) {
-    cone = refine(*cone, sample, patches, sigma);
-    // A cone of slope under 1° is a cylinder (and its apex too far to mean anything): it cannot be preferred.
-    if (std::abs(cone->t) > std::tan(M_PI / 180.0) && std::abs(cone->t) < std::tan(85.0 * M_PI / 180.0))
-      tried.push_back({core::Shape::Cone, score(*cone, pts, sigma, 6)});
-  }
+  double first[3] = {kNever, kNever, kNever};
+  if (sphere) sphere = refineFirst(*sphere, sample, sigma), first[0] = score(*sphere, pts, sigma, 4).criterion;
+  if (cylinder) cylinder = refineFirst(*cylinder, sample, sigma), first[1] = score(*cylinder, pts, sigma, 5).criterion;
+  if (cone) cone = refineFirst(*cone, sample, sigma), first[2] = score(*cone, pts, sigma, 6).criterion;
+  const double contender = kContender * std::min({plane.criterion, first[0], first[1], first[2]});
+  if (sphere && first[0] <= contender) sphere = refineRest(*sphere, sample, patches, sigma);
+  if (cylinder && first[1] <= contender) cylinder = refineRest(*cylinder, sample, patches, sigma);
+  if (cone && first[2] <= contender) cone = refineRest(*cone, sample, patches, sigma);
+
+  std::vector<Candidate> tried;
+  tried.push_back({core::Shape::Plane, plane});
+  if (sphere && sphere->r > 0.0 && sphere->r < kMaxRadius)
+    tried.push_back({core::Shape::Sphere, score(*sphere, pts, sigma, 4)});
+  if (cylinder && cylinder->r > 0.0 && cylinder->r < kMaxRadius)
+    tried.push_back({core::Shape::Cylinder, score(*cylinder, pts, sigma, 5)});
+  // A cone of slope under 1° is a cylinder (and its apex too far to mean anything): it cannot be preferred.
+  if (cone && std::abs(cone->t) > std::tan(M_PI / 180.0) && std::abs(cone->t) < std::tan(85.0 * M_PI / 180.0))
+    tried.push_back({core::Shape::Cone, score(*cone, pts, sigma, 6)});
   const Candidate best = *std::min_element(tried.begin(), tried.end(), [](const Candidate& x, const Candidate& y) {
     return x.s.criterion < y.s.criterion;
   });
