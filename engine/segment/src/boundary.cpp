@@ -80,16 +80,64 @@ void close(Grid& g) {
   }
 }
 
-// The outlines of the occupied cells along their edges, each a closed ring of grid vertices (i, j), the occupied
-// side on its left: outer rings counter-clockwise, holes clockwise. Where two cells meet at a corner only, the walk
-// turns left, so that each 4-connected group has rings of its own.
+// The outlines of the occupied cells along their edges, each a closed ring of grid vertices (i, j) — its corners
+// only — the occupied side on its left: outer rings counter-clockwise, holes clockwise. Where two cells meet at a
+// corner only, the walk turns left, so that each 4-connected group has rings of its own. The walk reads the grid
+// itself: at each vertex, of the edges leaving it (an edge exists where the cell on its left is occupied and the one
+// on its right is not) the leftmost not yet walked; each edge walked is marked in one of four bitmaps, one per
+// direction. A ring starts at the first cell, in row order, with an edge not yet walked; the cells with an empty
+// side are found a word at a time, so that interior cells are skipped 64 at a time.
 std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
-  struct Edge {
-    Eigen::Vector2i from, to;
+  // Directions: 0 = +x, 1 = +y, 2 = −x, 3 = −y; turning left (occupied side on the left, y down) is d − 1.
+  static constexpr int kDx[4] = {1, 0, -1, 0}, kDy[4] = {0, 1, 0, -1};
+  // The edge leaving vertex (x, y) in direction d is a side of one cell: (x, y)'s top, (x − 1, y)'s right,
+  // (x − 1, y − 1)'s bottom, (x, y − 1)'s left; it exists when that cell is occupied and its neighbour across the
+  // edge is not.
+  static constexpr int kCellDx[4] = {0, -1, -1, 0}, kCellDy[4] = {0, 0, -1, -1};
+  static constexpr int kAcrossDx[4] = {0, 1, 0, -1}, kAcrossDy[4] = {-1, 0, 1, 0};
+  const auto exists = [&](int x, int y, int d) {
+    const int cx = x + kCellDx[d], cy = y + kCellDy[d];
+    return g.at(cx, cy) && !g.at(cx + kAcrossDx[d], cy + kAcrossDy[d]);
   };
-  std::vector<Edge> edges;
-  // Word by word, the cells with an empty neighbour on each side; only those have edges (interior cells are
-  // skipped 64 at a time).
+  const std::size_t words = std::size_t(g.words);
+  std::vector<Bits> walked(4, Bits(g.bits.size(), 0));  // by direction, at the edge's cell
+  const auto mark = [&](int x, int y, int d) {
+    const int cx = x + kCellDx[d], cy = y + kCellDy[d];
+    std::uint64_t& w = walked[std::size_t(d)][std::size_t(cy) * words + std::size_t(cx >> 6)];
+    const std::uint64_t bit = std::uint64_t(1) << (cx & 63);
+    const bool was = w & bit;
+    w |= bit;
+    return !was;
+  };
+  const auto isWalked = [&](int x, int y, int d) {
+    const int cx = x + kCellDx[d], cy = y + kCellDy[d];
+    return (walked[std::size_t(d)][std::size_t(cy) * words + std::size_t(cx >> 6)] >> (cx & 63)) & 1;
+  };
+  std::vector<std::vector<Eigen::Vector2i>> rings;
+  const auto walk = [&](int x0, int y0, int d0) {
+    std::vector<Eigen::Vector2i> ring;
+    int x = x0, y = y0, d = d0;
+    mark(x, y, d);
+    ring.emplace_back(x, y);
+    for (;;) {
+      x += kDx[d], y += kDy[d];
+      int next = -1;
+      for (const int turn : {3, 0, 1}) {  // left, straight, right
+        const int e = (d + turn) & 3;
+        if (exists(x, y, e) && !isWalked(x, y, e)) {
+          next = e;
+          break;
+        }
+      }
+      if (next < 0) break;  // back at the start
+      if (next != d) ring.emplace_back(x, y);
+      d = next;
+      mark(x, y, d);
+    }
+    // The start is a corner only if the last edge turns into the first.
+    if (d == d0 && ring.size() > 1) ring.erase(ring.begin());
+    rings.push_back(std::move(ring));
+  };
   for (int j = 0; j < g.h; ++j) {
     const std::uint64_t* r = g.row(j);
     const std::uint64_t* above = j > 0 ? g.row(j - 1) : nullptr;
@@ -99,60 +147,17 @@ std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
       if (!c) continue;
       const std::uint64_t left = (c << 1) | (k > 0 ? r[k - 1] >> 63 : 0);            // cell i − 1 at bit i
       const std::uint64_t right = (c >> 1) | (k + 1 < g.words ? r[k + 1] << 63 : 0);  // cell i + 1 at bit i
-      const std::uint64_t top = c & ~(above ? above[k] : 0), bottom = c & ~(below ? below[k] : 0);
-      const std::uint64_t east = c & ~right, west = c & ~left;
-      for (std::uint64_t cells = top | bottom | east | west; cells; cells &= cells - 1) {
-        const int b = std::countr_zero(cells), i = 64 * k + b;
-        const std::uint64_t bit = std::uint64_t(1) << b;
-        if (top & bit) edges.push_back({{i, j}, {i + 1, j}});
-        if (east & bit) edges.push_back({{i + 1, j}, {i + 1, j + 1}});
-        if (bottom & bit) edges.push_back({{i + 1, j + 1}, {i, j + 1}});
-        if (west & bit) edges.push_back({{i, j + 1}, {i, j}});
+      for (std::uint64_t cells = (c & ~(above ? above[k] : 0)) | (c & ~(below ? below[k] : 0)) | (c & ~right) |
+                                 (c & ~left);
+           cells; cells &= cells - 1) {
+        const int i = 64 * k + std::countr_zero(cells);
+        // The cell's four sides as edges leaving a vertex: top from (i, j) along +x, right from (i + 1, j) along
+        // +y, bottom from (i + 1, j + 1) along −x, left from (i, j + 1) along −y.
+        const int sx[4] = {i, i + 1, i + 1, i}, sy[4] = {j, j, j + 1, j + 1};
+        for (int d = 0; d < 4; ++d)
+          if (exists(sx[d], sy[d], d) && !isWalked(sx[d], sy[d], d)) walk(sx[d], sy[d], d);
       }
     }
-  }
-  // Edges by their start vertex, (y, x): counted into vertex rows (an edge starts on its cell's row or the next),
-  // then each row's few sorted by x. A vertex's outgoing edges are then found within its row.
-  std::vector<std::size_t> rowStart(std::size_t(g.h) + 2, 0);
-  for (const Edge& e : edges) ++rowStart[std::size_t(e.from.y()) + 1];
-  for (std::size_t y = 1; y < rowStart.size(); ++y) rowStart[y] += rowStart[y - 1];
-  {
-    std::vector<Edge> byRow(edges.size());
-    std::vector<std::size_t> at(rowStart.begin(), rowStart.end() - 1);
-    for (const Edge& e : edges) byRow[at[std::size_t(e.from.y())]++] = e;
-    edges = std::move(byRow);
-  }
-  for (std::size_t y = 0; y + 1 < rowStart.size(); ++y)
-    std::sort(edges.begin() + std::ptrdiff_t(rowStart[y]), edges.begin() + std::ptrdiff_t(rowStart[y + 1]),
-              [](const Edge& a, const Edge& b) { return a.from.x() < b.from.x(); });
-  std::vector<char> used(edges.size(), 0);
-  const auto outgoing = [&](const Eigen::Vector2i& v) {
-    const auto first = edges.begin() + std::ptrdiff_t(rowStart[std::size_t(v.y())]);
-    const auto last = edges.begin() + std::ptrdiff_t(rowStart[std::size_t(v.y()) + 1]);
-    return std::size_t(std::lower_bound(first, last, v.x(), [](const Edge& e, int x) { return e.from.x() < x; }) -
-                       edges.begin());
-  };
-  std::vector<std::vector<Eigen::Vector2i>> rings;
-  for (std::size_t s = 0; s < edges.size(); ++s) {
-    if (used[s]) continue;
-    std::vector<Eigen::Vector2i> ring;
-    std::size_t e = s;
-    for (;;) {
-      used[e] = 1;
-      ring.push_back(edges[e].from);
-      const Eigen::Vector2i dir = edges[e].to - edges[e].from;
-      std::size_t next = edges.size();
-      int bestTurn = -2;
-      for (std::size_t k = outgoing(edges[e].to); k < edges.size() && edges[k].from == edges[e].to; ++k) {
-        if (used[k]) continue;
-        const Eigen::Vector2i d = edges[k].to - edges[k].from;
-        const int turn = dir.x() * d.y() - dir.y() * d.x();  // +1 left, 0 straight, -1 right
-        if (turn > bestTurn) bestTurn = turn, next = k;
-      }
-      if (next == edges.size()) break;  // back at the start
-      e = next;
-    }
-    rings.push_back(std::move(ring));
   }
   return rings;
 }
