@@ -97,7 +97,7 @@ struct Sphere {
   double row(const Vec3& p, Eigen::Matrix<double, kDof, 1>& j) const {
     const Vec3 q = p - o;
     const double l = q.norm();
-    const Vec3 u = l > 0.0 ? Vec3(q / l) : Vec3::UnitZ();
+    const Vec3 u = l > 0.0 ? Vec3(q * (1.0 / l)) : Vec3::UnitZ();
     j << -u, -1.0;
     return l - r;
   }
@@ -114,24 +114,26 @@ struct Axial {
   Vec3 o = Vec3::Zero(), a = Vec3::UnitZ();
   double r = 0.0, t = 0.0;
   Vec3 e1 = Vec3::UnitX(), e2 = Vec3::UnitY();  // ⊥ a, the directions the axis point and the axis move in
+  double c = 1.0;                                // 1 / √(1 + t²): set with t (slope), read by every point
 
+  void setSlope(double slope) { t = slope, c = 1.0 / std::sqrt(1.0 + t * t); }
   double residual(const Vec3& p) const {
     const Vec3 q = p - o;
     const double h = q.dot(a);
-    return ((q - h * a).norm() - r - t * h) / std::sqrt(1.0 + t * t);
+    return ((q - h * a).norm() - r - t * h) * c;
   }
   double row(const Vec3& p, Eigen::Matrix<double, kDof, 1>& j) const {
     const Vec3 q = p - o;
     const double h = q.dot(a);
     const Vec3 radial = q - h * a;
     const double rho = radial.norm();
-    const Vec3 u = rho > 0.0 ? Vec3(radial / rho) : e1;
-    const double s = std::sqrt(1.0 + t * t), d = rho - r - t * h;
-    j[0] = -u.dot(e1) / s, j[1] = -u.dot(e2) / s;
-    j[2] = (-h * u.dot(e1) - t * q.dot(e1)) / s, j[3] = (-h * u.dot(e2) - t * q.dot(e2)) / s;
-    j[4] = -1.0 / s;
-    if constexpr (Cone) j[5] = -h / s - d * t / (s * s * s);
-    return d / s;
+    const Vec3 u = rho > 0.0 ? Vec3(radial * (1.0 / rho)) : e1;
+    const double d = rho - r - t * h, ue1 = u.dot(e1), ue2 = u.dot(e2);
+    j[0] = -ue1 * c, j[1] = -ue2 * c;
+    j[2] = (-h * ue1 - t * q.dot(e1)) * c, j[3] = (-h * ue2 - t * q.dot(e2)) * c;
+    j[4] = -c;
+    if constexpr (Cone) j[5] = -h * c - d * t * c * c * c;
+    return d * c;
   }
   Vec3 normal(const Vec3& p) const {  // the side's, at the point of it nearest p: radial, tilted by the slope
     const Vec3 q = p - o;
@@ -143,7 +145,7 @@ struct Axial {
     m.o = o + d[0] * e1 + d[1] * e2;
     m.a = (a + d[2] * e1 + d[3] * e2).normalized();
     m.r = r + d[4];
-    if constexpr (Cone) m.t = t + d[5];
+    if constexpr (Cone) m.setSlope(t + d[5]);
     basisOf(m.a, m.e1, m.e2);
     return m;
   }
@@ -301,8 +303,8 @@ std::optional<Axial<Cone>> startAxial(const Patches& p) {
   if (!x.allFinite()) return std::nullopt;
   m.o = x[0] * m.e1 + x[1] * m.e2 + hMean * m.a;
   m.r = x[2];
-  if constexpr (Cone) m.t = x[3];
-  if (m.r < 0.0) m.r = -m.r, m.t = -m.t;  // normals facing the axis: a concave side
+  if constexpr (Cone) m.setSlope(x[3]);
+  if (m.r < 0.0) m.r = -m.r, m.t = -m.t;  // normals facing the axis: a concave side (c is even in t)
   return m;
 }
 
