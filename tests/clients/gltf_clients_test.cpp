@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 
@@ -132,6 +133,46 @@ TEST(GltfClients, ThreeJsShowsThePlacedSceneStandingOnItsFloor) {
                                                   << " against " << placed.at.transpose();
   const Eigen::Matrix3f r = matrixOf(*sensor).topLeftCorner<3, 3>();
   EXPECT_NEAR(r.determinant(), 1.0f, 1e-4f) << "a rotation: right-handed, metres (no scale)";
+}
+
+// The room's upright cylinder has its outline too, as three.js loads it: its two rims over the points' angular
+// range and the sides between them, standing on the floor (y = 0) as tall as the JSON's height_m and no wider than
+// its diameter, around the cylinder's points.
+TEST(GltfClients, ThreeJsShowsTheCylindersOutlineOnTheCylinder) {
+  SKIP_WITHOUT_CLIENTS();
+  const fs::path dir = scratchDir("clients-three-cylinder");
+  (void)place("builtin:room", dir / "scene.glb", dir / "logs");
+  // The same detection (the same input and parameters) as JSON, for the cylinder's id and its record.
+  const CliRun r = runArsurf({"detect", "builtin:room", "--json", (dir / "room.json").string()}, dir / "logs");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(dir / "room.json");
+  const nlohmann::json detected = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(detected.is_discarded());
+  const nlohmann::json* cylinder = nullptr;
+  for (const auto& s : detected["surfaces"])
+    if (s.contains("primitive") && s["primitive"]["shape"] == "cylinder") cylinder = &s;
+  ASSERT_TRUE(cylinder) << "the room's cylinder is a cylinder";
+  const std::string id = std::to_string((*cylinder)["id"].get<int>());
+  const float radius = (*cylinder)["primitive"]["radius_m"].get<float>();
+  const float height = (*cylinder)["primitive"]["height_m"].get<float>();
+
+  const nlohmann::json loaded = runClient("three_gltf.mjs", dir / "scene.glb", dir / "logs");
+  const nlohmann::json* outline = nodeNamed(loaded, "outline-" + id);
+  ASSERT_TRUE(outline) << "no outline of the cylinder, surface #" << id;
+  const Eigen::Vector3f lo((*outline)["min"][0].get<float>(), (*outline)["min"][1].get<float>(),
+                           (*outline)["min"][2].get<float>());
+  const Eigen::Vector3f hi((*outline)["max"][0].get<float>(), (*outline)["max"][1].get<float>(),
+                           (*outline)["max"][2].get<float>());
+  EXPECT_NEAR(hi.y() - lo.y(), height, 0.01f) << "upright: its rims are level, height_m apart";
+  EXPECT_NEAR(lo.y(), 0.0f, 0.05f) << "standing on the floor";
+  EXPECT_LE(std::max(hi.x() - lo.x(), hi.z() - lo.z()), 2.0f * radius + 0.002f) << "no wider than its diameter";
+  EXPECT_GE(std::max(hi.x() - lo.x(), hi.z() - lo.z()), radius) << "the seen half of it at least";
+  const auto& points = loaded["labels"][id];
+  ASSERT_TRUE(points.is_object());
+  for (const int k : {0, 2}) {
+    EXPECT_GT(points["mean"][std::size_t(k)].get<float>(), lo[k]) << "around the cylinder's points";
+    EXPECT_LT(points["mean"][std::size_t(k)].get<float>(), hi[k]) << "around the cylinder's points";
+  }
 }
 
 TEST(GltfClients, TheKhronosValidatorFindsNoErrorOrWarning) {

@@ -1,5 +1,10 @@
-// Names of surface types, orientations and kinds, as the command line and JSON print them.
+// Surfaces' outlines as line segments, and the names of surface types, orientations and kinds, as the command
+// line and JSON print them.
 #include "arsurf/core/surface.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 
 namespace arsurf::core {
 
@@ -16,6 +21,45 @@ std::vector<Eigen::Vector3f> PlaneBoundary::edgeEnds() const {
     for (const Ring& h : p.holes) ring(h);
   }
   return ends;
+}
+
+std::vector<Eigen::Vector3f> Primitive::edgeEnds() const {
+  std::vector<Eigen::Vector3f> ends;
+  if (shape != Shape::Cylinder && shape != Shape::Cone) return ends;
+  const Eigen::Vector3f a = axis.normalized();
+  // A frame about the axis: the cylinder's reference; for a cone any perpendicular (its rims are whole circles).
+  const Eigen::Vector3f ref = shape == Shape::Cylinder && reference.squaredNorm() > 0.0f
+                                  ? Eigen::Vector3f(reference.normalized())
+                                  : Eigen::Vector3f(a.unitOrthogonal());
+  const Eigen::Vector3f side = a.cross(ref);
+  const float degToRad = 3.14159265358979f / 180.0f;
+  const bool cone = shape == Shape::Cone;
+  const float from = cone ? 0.0f : angleMinDeg, to = cone ? 360.0f : angleMaxDeg;
+  const bool whole = to - from >= 360.0f - kArcStepDeg / 2.0f;
+  const int steps = std::max(1, int(std::ceil((to - from) / kArcStepDeg)));
+  const float tanHalf = std::tan(halfAngleDeg * degToRad);
+  // The point at height h along the axis (from the centre, or from a cone's apex) and angle θ about it.
+  const auto at = [&](float h, float deg) {
+    const float r = cone ? h * tanHalf : radius;
+    const float t = deg * degToRad;
+    return Eigen::Vector3f(center + h * a + r * (std::cos(t) * ref + std::sin(t) * side));
+  };
+  for (const float h : {axialMin, axialMax})
+    for (int k = 0; k < steps; ++k) {
+      ends.push_back(at(h, from + (to - from) * float(k) / float(steps)));
+      ends.push_back(at(h, from + (to - from) * float(k + 1) / float(steps)));
+    }
+  if (!whole)
+    for (const float deg : {from, to}) {
+      ends.push_back(at(axialMin, deg));
+      ends.push_back(at(axialMax, deg));
+    }
+  return ends;
+}
+
+std::vector<Eigen::Vector3f> outlineEnds(const Surface& s) {
+  if (s.type == SurfaceType::Plane) return s.boundary.traced ? s.boundary.edgeEnds() : std::vector<Eigen::Vector3f>{};
+  return s.primitive.edgeEnds();
 }
 
 std::string_view toString(SurfaceType t) { return t == SurfaceType::Plane ? "plane" : "curved"; }

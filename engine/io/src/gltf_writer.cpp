@@ -195,12 +195,12 @@ class Document {
 
   tinygltf::Model& model() { return m_; }
 
-  // Each traced plane boundary (Surface::boundary) as line segments, a node "outline-ID" under the sensor, so that
-  // the outline sits in the cloud's frame like the points.
+  // Each surface's outline (core::outlineEnds: a traced plane boundary, a cylinder's or a cone's rims and sides)
+  // as line segments, a node "outline-ID" under the sensor, so that the outline sits in the cloud's frame like the
+  // points.
   void addOutlines(const core::Segmentation& seg) {
     for (const core::Surface& s : seg.surfaces) {
-      if (s.type != core::SurfaceType::Plane || !s.boundary.traced) continue;
-      const std::vector<Eigen::Vector3f> ends = s.boundary.edgeEnds();
+      const std::vector<Eigen::Vector3f> ends = core::outlineEnds(s);
       if (ends.empty()) continue;
       tinygltf::Primitive prim;
       prim.mode = TINYGLTF_MODE_LINE;

@@ -139,10 +139,12 @@ PointSet outlinePoints(const core::Cloud& cloud, const core::Segmentation& seg) 
 LineSet boundaryLines(const core::Segmentation& seg) {
   LineSet out;
   for (const auto& s : seg.surfaces) {
-    if (s.type != core::SurfaceType::Plane || !s.boundary.traced) continue;
+    const std::vector<Eigen::Vector3f> ends = core::outlineEnds(s);
+    if (ends.empty()) continue;
     const core::Rgb color = scaled(surfaceColor(s), 0.45f);
-    const Eigen::Vector3f lift = 0.005f * s.normal.normalized();
-    const std::vector<Eigen::Vector3f> ends = s.boundary.edgeEnds();
+    // A plane's outline 5 mm off it toward the sensor, so that its points do not hide it; a primitive's as is.
+    const Eigen::Vector3f lift = s.type == core::SurfaceType::Plane ? Eigen::Vector3f(0.005f * s.normal.normalized())
+                                                                    : Eigen::Vector3f::Zero();
     for (std::size_t k = 0; k + 1 < ends.size(); k += 2) addSegment(out, ends[k] + lift, ends[k + 1] + lift, color);
   }
   return out;

@@ -41,6 +41,12 @@ struct Primitive {
   float angleMinDeg = 0.0f, angleMaxDeg = 0.0f;
   float rms = 0.0f;          // m, RMS distance of the fitted points to the primitive (free-form: to the best one)
   float inlierShare = 0.0f;  // share of the fitted points within 3 σ of it
+  // Where the points end on it, as line segments (each as its two end points in the cloud's frame, one after the
+  // other): a cylinder's two rims over its angular range and, unless that is the full turn, its two sides at the
+  // range's ends; a cone's two rims at its axial range, whole circles (its record has no angular range). Nothing
+  // for a sphere, a plane or a free-form surface. Arcs in steps of at most kArcStepDeg.
+  std::vector<Eigen::Vector3f> edgeEnds() const;
+  static constexpr float kArcStepDeg = 10.0f;
 };
 
 // A plane's boundary in its own frame, as ARCore gives a plane's polygon (docs/method.md §5.3): the frame's origin
@@ -70,6 +76,12 @@ struct PlaneBoundary {
   // other (what a line list draws: the outlines layer, the .glb's outline nodes).
   std::vector<Eigen::Vector3f> edgeEnds() const;
 };
+
+struct Surface;
+// A surface's outline as line segments (end points one after the other, cloud frame): a plane's traced boundary
+// (PlaneBoundary::edgeEnds; nothing until it is traced), a curved surface's primitive's (Primitive::edgeEnds).
+// What the outlines layer draws and the .glb's outline nodes hold.
+std::vector<Eigen::Vector3f> outlineEnds(const Surface& s);
 
 struct Surface {
   std::uint32_t id = 0;  // the label of its points, 1..N (0 = no surface)

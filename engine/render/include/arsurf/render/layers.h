@@ -34,8 +34,9 @@ std::vector<std::uint8_t> outlineMask(const core::Cloud& cloud, const std::vecto
 // The outline points, each in its surface's colour darkened.
 PointSet outlinePoints(const core::Cloud& cloud, const core::Segmentation& seg);
 
-// Each plane's traced boundary (Surface::boundary: its outer rings and holes) as line segments 5 mm above the
-// plane, in its colour darkened; planes not traced yet have none.
+// Each surface's outline (core::outlineEnds) as line segments in its colour darkened: a plane's traced boundary
+// (its outer rings and holes) 5 mm above the plane, a cylinder's or a cone's rims and sides on it; planes not
+// traced yet have none.
 LineSet boundaryLines(const core::Segmentation& seg);
 
 // Supervoxel centroids (white) and their adjacency, each undirected edge once (near-black, like a mesh drawing).
