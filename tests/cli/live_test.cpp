@@ -1,6 +1,6 @@
-// End-to-end tests of `arsurf live`, headless: a recording played through with every frame's tracked ids, a broken
-// frame, recording, --frames, no device, no display. Recordings are made with io::SequenceRecorder from the small
-// room's camera walk.
+// End-to-end tests of `arsurf live`, headless: a recording played through with every frame's tracked ids, which
+// track subsumed which when two surfaces become one, a broken frame, recording, --frames, no device, no display.
+// Recordings are made with io::SequenceRecorder from the small room's camera walk and from builtin:twins.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 
 #include "arsurf/io/sequence.h"
 #include "arsurf/scene/builtin.h"
+#include "arsurf_test/board.h"
 #include "cli_fixture.h"
 
 using namespace arsurf::test::cli;  // CliTest, kRoomSpec, kRoomInput, runArsurf, ... (cli_fixture.h)
@@ -60,6 +61,59 @@ TEST_F(CliTest, LiveHeadlessPlaysARecordingThroughWithEveryFramesSurfaceIds) {
   EXPECT_EQ(floorIds.size(), 1u);
   EXPECT_EQ(j["stats"]["processed"].get<int>(), 6);
   EXPECT_EQ(j["stats"]["dropped"].get<int>(), 0);
+}
+
+// Two box tops that a board then joins into one surface (arsurf_test/board.h): the frame in which the smaller
+// top's track retires (the fifth after the join, maxMissedFrames) reports it subsumed by the larger's, once; no
+// other frame reports anything. The tracks are those of the surfaces nearest each top's centre in the first frame.
+TEST_F(CliTest, LiveJsonSaysWhichTrackSubsumedWhich) {
+  auto twins = arsurf::scene::makeBuiltin("twins");
+  ASSERT_TRUE(twins) << twins.error().message;
+  const auto joined = arsurf::test::twinsWithABoard(twins.value());
+  ASSERT_TRUE(joined);
+  constexpr int kApart = 2, kJoined = 8;
+  {
+    auto rec = arsurf::io::SequenceRecorder::create(in_ / "board");
+    ASSERT_TRUE(rec) << rec.error().message;
+    for (int k = 0; k < kApart + kJoined; ++k) ASSERT_TRUE(rec->write(k < kApart ? twins->cloud : *joined, k / 30.0));
+  }
+  const fs::path json = out_ / "live.json";
+  const CliRun r = run({"live", (in_ / "board").string(), "--headless", "--rate", "max", "--json", json.string()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(readAll(json));
+  ASSERT_EQ(j["frames"].size(), std::size_t(kApart + kJoined));
+
+  // The first frame's surfaces nearest each top's centre, and their sizes.
+  const auto nearest = [&](const Eigen::Vector3f& at) {
+    const nlohmann::json* best = nullptr;
+    float bestDistance = 0.0f;
+    for (const auto& s : j["frames"][0]["surfaces"]) {
+      const Eigen::Vector3f c(s["centroid_m"][0].get<float>(), s["centroid_m"][1].get<float>(),
+                              s["centroid_m"][2].get<float>());
+      if (!best || (c - at).norm() < bestDistance) best = &s, bestDistance = (c - at).norm();
+    }
+    return best;
+  };
+  const auto c1 = arsurf::test::truthCentroid(twins.value(), "box1-top");
+  const auto c2 = arsurf::test::truthCentroid(twins.value(), "box2-top");
+  ASSERT_TRUE(c1 && c2);
+  const nlohmann::json *top1 = nearest(*c1), *top2 = nearest(*c2);
+  ASSERT_TRUE(top1 && top2 && top1 != top2) << "two tops before the board";
+  const bool oneSmaller = (*top1)["points"].get<int>() < (*top2)["points"].get<int>();
+  const std::uint32_t small = (*(oneSmaller ? top1 : top2))["track"].get<std::uint32_t>();
+  const std::uint32_t large = (*(oneSmaller ? top2 : top1))["track"].get<std::uint32_t>();
+
+  int said = 0;
+  for (int k = 0; k < kApart + kJoined; ++k) {
+    const auto& subsumed = j["frames"][std::size_t(k)]["subsumed"];
+    for (const auto& e : subsumed) {
+      EXPECT_EQ(k, kApart + 5) << "when the smaller top's track retires";
+      EXPECT_EQ(e["track"].get<std::uint32_t>(), small);
+      EXPECT_EQ(e["by"].get<std::uint32_t>(), large);
+      ++said;
+    }
+  }
+  EXPECT_EQ(said, 1) << "said once";
 }
 
 TEST_F(CliTest, LiveWarnsOfABrokenFrameAndGoesOn) {

@@ -19,6 +19,7 @@
 
 #include "arsurf/io/png.h"
 #include "arsurf/render/headless_context.h"
+#include "arsurf_test/board.h"
 #include "arsurf_test/corpus.h"
 #include "arsurf_test/data.h"
 #include "arsurf_test/golden.h"
@@ -176,57 +177,6 @@ TEST(AppLive, ModelsFollowTheirSurfacesAsTheCameraMoves) {
   }
 }
 
-// builtin:twins with a board laid across both box tops, in their plane: every pixel whose ray meets the board (the
-// rectangle in the tops' plane that bounds both tops' points, along the line between their centres and across it)
-// before what it saw now sees the board, without noise. The two tops and the floor between them become one plane.
-core::Cloud twinsWithABoard(const scene::BuiltinScene& twins) {
-  core::Cloud c = twins.cloud;
-  const scene::GroundTruthSurface *a = nullptr, *b = nullptr;
-  for (const auto& g : twins.surfaces) {
-    if (g.name == "box1-top") a = &g;
-    if (g.name == "box2-top") b = &g;
-  }
-  EXPECT_TRUE(a && b && c.intrinsics);
-  if (!a || !b || !c.intrinsics) return c;
-  const Eigen::Vector3f n = a->normal;
-  const float d = a->d;
-  EXPECT_LT(std::abs(a->d - b->d), 1e-4f) << "the tops are in one plane";
-  std::vector<Eigen::Vector3f> pts;
-  Eigen::Vector3f ca = Eigen::Vector3f::Zero(), cb = Eigen::Vector3f::Zero();
-  std::size_t na = 0, nb = 0;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    if (c.labels[i] == a->label) ca += c.positions[i], ++na, pts.push_back(c.positions[i]);
-    if (c.labels[i] == b->label) cb += c.positions[i], ++nb, pts.push_back(c.positions[i]);
-  }
-  EXPECT_TRUE(na > 0 && nb > 0);
-  if (na == 0 || nb == 0) return c;
-  ca /= float(na), cb /= float(nb);
-  Eigen::Vector3f u = (cb - ca) - (cb - ca).dot(n) * n;
-  u.normalize();
-  const Eigen::Vector3f v = n.cross(u);
-  Eigen::Vector2f lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
-  for (const auto& p : pts) {
-    const Eigen::Vector2f q(u.dot(p - ca), v.dot(p - ca));
-    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-  }
-  const core::Intrinsics& k = *c.intrinsics;
-  for (std::uint32_t y = 0; y < c.height; ++y)
-    for (std::uint32_t x = 0; x < c.width; ++x) {
-      const Eigen::Vector3f ray(float((x - k.cx) / k.fx), float((y - k.cy) / k.fy), 1.0f);
-      const float t = -d / n.dot(ray);  // the board's depth along the ray
-      const std::size_t i = std::size_t(y) * c.width + x;
-      const Eigen::Vector3f& seen = c.positions[i];
-      if (!(t > 0.0f) || (std::isfinite(seen.z()) && seen.z() < t)) continue;
-      const Eigen::Vector3f p = t * ray;
-      const Eigen::Vector2f q(u.dot(p - ca), v.dot(p - ca));
-      if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any()) continue;
-      c.positions[i] = p;
-      c.colors[i] = {150, 120, 90};
-      c.labels[i] = a->label;
-    }
-  return c;
-}
-
 // A tower stood on the smaller of two box tops that a board then joins into one surface: while the joined surface
 // holds the smaller top's place, its track is kept (it may come back); once it retires, the tracker says which
 // surface subsumed it (ARCore's subsumption) and the tower moves to that surface, where it stood (a still camera).
@@ -238,8 +188,9 @@ TEST(AppLive, AModelOnASurfaceAnotherAbsorbsMovesToIt) {
   {
     auto rec = io::SequenceRecorder::create(dir / "board");
     ASSERT_TRUE(rec) << rec.error().message;
-    const core::Cloud joined = twinsWithABoard(twins.value());
-    for (int k = 0; k < kApart + kJoined; ++k) ASSERT_TRUE(rec->write(k < kApart ? twins->cloud : joined, k / 30.0));
+    const std::optional<core::Cloud> joined = twinsWithABoard(twins.value());
+    ASSERT_TRUE(joined);
+    for (int k = 0; k < kApart + kJoined; ++k) ASSERT_TRUE(rec->write(k < kApart ? twins->cloud : *joined, k / 30.0));
   }
   auto ctx = render::HeadlessContext::create(64, 64);
   ASSERT_TRUE(ctx.ok());
