@@ -35,8 +35,13 @@ std::vector<Eigen::Vector3f> Primitive::edgeEnds() const {
   const float degToRad = 3.14159265358979f / 180.0f;
   const bool cone = shape == Shape::Cone;
   const float from = cone ? 0.0f : angleMinDeg, to = cone ? 360.0f : angleMaxDeg;
-  const bool whole = to - from >= 360.0f - kArcStepDeg / 2.0f;
-  const int steps = std::max(1, int(std::ceil((to - from) / kArcStepDeg)));
+  const bool finite = center.allFinite() && a.allFinite() && ref.allFinite() && std::isfinite(from) &&
+                      std::isfinite(to) && std::isfinite(axialMin) && std::isfinite(axialMax) &&
+                      std::isfinite(cone ? halfAngleDeg : radius);
+  if (!finite || to < from) return ends;
+  const float span = std::min(to - from, 360.0f);  // a range past a whole turn is a whole turn
+  const bool whole = span >= 360.0f - kArcStepDeg / 2.0f;
+  const int steps = std::max(1, int(std::ceil(span / kArcStepDeg)));
   const float tanHalf = std::tan(halfAngleDeg * degToRad);
   // The point at height h along the axis (from the centre, or from a cone's apex) and angle θ about it.
   const auto at = [&](float h, float deg) {
@@ -46,11 +51,11 @@ std::vector<Eigen::Vector3f> Primitive::edgeEnds() const {
   };
   for (const float h : {axialMin, axialMax})
     for (int k = 0; k < steps; ++k) {
-      ends.push_back(at(h, from + (to - from) * float(k) / float(steps)));
-      ends.push_back(at(h, from + (to - from) * float(k + 1) / float(steps)));
+      ends.push_back(at(h, from + span * float(k) / float(steps)));
+      ends.push_back(at(h, from + span * float(k + 1) / float(steps)));
     }
   if (!whole)
-    for (const float deg : {from, to}) {
+    for (const float deg : {from, from + span}) {
       ends.push_back(at(axialMin, deg));
       ends.push_back(at(axialMax, deg));
     }

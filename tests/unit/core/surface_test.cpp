@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 
 #include "arsurf/core/surface.h"
 
@@ -68,6 +69,13 @@ TEST(PrimitiveOutline, AWholeCylinderHasNoSidesAConeHasTwoWholeRimsAndASphereNon
     EXPECT_TRUE(std::abs(h - cone.axialMin) < 1e-5f || std::abs(h - cone.axialMax) < 1e-5f) << h;
     EXPECT_NEAR((q - h * cone.axis).norm(), h * std::tan(cone.halfAngleDeg * kDeg), 1e-5f) << "on the cone";
   }
+
+  Primitive broken = c;  // a record no fit gives: nothing drawn rather than garbage
+  broken.angleMaxDeg = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_TRUE(broken.edgeEnds().empty());
+  broken = c;
+  broken.angleMinDeg = -1e30f;
+  EXPECT_LE(broken.edgeEnds().size(), 2u * 2u * 36u + 4u) << "a range past a whole turn is a whole turn";
 
   Primitive sphere;
   sphere.shape = Shape::Sphere;
