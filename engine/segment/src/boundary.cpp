@@ -103,11 +103,7 @@ std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
   std::vector<Bits> walked(4, Bits(g.bits.size(), 0));  // by direction, at the edge's cell
   const auto mark = [&](int x, int y, int d) {
     const int cx = x + kCellDx[d], cy = y + kCellDy[d];
-    std::uint64_t& w = walked[std::size_t(d)][std::size_t(cy) * words + std::size_t(cx >> 6)];
-    const std::uint64_t bit = std::uint64_t(1) << (cx & 63);
-    const bool was = w & bit;
-    w |= bit;
-    return !was;
+    walked[std::size_t(d)][std::size_t(cy) * words + std::size_t(cx >> 6)] |= std::uint64_t(1) << (cx & 63);
   };
   const auto isWalked = [&](int x, int y, int d) {
     const int cx = x + kCellDx[d], cy = y + kCellDy[d];
