@@ -40,6 +40,17 @@ app::ViewerOptions roomViewer() {
   return o;  // configDir empty: no ini file, no recent files
 }
 
+// The viewer on a live source with the fast supervoxels, as fast as it can be read, paused on its first frame (a
+// test steps it with liveStep).
+app::ViewerOptions pausedLiveViewer(const std::string& source) {
+  app::ViewerOptions o = roomViewer();
+  o.start.params.supervoxels.method = core::SupervoxelParams::Method::Fast;
+  app::SourceOptions so;
+  so.pace = app::SequencePlayer::Pace::AsFastAsPossible;
+  o.live = app::ViewerOptions::Live{source, so, "", true};
+  return o;
+}
+
 core::Image offscreenApp(const std::filesystem::path& png) {
   app::ScreenshotOptions shot;
   shot.path = png.string();
@@ -80,11 +91,7 @@ TEST(AppGolden, LiveStreamOffscreenMatchesGolden) {
   shot.path = (dir / "app.png").string();
   shot.width = kAppWidth;
   shot.height = kAppHeight;
-  app::ViewerOptions o = roomViewer();
-  o.start.params.supervoxels.method = core::SupervoxelParams::Method::Fast;
-  app::SourceOptions so;
-  so.pace = app::SequencePlayer::Pace::AsFastAsPossible;
-  o.live = app::ViewerOptions::Live{"builtin:room", so, "", true};
+  app::ViewerOptions o = pausedLiveViewer("builtin:room");
   ASSERT_EQ(app::runOffscreen(o, shot), 0);
   auto img = io::readPng(dir / "app.png");
   ASSERT_TRUE(img.ok());
@@ -125,11 +132,7 @@ TEST(AppLive, ModelsFollowTheirSurfacesAsTheCameraMoves) {
   recordWalk(dir / "walk", kFrames, kStep);
   auto ctx = render::HeadlessContext::create(64, 64);
   ASSERT_TRUE(ctx.ok());
-  app::ViewerOptions o = roomViewer();
-  o.start.params.supervoxels.method = core::SupervoxelParams::Method::Fast;
-  app::SourceOptions so;
-  so.pace = app::SequencePlayer::Pace::AsFastAsPossible;
-  o.live = app::ViewerOptions::Live{(dir / "walk").string(), so, "", true};
+  app::ViewerOptions o = pausedLiveViewer((dir / "walk").string());
   app::Viewer v(o);
   ASSERT_TRUE(v.init(render::HeadlessContext::procLoader()).ok());
   ASSERT_TRUE(v.waitLive(1, 120.0));
@@ -194,11 +197,7 @@ TEST(AppLive, AModelOnASurfaceAnotherAbsorbsMovesToIt) {
   }
   auto ctx = render::HeadlessContext::create(64, 64);
   ASSERT_TRUE(ctx.ok());
-  app::ViewerOptions o = roomViewer();
-  o.start.params.supervoxels.method = core::SupervoxelParams::Method::Fast;
-  app::SourceOptions so;
-  so.pace = app::SequencePlayer::Pace::AsFastAsPossible;
-  o.live = app::ViewerOptions::Live{(dir / "board").string(), so, "", true};
+  app::ViewerOptions o = pausedLiveViewer((dir / "board").string());
   app::Viewer v(o);
   ASSERT_TRUE(v.init(render::HeadlessContext::procLoader()).ok());
   ASSERT_TRUE(v.waitLive(1, 120.0));

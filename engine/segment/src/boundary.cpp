@@ -201,22 +201,14 @@ core::Ring simplifyRing(const std::vector<Eigen::Vector2f>& in, float eps) {
   return out;
 }
 
-// Twice a ring of grid vertices' signed area, in cells (positive counter-clockwise).
-long cellArea2(const std::vector<Eigen::Vector2i>& r) {
-  long a = 0;
-  for (std::size_t k = 0; k < r.size(); ++k) {
-    const Eigen::Vector2i& p = r[k];
-    const Eigen::Vector2i& q = r[(k + 1) % r.size()];
-    a += long(p.x()) * long(q.y()) - long(q.x()) * long(p.y());
-  }
-  return a;
-}
-
-double signedArea(const core::Ring& r) {
+// A ring's signed area (positive counter-clockwise), by the shoelace sum: of grid vertices in cells (exact: the
+// sum of integer products is an integer well within a double's), of a polygon's (x, z) in m².
+template <class Point>
+double signedArea(const std::vector<Point>& r) {
   double a = 0.0;
   for (std::size_t k = 0; k < r.size(); ++k) {
-    const Eigen::Vector2f& p = r[k];
-    const Eigen::Vector2f& q = r[(k + 1) % r.size()];
+    const Point& p = r[k];
+    const Point& q = r[(k + 1) % r.size()];
     a += double(p.x()) * double(q.y()) - double(q.x()) * double(p.y());
   }
   return 0.5 * a;
@@ -313,14 +305,14 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
     if (g.empty()) continue;
     core::Surface& s = seg.surfaces[k];
     close(g);
-    const long minHoleCells = long(std::max(kMinHoleCells, std::size_t(kMinHole / (double(g.cell) * double(g.cell)))));
+    const std::size_t minHoleCells = std::max(kMinHoleCells, std::size_t(kMinHole / (double(g.cell) * double(g.cell))));
     const float eps = std::min(0.5f * g.cell, std::max(s.noiseSigma, 0.25f * g.cell));
     std::vector<core::Ring> outers, holes;
     for (const auto& ring : traceRings(g)) {
-      // A hole's ring encloses exactly its empty cells (twice its signed area, in cells, is the shoelace sum of
-      // its vertices): a small one is left out, as if filled.
-      const long twice = cellArea2(ring);
-      if (twice < 0 && twice > -2 * minHoleCells) continue;
+      // A hole's ring encloses exactly its empty cells (its signed area in cells, negative): a small one is left
+      // out, as if filled.
+      const double cells = signedArea(ring);
+      if (cells < 0.0 && cells > -double(minHoleCells)) continue;
       std::vector<Eigen::Vector2f> metres;
       metres.reserve(ring.size());
       for (const Eigen::Vector2i& v : ring) metres.emplace_back(g.x0 + float(v.x()) * g.cell, g.z0 + float(v.y()) * g.cell);
@@ -351,14 +343,15 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
                                   [&](const core::Ring& h) { return insideRing(h, at); });
     }
     double area = 0.0;
-    for (std::size_t a = 0, kept = 0; a < polygons.size(); ++a) {
+    std::size_t kept = 0;
+    for (std::size_t a = 0; a < polygons.size(); ++a) {
       if (covered[a]) continue;
       area += signedArea(polygons[a].outer);
       for (const core::Ring& h : polygons[a].holes) area += signedArea(h);
       if (kept != a) polygons[kept] = std::move(polygons[a]);
       ++kept;
     }
-    polygons.resize(polygons.size() - std::size_t(std::count(covered.begin(), covered.end(), 1)));
+    polygons.resize(kept);
     s.boundary.area = float(area);
   }
 }

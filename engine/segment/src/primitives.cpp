@@ -27,7 +27,6 @@ constexpr double kAgreeDeg = 15.0;   // a supervoxel whose normal is farther fro
 // foot, a cone of 1.2° bought 4.4 of χ² for its one more parameter, under the ln N = 6.2 it then cost.
 constexpr double kPenalty = 2.0;
 constexpr double kContender = 2.0;  // × the best criterion after the first rounds: the models refined further
-constexpr double kNever = std::numeric_limits<double>::infinity();
 
 // Every `step`-th point of the surface, at most `limit` of them (and when `from` is given, the index in
 // sp.supervoxels of each one's supervoxel).
@@ -424,24 +423,26 @@ core::Primitive fitPrimitive(const core::Cloud& cloud, const SupervoxelGraph& gr
   std::optional<Sphere> sphere = startSphere(patches);
   std::optional<Axial<false>> cylinder = startAxial<false>(patches);
   std::optional<Axial<true>> cone = startAxial<true>(patches);
-  double first[3] = {kNever, kNever, kNever};
-  if (sphere) sphere = refineFirst(*sphere, sample, sigma), first[0] = score(*sphere, pts, sigma, 4).criterion;
-  if (cylinder) cylinder = refineFirst(*cylinder, sample, sigma), first[1] = score(*cylinder, pts, sigma, 5).criterion;
-  if (cone) cone = refineFirst(*cone, sample, sigma), first[2] = score(*cone, pts, sigma, 6).criterion;
-  const double contender = kContender * std::min({plane.criterion, first[0], first[1], first[2]});
-  if (sphere && first[0] <= contender) sphere = refineRest(*sphere, sample, patches, sigma);
-  if (cylinder && first[1] <= contender) cylinder = refineRest(*cylinder, sample, patches, sigma);
-  if (cone && first[2] <= contender) cone = refineRest(*cone, sample, patches, sigma);
+  Score scored[3];  // after the first round; a model refined further is scored again
+  if (sphere) sphere = refineFirst(*sphere, sample, sigma), scored[0] = score(*sphere, pts, sigma, 4);
+  if (cylinder) cylinder = refineFirst(*cylinder, sample, sigma), scored[1] = score(*cylinder, pts, sigma, 5);
+  if (cone) cone = refineFirst(*cone, sample, sigma), scored[2] = score(*cone, pts, sigma, 6);
+  const double contender =
+      kContender * std::min({plane.criterion, scored[0].criterion, scored[1].criterion, scored[2].criterion});
+  if (sphere && scored[0].criterion <= contender)
+    sphere = refineRest(*sphere, sample, patches, sigma), scored[0] = score(*sphere, pts, sigma, 4);
+  if (cylinder && scored[1].criterion <= contender)
+    cylinder = refineRest(*cylinder, sample, patches, sigma), scored[1] = score(*cylinder, pts, sigma, 5);
+  if (cone && scored[2].criterion <= contender)
+    cone = refineRest(*cone, sample, patches, sigma), scored[2] = score(*cone, pts, sigma, 6);
 
   std::vector<Candidate> tried;
   tried.push_back({core::Shape::Plane, plane});
-  if (sphere && sphere->r > 0.0 && sphere->r < kMaxRadius)
-    tried.push_back({core::Shape::Sphere, score(*sphere, pts, sigma, 4)});
-  if (cylinder && cylinder->r > 0.0 && cylinder->r < kMaxRadius)
-    tried.push_back({core::Shape::Cylinder, score(*cylinder, pts, sigma, 5)});
+  if (sphere && sphere->r > 0.0 && sphere->r < kMaxRadius) tried.push_back({core::Shape::Sphere, scored[0]});
+  if (cylinder && cylinder->r > 0.0 && cylinder->r < kMaxRadius) tried.push_back({core::Shape::Cylinder, scored[1]});
   // A cone of slope under 1° is a cylinder (and its apex too far to mean anything): it cannot be preferred.
   if (cone && std::abs(cone->t) > std::tan(M_PI / 180.0) && std::abs(cone->t) < std::tan(85.0 * M_PI / 180.0))
-    tried.push_back({core::Shape::Cone, score(*cone, pts, sigma, 6)});
+    tried.push_back({core::Shape::Cone, scored[2]});
   const Candidate best = *std::min_element(tried.begin(), tried.end(), [](const Candidate& x, const Candidate& y) {
     return x.s.criterion < y.s.criterion;
   });
