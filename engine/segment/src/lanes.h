@@ -2,7 +2,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 namespace arsurf::segment {
 
@@ -23,5 +27,13 @@ inline V4 lanesMax(V4 a, V4 b) { return a > b ? a : b; }
 inline float horizontalMin(V4 v) { return std::min(std::min(v[0], v[1]), std::min(v[2], v[3])); }
 inline float horizontalMax(V4 v) { return std::max(std::max(v[0], v[1]), std::max(v[2], v[3])); }
 inline float horizontalSum(V4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+inline V4 lanesAbs(V4 v) { return v < 0.0f ? -v : v; }
+inline V4 lanesSqrt(V4 v) {
+#if defined(__SSE__)
+  return V4(_mm_sqrt_ps(__m128(v)));
+#else
+  return V4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+#endif
+}
 
 }  // namespace arsurf::segment

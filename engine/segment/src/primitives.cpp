@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "lanes.h"
+
 namespace arsurf::segment {
 namespace {
 
@@ -93,13 +95,27 @@ struct Sphere {
   Vec3 o = Vec3::Zero();
   double r = 0.0;
   double residual(const Vec3& p) const { return (p - o).norm() - r; }
-  double row(const Vec3& p, Eigen::Matrix<double, kDof, 1>& j) const {
-    const Vec3 q = p - o;
-    const double l = q.norm();
-    const Vec3 u = l > 0.0 ? Vec3(q * (1.0 / l)) : Vec3::UnitZ();
-    j << -u, -1.0;
-    return l - r;
-  }
+  // The model in float lanes about `origin` (Lanes4): four points' residuals, and their Jacobian rows.
+  struct Lanes {
+    V4 ox, oy, oz;
+    float r;
+    Lanes(const Sphere& m, const Vec3& origin) {
+      const Vec3 c = m.o - origin;
+      ox = lanes(float(c.x())), oy = lanes(float(c.y())), oz = lanes(float(c.z())), r = float(m.r);
+    }
+    V4 residual(V4 x, V4 y, V4 z) const {
+      const V4 qx = x - ox, qy = y - oy, qz = z - oz;
+      return lanesSqrt(qx * qx + qy * qy + qz * qz) - r;
+    }
+    V4 row(V4 x, V4 y, V4 z, V4* j) const {
+      const V4 qx = x - ox, qy = y - oy, qz = z - oz;
+      const V4 l = lanesSqrt(qx * qx + qy * qy + qz * qz);
+      const M4 away = l > 0.0f;
+      const V4 inv = 1.0f / (away ? l : lanes(1.0f));
+      j[0] = -qx * inv, j[1] = -qy * inv, j[2] = away ? -qz * inv : lanes(-1.0f), j[3] = lanes(-1.0f);  // −u, −1
+      return l - r;
+    }
+  };
   Sphere moved(const Eigen::Matrix<double, kDof, 1>& d) const { return {o + d.head<3>(), r + d[3]}; }
   Vec3 normal(const Vec3& p) const { return (p - o).normalized(); }
 };
@@ -121,19 +137,41 @@ struct Axial {
     const double h = q.dot(a);
     return ((q - h * a).norm() - r - t * h) * c;
   }
-  double row(const Vec3& p, Eigen::Matrix<double, kDof, 1>& j) const {
-    const Vec3 q = p - o;
-    const double h = q.dot(a);
-    const Vec3 radial = q - h * a;
-    const double rho = radial.norm();
-    const Vec3 u = rho > 0.0 ? Vec3(radial * (1.0 / rho)) : e1;
-    const double d = rho - r - t * h, ue1 = u.dot(e1), ue2 = u.dot(e2);
-    j[0] = -ue1 * c, j[1] = -ue2 * c;
-    j[2] = (-h * ue1 - t * q.dot(e1)) * c, j[3] = (-h * ue2 - t * q.dot(e2)) * c;
-    j[4] = -c;
-    if constexpr (Cone) j[5] = -h * c - d * t * c * c * c;
-    return d * c;
-  }
+  struct Lanes {  // as Sphere::Lanes
+    V4 ox, oy, oz;
+    float ax, ay, az, e1x, e1y, e1z, e2x, e2y, e2z, r, t, c;
+    Lanes(const Axial& m, const Vec3& origin) {
+      const Vec3 p = m.o - origin;
+      ox = lanes(float(p.x())), oy = lanes(float(p.y())), oz = lanes(float(p.z()));
+      ax = float(m.a.x()), ay = float(m.a.y()), az = float(m.a.z());
+      e1x = float(m.e1.x()), e1y = float(m.e1.y()), e1z = float(m.e1.z());
+      e2x = float(m.e2.x()), e2y = float(m.e2.y()), e2z = float(m.e2.z());
+      r = float(m.r), t = float(m.t), c = float(m.c);
+    }
+    V4 residual(V4 x, V4 y, V4 z) const {
+      const V4 qx = x - ox, qy = y - oy, qz = z - oz;
+      const V4 h = qx * ax + qy * ay + qz * az;
+      const V4 rx = qx - h * ax, ry = qy - h * ay, rz = qz - h * az;
+      return (lanesSqrt(rx * rx + ry * ry + rz * rz) - r - t * h) * c;
+    }
+    V4 row(V4 x, V4 y, V4 z, V4* j) const {
+      const V4 qx = x - ox, qy = y - oy, qz = z - oz;
+      const V4 h = qx * ax + qy * ay + qz * az;
+      const V4 rx = qx - h * ax, ry = qy - h * ay, rz = qz - h * az;
+      const V4 rho = lanesSqrt(rx * rx + ry * ry + rz * rz);
+      const M4 away = rho > 0.0f;  // on the axis, u = e1
+      const V4 inv = 1.0f / (away ? rho : lanes(1.0f));
+      const V4 ue1 = away ? (rx * e1x + ry * e1y + rz * e1z) * inv : lanes(1.0f);
+      const V4 ue2 = away ? (rx * e2x + ry * e2y + rz * e2z) * inv : lanes(0.0f);
+      const V4 d = rho - r - t * h;
+      j[0] = -ue1 * c, j[1] = -ue2 * c;
+      j[2] = (-h * ue1 - t * (qx * e1x + qy * e1y + qz * e1z)) * c;
+      j[3] = (-h * ue2 - t * (qx * e2x + qy * e2y + qz * e2z)) * c;
+      j[4] = lanes(-c);
+      if constexpr (Cone) j[5] = -h * c - d * (t * c * c * c);
+      return d * c;
+    }
+  };
   Vec3 normal(const Vec3& p) const {  // the side's, at the point of it nearest p: radial, tilted by the slope
     const Vec3 q = p - o;
     const Vec3 radial = q - q.dot(a) * a;
@@ -150,34 +188,70 @@ struct Axial {
   }
 };
 
-// The Huber cost of the residuals at σ·kClip, for accepting a step.
-template <class M>
-double robustCost(const M& m, const std::vector<Vec3>& pts, const std::vector<double>& weight, double sigma) {
-  const double k = kClip * sigma;
-  double cost = 0.0;
+// A sample's points in float lanes, four a group, each less the sample's mean, so that a float resolves a fraction
+// of a micrometre over a surface of metres; `valid` is 1 in a point's lane and 0 in the last group's padding. The
+// fits' per-point loops run on them: four points at a time, in a third of the double loops' time.
+struct Lanes4 {
+  Vec3 origin = Vec3::Zero();
+  std::vector<V4> x, y, z, valid;
+  std::size_t count = 0;
+};
+Lanes4 lanesOf(const std::vector<Vec3>& pts) {
+  Lanes4 s;
+  s.count = pts.size();
+  for (const Vec3& p : pts) s.origin += p;
+  if (!pts.empty()) s.origin /= double(pts.size());
+  const std::size_t groups = (pts.size() + 3) / 4;
+  for (auto* v : {&s.x, &s.y, &s.z, &s.valid}) v->assign(groups, lanes(0.0f));
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (weight[i] == 0.0) continue;
-    const double d = std::abs(m.residual(pts[i]));
-    cost += d <= k ? 0.5 * d * d : k * (d - 0.5 * k);
+    const Vec3 q = pts[i] - s.origin;
+    s.x[i / 4][i % 4] = float(q.x()), s.y[i / 4][i % 4] = float(q.y()), s.z[i / 4][i % 4] = float(q.z());
+    s.valid[i / 4][i % 4] = 1.0f;
   }
-  return cost;
+  return s;
 }
 
-// Levenberg–Marquardt on the points with Huber weights at kClip·sigma; returns the refined model.
+// The Huber cost of the residuals at σ·kClip, each point's weighted (0: left out), for accepting a step.
 template <class M>
-M refineAt(M m, const std::vector<Vec3>& pts, const std::vector<double>& weight, double sigma) {
+double robustCost(const M& m, const Lanes4& s, const std::vector<V4>& weight, double sigma) {
+  const typename M::Lanes f(m, s.origin);
+  const float k = float(kClip * sigma);
+  V4 sum = lanes(0.0f);
+  for (std::size_t g = 0; g < s.x.size(); ++g) {
+    const V4 d = lanesAbs(f.residual(s.x[g], s.y[g], s.z[g]));
+    sum += weight[g] * (d <= k ? 0.5f * d * d : k * (d - 0.5f * k));
+  }
+  return double(horizontalSum(sum));
+}
+
+// Levenberg–Marquardt on the points with Huber weights at kClip·sigma; returns the refined model. The normal
+// equations are summed in float lanes (their upper triangle), then solved in double.
+template <class M>
+M refineAt(M m, const Lanes4& s, const std::vector<V4>& weight, double sigma) {
   constexpr int n = M::kDof;
-  const double k = kClip * sigma;
-  double cost = robustCost(m, pts, weight, sigma), lambda = 1e-3;
+  const float k = float(kClip * sigma);
+  double cost = robustCost(m, s, weight, sigma), lambda = 1e-3;
   for (int it = 0; it < kIterations; ++it) {
-    Eigen::Matrix<double, n, n> jtj = Eigen::Matrix<double, n, n>::Zero();
-    Eigen::Matrix<double, n, 1> jtr = Eigen::Matrix<double, n, 1>::Zero(), j;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (weight[i] == 0.0) continue;
-      const double r = m.row(pts[i], j);
-      const double w = std::abs(r) <= k ? 1.0 : k / std::abs(r);
-      jtj.noalias() += w * j * j.transpose();
-      jtr.noalias() += w * r * j;
+    const typename M::Lanes f(m, s.origin);
+    V4 jtjLanes[n * (n + 1) / 2], jtrLanes[n];
+    for (V4& v : jtjLanes) v = lanes(0.0f);
+    for (V4& v : jtrLanes) v = lanes(0.0f);
+    for (std::size_t g = 0; g < s.x.size(); ++g) {
+      V4 j[n];
+      const V4 r = f.row(s.x[g], s.y[g], s.z[g], j);
+      const V4 a = lanesAbs(r);
+      const V4 w = weight[g] * (a <= k ? lanes(1.0f) : k / a);  // Huber
+      for (int u = 0, e = 0; u < n; ++u) {
+        const V4 wu = w * j[u];
+        jtrLanes[u] += wu * r;
+        for (int v = u; v < n; ++v) jtjLanes[e++] += wu * j[v];
+      }
+    }
+    Eigen::Matrix<double, n, n> jtj;
+    Eigen::Matrix<double, n, 1> jtr;
+    for (int u = 0, e = 0; u < n; ++u) {
+      jtr[u] = double(horizontalSum(jtrLanes[u]));
+      for (int v = u; v < n; ++v) jtj(u, v) = jtj(v, u) = double(horizontalSum(jtjLanes[e++]));
     }
     bool improved = false;
     for (int tries = 0; tries < 4 && !improved; ++tries) {
@@ -186,7 +260,7 @@ M refineAt(M m, const std::vector<Vec3>& pts, const std::vector<double>& weight,
       const Eigen::Matrix<double, n, 1> step = damped.ldlt().solve(-jtr);
       if (!step.allFinite()) break;
       const M next = m.moved(step);
-      const double c = robustCost(next, pts, weight, sigma);
+      const double c = robustCost(next, s, weight, sigma);
       if (c < cost) {
         // Done when a step gains less than 10⁻⁴ of the cost: the χ² criterion compares costs that differ by
         // ln N ≈ 5 per parameter on costs of a few hundred, so a smaller gain cannot change the choice.
@@ -202,20 +276,30 @@ M refineAt(M m, const std::vector<Vec3>& pts, const std::vector<double>& weight,
   return m;
 }
 
-// The residuals' robust scale: 1.4826 × their median absolute value (σ for Gaussian residuals).
+// Every point's |residual|.
 template <class M>
-double residualScale(const M& m, const std::vector<Vec3>& pts) {
-  std::vector<double> a;
-  a.reserve(pts.size());
-  for (const Vec3& p : pts) a.push_back(std::abs(m.residual(p)));
+std::vector<float> absResiduals(const M& m, const Lanes4& s) {
+  const typename M::Lanes f(m, s.origin);
+  std::vector<float> a(4 * s.x.size());
+  for (std::size_t g = 0; g < s.x.size(); ++g) {
+    const V4 d = lanesAbs(f.residual(s.x[g], s.y[g], s.z[g]));
+    for (int l = 0; l < 4; ++l) a[4 * g + std::size_t(l)] = d[l];
+  }
+  a.resize(s.count);
+  return a;
+}
+
+// The residuals' robust scale: 1.4826 × their median absolute value (σ for Gaussian residuals).
+double residualScale(std::vector<float> a) {
   std::nth_element(a.begin(), a.begin() + std::ptrdiff_t(a.size() / 2), a.end());
-  return 1.4826 * a[a.size() / 2];
+  return 1.4826 * double(a[a.size() / 2]);
 }
 
 // The sample and, for each point, the supervoxel (an index into Patches) it came from.
 struct Sample {
   std::vector<Vec3> p;
   std::vector<std::uint32_t> from;
+  Lanes4 lanes;  // p, for the per-point loops
 };
 
 // Three rounds. First at the surface's σ from the linear start (refineFirst); then (refineRest) at the residuals'
@@ -227,22 +311,23 @@ struct Sample {
 // per cent.
 template <class M>
 M refineFirst(const M& m, const Sample& s, double sigma) {
-  return refineAt(m, s.p, std::vector<double>(s.p.size(), 1.0), sigma);
+  return refineAt(m, s.lanes, s.lanes.valid, sigma);
 }
 template <class M>
 M refineRest(M m, const Sample& s, const Patches& patches, double sigma) {
-  std::vector<double> weight(s.p.size(), 1.0);
-  const double scale = std::max(std::min(residualScale(m, s.p), sigma), 0.25 * sigma);
-  m = refineAt(m, s.p, weight, scale);
+  const double scale = std::max(std::min(residualScale(absResiduals(m, s.lanes)), sigma), 0.25 * sigma);
+  m = refineAt(m, s.lanes, s.lanes.valid, scale);
   const double cosMax = std::cos(kAgreeDeg * M_PI / 180.0);
   std::vector<char> agrees(patches.c.size());
   for (std::size_t i = 0; i < patches.c.size(); ++i)
     agrees[i] = std::abs(m.residual(patches.c[i])) <= kClip * scale &&
                 std::abs(m.normal(patches.c[i]).dot(patches.n[i])) >= cosMax;
+  const std::vector<float> off = absResiduals(m, s.lanes);
+  std::vector<V4> weight(s.lanes.valid.size(), lanes(0.0f));
   std::size_t kept = 0;
   for (std::size_t i = 0; i < s.p.size(); ++i)
-    kept += (weight[i] = agrees[s.from[i]] && std::abs(m.residual(s.p[i])) <= kClip * scale ? 1.0 : 0.0) != 0.0;
-  if (kept * 2 >= s.p.size() && kept < s.p.size()) m = refineAt(m, s.p, weight, scale);
+    if (agrees[s.from[i]] && double(off[i]) <= kClip * scale) weight[i / 4][i % 4] = 1.0f, ++kept;
+  if (kept * 2 >= s.p.size() && kept < s.p.size()) m = refineAt(m, s.lanes, weight, scale);
   return m;
 }
 
@@ -311,6 +396,12 @@ std::optional<Axial<Cone>> startAxial(const Patches& p) {
 struct Flat {
   Vec3 c = Vec3::Zero(), n = Vec3::UnitZ();
   double residual(const Vec3& p) const { return n.dot(p - c); }
+  struct Lanes {  // as Sphere::Lanes
+    float nx, ny, nz, d;
+    Lanes(const Flat& m, const Vec3& origin)
+        : nx(float(m.n.x())), ny(float(m.n.y())), nz(float(m.n.z())), d(float(m.n.dot(m.c - origin))) {}
+    V4 residual(V4 x, V4 y, V4 z) const { return x * nx + y * ny + z * nz - d; }
+  };
 };
 Flat fitFlat(const std::vector<Vec3>& pts) {
   core::Moments m;  // the project's least-squares plane (geometry.h)
@@ -326,20 +417,25 @@ struct Score {
   double rms = 0.0, inliers = 0.0;
 };
 template <class M>
-Score score(const M& m, const std::vector<Vec3>& pts, double sigma, int dof) {
-  double chi = 0.0, sum2 = 0.0;
-  std::size_t in = 0;
-  for (const Vec3& p : pts) {
-    const double z = m.residual(p) / sigma;
-    if (!std::isfinite(z)) return {};
-    chi += std::min(z * z, kClip * kClip);
-    if (std::abs(z) <= kClip) sum2 += z * z, ++in;
+Score score(const M& m, const Lanes4& s, double sigma, int dof) {
+  const typename M::Lanes f(m, s.origin);
+  const float inv = float(1.0 / sigma), clip2 = float(kClip * kClip);
+  V4 chi = lanes(0.0f), all = chi, sum2 = chi, in = chi;
+  for (std::size_t g = 0; g < s.x.size(); ++g) {
+    const V4 z = f.residual(s.x[g], s.y[g], s.z[g]) * inv, z2 = z * z, valid = s.valid[g];
+    all += valid * z2;  // not finite when a residual is not
+    chi += valid * (z2 < clip2 ? z2 : lanes(clip2));
+    const M4 inlier = z2 <= clip2;
+    sum2 += inlier ? valid * z2 : lanes(0.0f);
+    in += inlier ? valid : lanes(0.0f);
   }
-  Score s;
-  s.criterion = chi + kPenalty * double(dof) * std::log(double(pts.size()));
-  s.rms = in ? sigma * std::sqrt(sum2 / double(in)) : 0.0;
-  s.inliers = double(in) / double(pts.size());
-  return s;
+  if (!std::isfinite(horizontalSum(all))) return {};
+  const double inliers = double(horizontalSum(in));
+  Score out;
+  out.criterion = double(horizontalSum(chi)) + kPenalty * double(dof) * std::log(double(s.count));
+  out.rms = inliers > 0.0 ? sigma * std::sqrt(double(horizontalSum(sum2)) / inliers) : 0.0;
+  out.inliers = inliers / double(s.count);
+  return out;
 }
 
 // The axis's sign: toward up, or for a level axis toward +x (the sensor's right), else +y.
@@ -406,6 +502,7 @@ core::Primitive fitPrimitive(const core::Cloud& cloud, const SupervoxelGraph& gr
   none.shape = core::Shape::FreeForm;
   Sample sample;
   sample.p = samplePoints(cloud, graph, points, kFitSamples, &sample.from);
+  sample.lanes = lanesOf(sample.p);
   const std::vector<Vec3>& pts = sample.p;
   if (pts.size() < 16 || points.supervoxels.size() < 3) return none;
   const double sigma = std::max(1e-4, double(sigmaIn));
@@ -419,22 +516,22 @@ core::Primitive fitPrimitive(const core::Cloud& cloud, const SupervoxelGraph& gr
   // a model twice as far from the points as another after its first round is not the one they are (on the curved
   // surfaces of the built-in scenes, seeds 1-10, none of the 255 models so left out was the one chosen with all
   // its rounds), and a wrong model is the slowest to converge.
-  const Score plane = score(fitFlat(pts), pts, sigma, 3);
+  const Score plane = score(fitFlat(pts), sample.lanes, sigma, 3);
   std::optional<Sphere> sphere = startSphere(patches);
   std::optional<Axial<false>> cylinder = startAxial<false>(patches);
   std::optional<Axial<true>> cone = startAxial<true>(patches);
   Score scored[3];  // after the first round; a model refined further is scored again
-  if (sphere) sphere = refineFirst(*sphere, sample, sigma), scored[0] = score(*sphere, pts, sigma, 4);
-  if (cylinder) cylinder = refineFirst(*cylinder, sample, sigma), scored[1] = score(*cylinder, pts, sigma, 5);
-  if (cone) cone = refineFirst(*cone, sample, sigma), scored[2] = score(*cone, pts, sigma, 6);
+  if (sphere) sphere = refineFirst(*sphere, sample, sigma), scored[0] = score(*sphere, sample.lanes, sigma, 4);
+  if (cylinder) cylinder = refineFirst(*cylinder, sample, sigma), scored[1] = score(*cylinder, sample.lanes, sigma, 5);
+  if (cone) cone = refineFirst(*cone, sample, sigma), scored[2] = score(*cone, sample.lanes, sigma, 6);
   const double contender =
       kContender * std::min({plane.criterion, scored[0].criterion, scored[1].criterion, scored[2].criterion});
   if (sphere && scored[0].criterion <= contender)
-    sphere = refineRest(*sphere, sample, patches, sigma), scored[0] = score(*sphere, pts, sigma, 4);
+    sphere = refineRest(*sphere, sample, patches, sigma), scored[0] = score(*sphere, sample.lanes, sigma, 4);
   if (cylinder && scored[1].criterion <= contender)
-    cylinder = refineRest(*cylinder, sample, patches, sigma), scored[1] = score(*cylinder, pts, sigma, 5);
+    cylinder = refineRest(*cylinder, sample, patches, sigma), scored[1] = score(*cylinder, sample.lanes, sigma, 5);
   if (cone && scored[2].criterion <= contender)
-    cone = refineRest(*cone, sample, patches, sigma), scored[2] = score(*cone, pts, sigma, 6);
+    cone = refineRest(*cone, sample, patches, sigma), scored[2] = score(*cone, sample.lanes, sigma, 6);
 
   std::vector<Candidate> tried;
   tried.push_back({core::Shape::Plane, plane});
