@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <bit>
 
+#include "lanes.h"
+
 namespace arsurf::segment {
 namespace {
 
@@ -280,24 +282,39 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
     g.resize(int(std::ceil(w / g.cell)) + 7, int(std::ceil(h / g.cell)) + 7);
   }
 
-  // One pass over the points, run by run (consecutive points of one label), marking each plane's cells.
+  // One pass over the points, run by run (consecutive points of one label), marking each plane's cells: the
+  // plane's frame is looked up once a run, and the run's end found as its points are marked.
   const std::size_t n = std::min(labels.size(), cloud.size());
+  const std::uint32_t* label = labels.data();
   for (std::size_t i = 0; i < n;) {
-    const std::uint32_t l = labels[i];
-    std::size_t j = i + 1;
-    while (j < n && labels[j] == l) ++j;
-    if (l != 0 && l <= m && !grids[l].empty()) {
-      Grid& g = grids[l];
-      const core::PlaneBoundary& b = seg.surfaces[l - 1].boundary;
-      const Eigen::Vector3f x = b.xAxis / g.cell, z = b.zAxis / g.cell;
-      const float ox = x.dot(b.origin) + g.x0 / g.cell, oz = z.dot(b.origin) + g.z0 / g.cell;
-      for (std::size_t k = i; k < j; ++k) {
-        const Eigen::Vector3f& p = cloud.positions[k];
-        const int ci = int(x.dot(p) - ox), cj = int(z.dot(p) - oz);
-        if (ci >= 0 && cj >= 0 && ci < g.w && cj < g.h) g.set(ci, cj);
-      }
+    const std::uint32_t l = label[i];
+    std::size_t k = i + 1;
+    if (l == 0 || l > m || grids[l].empty()) {
+      while (k < n && label[k] == l) ++k;
+      i = k;
+      continue;
     }
-    i = j;
+    Grid& g = grids[l];
+    const core::PlaneBoundary& b = seg.surfaces[l - 1].boundary;
+    const Eigen::Vector3f x = b.xAxis / g.cell, z = b.zAxis / g.cell;
+    const float ox = x.dot(b.origin) + g.x0 / g.cell, oz = z.dot(b.origin) + g.z0 / g.cell;
+    const unsigned w = unsigned(g.w), h = unsigned(g.h);
+    const Eigen::Vector3f* pos = cloud.positions.data();
+    // Four points at a time in float lanes while the run lasts four more, then one at a time to its end.
+    for (k = i; k + 4 <= n && ((label[k] ^ l) | (label[k + 1] ^ l) | (label[k + 2] ^ l) | (label[k + 3] ^ l)) == 0;
+         k += 4) {
+      const Points4 q(pos + k);
+      const M4 ci = __builtin_convertvector(q.x * x.x() + q.y * x.y() + q.z * x.z() - ox, M4);
+      const M4 cj = __builtin_convertvector(q.x * z.x() + q.y * z.y() + q.z * z.z() - oz, M4);
+      for (int e = 0; e < 4; ++e)
+        if (unsigned(ci[e]) < w && unsigned(cj[e]) < h) g.set(ci[e], cj[e]);
+    }
+    for (; k < n && label[k] == l; ++k) {
+      const Eigen::Vector3f& p = pos[k];
+      const int ci = int(x.dot(p) - ox), cj = int(z.dot(p) - oz);
+      if (unsigned(ci) < w && unsigned(cj) < h) g.set(ci, cj);
+    }
+    i = k;
   }
 
   for (std::size_t k = 0; k < m; ++k) {

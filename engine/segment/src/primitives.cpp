@@ -481,12 +481,20 @@ core::Primitive axialRecord(const Axial<true>& m, bool cone, const std::vector<V
     out.axialMin = float(-0.5 * (hi - lo)), out.axialMax = float(0.5 * (hi - lo));
     const Vec3 ref = meanRadial.norm() > 0.0 ? Vec3(meanRadial.normalized()) : a.unitOrthogonal();
     const Vec3 side = a.cross(ref);
-    double amin = 0.0, amax = 0.0;
+    // The extremes by a pseudo-angle, monotone in the angle over (−180°, 180°] (1 − x / (|x| + |y|), signed as y):
+    // the arc tangent only at the two points found.
+    double pmin = 0.0, pmax = 0.0;
+    Vec3 qmin = ref, qmax = ref;
     for (const Vec3& p : range) {
       const Vec3 q = p - apex;
-      const double angle = std::atan2(q.dot(side), q.dot(ref)) * 180.0 / M_PI;
-      amin = std::min(amin, angle), amax = std::max(amax, angle);
+      const double x = q.dot(ref), y = q.dot(side), l1 = std::abs(x) + std::abs(y);
+      if (!(l1 > 0.0)) continue;  // on the axis: no angle
+      const double pseudo = std::copysign(1.0 - x / l1, y);
+      if (pseudo < pmin) pmin = pseudo, qmin = q;
+      if (pseudo > pmax) pmax = pseudo, qmax = q;
     }
+    const double amin = std::atan2(qmin.dot(side), qmin.dot(ref)) * 180.0 / M_PI;
+    const double amax = std::atan2(qmax.dot(side), qmax.dot(ref)) * 180.0 / M_PI;
     out.reference = ref.cast<float>();
     out.angleMinDeg = float(amin), out.angleMaxDeg = float(amax);
   }
