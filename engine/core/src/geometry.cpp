@@ -19,6 +19,15 @@ void Moments::merge(const Moments& o) {
   n_ += o.n_;
 }
 
+void Moments::remove(const Moments& o) {
+  if (o.n_ <= 0.0) return;
+  const Eigen::Vector3d t = o.ref_ - ref_;
+  s_ -= o.s_ + o.n_ * t;
+  ss_ -= o.ss_ + o.s_ * t.transpose() + t * o.s_.transpose() + o.n_ * t * t.transpose();
+  n_ -= o.n_;
+  if (n_ <= 0.5) *this = Moments{};  // weights are counts here: less than one point is none
+}
+
 Eigen::Matrix3d Moments::covariance() const {
   if (n_ <= 0.0) return Eigen::Matrix3d::Zero();
   const Eigen::Vector3d m = s_ / n_;

@@ -247,7 +247,7 @@ void setPlaneFrames(const std::vector<PointSpan>& spans, core::Segmentation& seg
     if (s.type != core::SurfaceType::Plane || s.pointCount == 0) continue;
     const PointSpan& span = spans[k];
     core::PlaneBoundary& b = s.boundary;
-    b.origin = s.centroid;
+    b.origin = span.origin;
     b.xAxis = span.axes.col(0).normalized();
     b.zAxis = b.xAxis.cross(s.normal).normalized();
     const bool flip = b.zAxis.dot(span.axes.col(1)) < 0.0f;  // z = x × n is ± the middle axis: its span flips too

@@ -281,128 +281,13 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   const std::size_t m = refined.surfaces.size();
   const std::vector<float> svCurv = supervoxelCurvature(graph, refined.labelOf);
 
-  // Labels, curvature and extent along the principal axes, and for organized clouds the pixels' footprints: one
-  // pass over the points, in params.threads contiguous ranges (each with its own sums, merged after).
-  out.labels.resize(n);
-  out.curvature.resize(n);
-  std::vector<Eigen::Matrix3f> axesT(m + 1, Eigen::Matrix3f::Identity());
-  std::vector<Eigen::Vector3f> origin(m + 1, Eigen::Vector3f::Zero());
-  for (std::size_t k = 0; k < m; ++k) {
-    axesT[k + 1] = refined.surfaces[k].fit.axes.transpose();
-    origin[k + 1] = refined.surfaces[k].fit.centroid;
-  }
-  struct Range {
-    std::vector<Eigen::Vector3f> lo, hi;
-    std::vector<double> area;
-  };
-  const bool organized = cloud.organized();
-  const PixelFootprint footprint(cloud);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  // A run of `count` points of one supervoxel (of normal nrm) in surface l: their extent along the surface's axes
-  // (the rows of A) about its centroid o, and for organized clouds the sum of their pixels' footprints, added to
-  // r's. Four points at a time; the last group is padded with the run's last point, which cannot move a minimum or
-  // a maximum, and whose footprint is masked off.
-  auto measureRun = [&](const Eigen::Vector3f* p, std::size_t count, const Eigen::Matrix3f& A, const Eigen::Vector3f& o,
-                        const Eigen::Vector3f& nrm, Range& r, std::uint32_t l) {
-    const float big = std::numeric_limits<float>::max();
-    V4 lo0 = lanes(big), lo1 = lo0, lo2 = lo0, hi0 = lanes(-big), hi1 = hi0, hi2 = hi0, area = lanes(0.0f);
-    auto add = [&](const Points4& q, M4 counted) {
-      const V4 dx = q.x - o.x(), dy = q.y - o.y(), dz = q.z - o.z();
-      const V4 e0 = A(0, 0) * dx + A(0, 1) * dy + A(0, 2) * dz, e1 = A(1, 0) * dx + A(1, 1) * dy + A(1, 2) * dz,
-               e2 = A(2, 0) * dx + A(2, 1) * dy + A(2, 2) * dz;
-      lo0 = lanesMin(lo0, e0), lo1 = lanesMin(lo1, e1), lo2 = lanesMin(lo2, e2);
-      hi0 = lanesMax(hi0, e0), hi1 = lanesMax(hi1, e1), hi2 = lanesMax(hi2, e2);
-      if (organized) area += footprint.unscaled(q, nrm, counted);
-    };
-    std::size_t k = 0;
-    for (; k + 4 <= count; k += 4) add(Points4(p + k), M4{-1, -1, -1, -1});
-    if (k < count) {
-      const Eigen::Vector3f last = p[count - 1];
-      const Eigen::Vector3f tail[4] = {p[k], k + 1 < count ? p[k + 1] : last, k + 2 < count ? p[k + 2] : last, last};
-      const std::int32_t left = std::int32_t(count - k);
-      add(Points4(tail), M4{-1, left > 1 ? -1 : 0, left > 2 ? -1 : 0, 0});
-    }
-    r.lo[l] = r.lo[l].cwiseMin(Eigen::Vector3f(horizontalMin(lo0), horizontalMin(lo1), horizontalMin(lo2)));
-    r.hi[l] = r.hi[l].cwiseMax(Eigen::Vector3f(horizontalMax(hi0), horizontalMax(hi1), horizontalMax(hi2)));
-    if (organized) r.area[l] += footprint.scale() * double(horizontalSum(area));
-  };
-  auto pass = [&](std::size_t begin, std::size_t end, Range& r) {
-    r.lo.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
-    r.hi.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
-    r.area.assign(m + 1, 0.0);
-    // Neighbouring points mostly share a supervoxel: the pass goes run by run (a run: consecutive points of one
-    // supervoxel), looks up its label, curvature, surface frame and normal once, and projects and measures its
-    // points four at a time in float lanes.
-    const std::int32_t* assigned = graph.pointToSupervoxel.data();
-    const Eigen::Vector3f* pos = cloud.positions.data();
-    for (std::size_t i = begin; i < end;) {
-      const std::int32_t sv = assigned[i];
-      std::size_t j = i + 1;
-      while (j < end && assigned[j] == sv) ++j;
-      if (sv < 0) {
-        for (std::size_t k = i; k < j; ++k) {
-          out.labels[k] = 0;
-          out.curvature[k] = cloud.isValid(k) ? 0.0f : nan;
-        }
-        i = j;
-        continue;
-      }
-      const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
-      std::fill(out.labels.begin() + std::ptrdiff_t(i), out.labels.begin() + std::ptrdiff_t(j), l);
-      std::fill(out.curvature.begin() + std::ptrdiff_t(i), out.curvature.begin() + std::ptrdiff_t(j),
-                svCurv[static_cast<std::size_t>(sv)]);
-      if (l != 0) measureRun(pos + i, j - i, axesT[l], origin[l], graph.normals[static_cast<std::size_t>(sv)], r, l);
-      i = j;
-    }
-  };
-  // A thread pays for its start (~50 µs) only on frame-sized clouds.
-  const std::size_t parts = n >= 65536 ? std::size_t(std::clamp(params.threads, 1, 8)) : 1;
-  std::vector<Range> ranges(parts);
-  {
-    std::vector<std::thread> helpers;
-    for (std::size_t t = 1; t < parts; ++t)
-      helpers.emplace_back(pass, n * t / parts, n * (t + 1) / parts, std::ref(ranges[t]));
-    pass(0, n / parts, ranges[0]);
-    for (auto& h : helpers) h.join();
-  }
-  std::vector<Eigen::Vector3f>& lo = ranges[0].lo;
-  std::vector<Eigen::Vector3f>& hi = ranges[0].hi;
-  std::vector<double>& area = ranges[0].area;
-  for (std::size_t t = 1; t < parts; ++t)
-    for (std::size_t l = 0; l <= m; ++l) {
-      lo[l] = lo[l].cwiseMin(ranges[t].lo[l]);
-      hi[l] = hi[l].cwiseMax(ranges[t].hi[l]);
-      area[l] += ranges[t].area[l];
-    }
-
-  // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once), each
-  // edge weighted by the smaller of its two supervoxels' points. Every edge of a sphere reads 1/r, so the weights
-  // change nothing there; on a plane they keep the slivers at its borders (a few points, close centroids, noisy
-  // normals, so edges that read several 1/m) from outweighing its cells: on the built-in room's table, seen as
-  // fast supervoxels, the unweighted mean read 0.63 1/m.
-  std::vector<double> curvSum(m + 1, 0.0), curvWeight(m + 1, 0.0);  // no weight: no edge inside the surface
-  for (std::size_t i = 0; i < graph.size(); ++i) {
-    const std::uint32_t l = refined.labelOf[i];
-    if (l == 0) continue;
-    for (std::uint32_t j : graph.neighbours(i)) {
-      if (j <= i || refined.labelOf[j] != l) continue;
-      const double kij = edgeCurvature(graph, static_cast<std::uint32_t>(i), j);
-      if (std::isnan(kij)) continue;
-      const double w = double(std::min(graph.pointCount(i), graph.pointCount(j)));
-      curvSum[l] += w * kij;
-      curvWeight[l] += w;
-    }
-  }
-
-  if (!cloud.organized()) {
-    const std::vector<double> svArea = supervoxelAreas(cloud, graph, kAreaCell);
-    for (std::size_t sv = 0; sv < graph.size(); ++sv) area[refined.labelOf[sv]] += svArea[sv];
-  }
-
   recordFrame(cloud, params, out);
   const Eigen::Vector3f up = out.up;
   const Eigen::Vector3f facing = facingPoint(cloud, graph);
 
+  // The surfaces as the detection's supervoxels describe them, each with its shape (fitShape: a curved surface
+  // may be a plane, a plane may be curved), before the pass over the points, which reads the shapes: it takes off
+  // a plane only the points far from it.
   out.surfaces.clear();
   out.surfaces.reserve(m);
   double typingMs = 0.0;
@@ -420,10 +305,6 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     if (s.type == core::SurfaceType::Plane) s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
     s.rms = r.fit.rms();
     s.noiseSigma = r.sigma;
-    s.curvature = curvWeight[k + 1] > 0.0 ? static_cast<float>(std::abs(curvSum[k + 1] / curvWeight[k + 1]))
-                                   : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
-    s.area = static_cast<float>(area[k + 1]);
-    s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
     const auto t0 = std::chrono::steady_clock::now();
     if (s.type == core::SurfaceType::Curved || planeMayBeCurved(graph, r.supervoxels, s))
       fitShape(cloud, graph, {r.supervoxels, {}, 0}, up, s);
@@ -431,10 +312,252 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     out.surfaces.push_back(s);
   }
 
+  // Labels, curvature and extent along the principal axes, and for organized clouds the pixels' footprints: one
+  // pass over the points, in params.threads contiguous ranges (each with its own sums, merged after).
+  out.labels.resize(n);
+  out.curvature.resize(n);
+  std::vector<Eigen::Matrix3f> axesT(m + 1, Eigen::Matrix3f::Identity());
+  std::vector<Eigen::Vector3f> origin(m + 1, Eigen::Vector3f::Zero());
+  for (std::size_t k = 0; k < m; ++k) {
+    axesT[k + 1] = refined.surfaces[k].fit.axes.transpose();
+    origin[k + 1] = refined.surfaces[k].fit.centroid;
+  }
+  struct Range {
+    std::vector<Eigen::Vector3f> lo, hi;
+    std::vector<double> area;
+    std::vector<core::Moments> lost, gained;  // per surface: the points moved to another plane, and from one
+    std::vector<std::uint32_t> movedOf;       // per supervoxel: how many of its points moved
+    std::uint32_t moved = 0;                  // in the run being measured
+  };
+  const bool organized = cloud.organized();
+  const PixelFootprint footprint(cloud);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  // A plane's point farther from it than kOffPlane σ (σ along the view ray at its supervoxel: the sensor's model)
+  // and within as much of the plane of a neighbouring supervoxel's surface is that surface's: the supervoxels that
+  // straddle the edge between two surfaces bring a few of the other's points along — a table's points under a
+  // book's edge, 1.5–3 cm below its top, which made the top's polygon and area 20 % too large. Over seeds 1–10 of
+  // the built-in room, clutter, shapes, twins and occluded scenes, 0.24 % of the planes' points lie so far off, and
+  // 73 % of those belong to another surface by the ground truth. A point that no neighbouring plane holds keeps its
+  // label: unlabelled instead, the real frames lost the sensor's mixed pixels at depth edges from the surfaces
+  // their ground truth gives them to (mOSD test: table IoU 0.979 from 0.984, Hoover 74 of 206 from 77;
+  // docs/method.md §5). Only where the noise is the sensor's model; a measured σ is a supervoxel's own residual,
+  // and a point off its plane by three of those is a rough surface's.
+  constexpr float kOffPlane = 3.0f;
+  std::vector<char> testOffPlane(m + 1, 0);
+  std::vector<Eigen::Vector4f> planeOf(m + 1, Eigen::Vector4f::Zero());  // the detection's plane of each
+  if (cloud.sensorOrigin() && refined.sigmaOf.size() == graph.size())
+    for (std::size_t k = 0; k < m; ++k) {
+      testOffPlane[k + 1] = out.surfaces[k].type == core::SurfaceType::Plane;
+      planeOf[k + 1] = refined.surfaces[k].fit.plane().coefficients();
+    }
+  // Point p (of supervoxel sv, in plane l, farther from it than `off`): the neighbouring supervoxels' plane it lies
+  // nearest to, within `off`; 0 when none does.
+  auto otherPlane = [&](std::size_t sv, std::uint32_t l, const Eigen::Vector3f& p, float off) {
+    std::uint32_t best = 0;
+    float nearest = off;
+    for (std::uint32_t nb : graph.neighbours(sv)) {
+      const std::uint32_t other = refined.labelOf[nb];
+      if (other == l || other == 0 || !testOffPlane[other]) continue;
+      const float d = std::abs(planeOf[other].head<3>().dot(p) + planeOf[other].w());
+      if (d <= nearest) nearest = d, best = other;
+    }
+    return best;
+  };
+  // A run of `count` points of supervoxel sv in surface l, from point `first`: their extent along the surface's axes
+  // about its centroid, and for organized clouds the sum of their pixels' footprints (on the supervoxel's plane),
+  // added to r's; on a plane, a point farther than `off` from it that a neighbouring plane holds is labelled, and
+  // measured, as that plane's instead (its moments kept in r.lost and r.gained). Returns how many moved. Four
+  // points at a time; the last group is padded with the run's last point, which cannot move a minimum or a
+  // maximum, and whose footprint is masked off.
+  auto measureRun = [&](std::size_t first, std::size_t count, std::size_t sv, Range& r, std::uint32_t l, float off) {
+    const Eigen::Matrix3f& A = axesT[l];
+    const Eigen::Vector3f& o = origin[l];
+    const Eigen::Vector3f& nrm = graph.normals[sv];
+    const float offPlane2 = off * off;
+    const Eigen::Vector3f* p = cloud.positions.data() + first;
+    r.moved = 0;
+    const float big = std::numeric_limits<float>::max();
+    V4 lo0 = lanes(big), lo1 = lo0, lo2 = lo0, hi0 = lanes(-big), hi1 = hi0, hi2 = hi0, area = lanes(0.0f);
+    // The lanes of points `at`.. that are off the plane (away): each one a neighbouring plane holds goes to it;
+    // returns the lanes still counted. Out of line, so that the per-point loop stays tight.
+    const auto moveOff = [&](std::size_t at, M4 away, M4 counted) __attribute__((noinline)) {
+      for (int e = 0; e < 4; ++e) {
+        if (!away[e]) continue;
+        const Eigen::Vector3f& pe = p[at + std::size_t(e)];
+        const std::uint32_t to = otherPlane(sv, l, pe, off);
+        if (to == 0) continue;
+        out.labels[first + at + std::size_t(e)] = to;
+        r.lost[l].add(pe), r.gained[to].add(pe), ++r.moved;
+        const Eigen::Vector3f along = axesT[to] * (pe - origin[to]);
+        r.lo[to] = r.lo[to].cwiseMin(along), r.hi[to] = r.hi[to].cwiseMax(along);
+        if (organized) r.area[to] += footprint(pe, graph.normals[sv]);  // on its supervoxel's plane, as every point
+        counted[e] = 0;
+      }
+      return counted;
+    };
+    auto add = [&](const Points4& q, M4 counted, std::size_t at) {
+      const V4 dx = q.x - o.x(), dy = q.y - o.y(), dz = q.z - o.z();
+      V4 e0 = A(0, 0) * dx + A(0, 1) * dy + A(0, 2) * dz, e1 = A(1, 0) * dx + A(1, 1) * dy + A(1, 2) * dz,
+         e2 = A(2, 0) * dx + A(2, 1) * dy + A(2, 2) * dz;
+      const M4 away = counted & (e2 * e2 > offPlane2);  // ∞ for a surface that is not a plane
+      if (laneBits(away)) [[unlikely]] {
+        counted = moveOff(at, away, counted);
+        // A moved point's lane takes a counted one's coordinates, so that it moves no minimum or maximum.
+        const int keep = counted[0] ? 0 : counted[1] ? 1 : counted[2] ? 2 : counted[3] ? 3 : -1;
+        if (keep < 0) return;
+        const M4 in = counted != 0;
+        e0 = in ? e0 : lanes(e0[keep]), e1 = in ? e1 : lanes(e1[keep]), e2 = in ? e2 : lanes(e2[keep]);
+      }
+      lo0 = lanesMin(lo0, e0), lo1 = lanesMin(lo1, e1), lo2 = lanesMin(lo2, e2);
+      hi0 = lanesMax(hi0, e0), hi1 = lanesMax(hi1, e1), hi2 = lanesMax(hi2, e2);
+      if (organized) area += footprint.unscaled(q, nrm, counted);
+    };
+    std::size_t k = 0;
+    for (; k + 4 <= count; k += 4) add(Points4(p + k), M4{-1, -1, -1, -1}, k);
+    if (k < count) {
+      const Eigen::Vector3f last = p[count - 1];
+      const Eigen::Vector3f tail[4] = {p[k], k + 1 < count ? p[k + 1] : last, k + 2 < count ? p[k + 2] : last, last};
+      const std::int32_t left = std::int32_t(count - k);
+      add(Points4(tail), M4{-1, left > 1 ? -1 : 0, left > 2 ? -1 : 0, 0}, k);
+    }
+    r.lo[l] = r.lo[l].cwiseMin(Eigen::Vector3f(horizontalMin(lo0), horizontalMin(lo1), horizontalMin(lo2)));
+    r.hi[l] = r.hi[l].cwiseMax(Eigen::Vector3f(horizontalMax(hi0), horizontalMax(hi1), horizontalMax(hi2)));
+    if (organized) r.area[l] += footprint.scale() * double(horizontalSum(area));
+    return r.moved;
+  };
+  auto pass = [&](std::size_t begin, std::size_t end, Range& r) {
+    r.lo.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
+    r.hi.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest()));
+    r.area.assign(m + 1, 0.0);
+    r.lost.assign(m + 1, core::Moments{});
+    r.gained.assign(m + 1, core::Moments{});
+    r.movedOf.assign(graph.size(), 0);
+    // Neighbouring points mostly share a supervoxel: the pass goes run by run (a run: consecutive points of one
+    // supervoxel), looks up its label, curvature, surface frame and normal once, and projects and measures its
+    // points four at a time in float lanes.
+    const std::int32_t* assigned = graph.pointToSupervoxel.data();
+    for (std::size_t i = begin; i < end;) {
+      const std::int32_t sv = assigned[i];
+      std::size_t j = i + 1;
+      while (j < end && assigned[j] == sv) ++j;
+      if (sv < 0) {
+        for (std::size_t k = i; k < j; ++k) {
+          out.labels[k] = 0;
+          out.curvature[k] = cloud.isValid(k) ? 0.0f : nan;
+        }
+        i = j;
+        continue;
+      }
+      const std::uint32_t l = refined.labelOf[static_cast<std::size_t>(sv)];
+      std::fill(out.labels.begin() + std::ptrdiff_t(i), out.labels.begin() + std::ptrdiff_t(j), l);
+      std::fill(out.curvature.begin() + std::ptrdiff_t(i), out.curvature.begin() + std::ptrdiff_t(j),
+                svCurv[static_cast<std::size_t>(sv)]);
+      if (l != 0) {
+        const float off = testOffPlane[l] ? kOffPlane * refined.sigmaOf[std::size_t(sv)]
+                                          : std::numeric_limits<float>::infinity();
+        r.movedOf[std::size_t(sv)] += measureRun(i, j - i, std::size_t(sv), r, l, off);
+      }
+      i = j;
+    }
+  };
+  // A thread pays for its start (~50 µs) only on frame-sized clouds.
+  const std::size_t parts = n >= 65536 ? std::size_t(std::clamp(params.threads, 1, 8)) : 1;
+  std::vector<Range> ranges(parts);
+  {
+    std::vector<std::thread> helpers;
+    for (std::size_t t = 1; t < parts; ++t)
+      helpers.emplace_back(pass, n * t / parts, n * (t + 1) / parts, std::ref(ranges[t]));
+    pass(0, n / parts, ranges[0]);
+    for (auto& h : helpers) h.join();
+  }
+  std::vector<Eigen::Vector3f>& lo = ranges[0].lo;
+  std::vector<Eigen::Vector3f>& hi = ranges[0].hi;
+  std::vector<double>& area = ranges[0].area;
+  std::vector<core::Moments>& lost = ranges[0].lost;
+  std::vector<core::Moments>& gained = ranges[0].gained;
+  std::vector<std::uint32_t>& movedOf = ranges[0].movedOf;
+  for (std::size_t t = 1; t < parts; ++t) {
+    for (std::size_t l = 0; l <= m; ++l) {
+      lo[l] = lo[l].cwiseMin(ranges[t].lo[l]);
+      hi[l] = hi[l].cwiseMax(ranges[t].hi[l]);
+      area[l] += ranges[t].area[l];
+      lost[l].merge(ranges[t].lost[l]);
+      gained[l].merge(ranges[t].gained[l]);
+    }
+    for (std::size_t sv = 0; sv < graph.size(); ++sv) movedOf[sv] += ranges[t].movedOf[sv];
+  }
+  // Each supervoxel belongs to the surface most of its points are labelled with (ties to the lower label), as
+  // describeLabelledPoints judges it: one that lost points is counted again.
+  std::vector<std::uint32_t> labelOf = refined.labelOf;
+  {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> counts;  // (label, points)
+    for (std::size_t sv = 0; sv < graph.size(); ++sv) {
+      if (movedOf[sv] == 0) continue;
+      counts.clear();
+      for (std::uint32_t p : graph.points(sv)) {
+        auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == out.labels[p]; });
+        if (it == counts.end()) counts.emplace_back(out.labels[p], 1);
+        else ++it->second;
+      }
+      const auto most = std::min_element(counts.begin(), counts.end(), [](const auto& a, const auto& b) {
+        return a.second != b.second ? a.second > b.second : a.first < b.first;
+      });
+      labelOf[sv] = most->first;
+    }
+  }
+
+  // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once), each
+  // edge weighted by the smaller of its two supervoxels' points. Every edge of a sphere reads 1/r, so the weights
+  // change nothing there; on a plane they keep the slivers at its borders (a few points, close centroids, noisy
+  // normals, so edges that read several 1/m) from outweighing its cells: on the built-in room's table, seen as
+  // fast supervoxels, the unweighted mean read 0.63 1/m.
+  std::vector<double> curvSum(m + 1, 0.0), curvWeight(m + 1, 0.0);  // no weight: no edge inside the surface
+  for (std::size_t i = 0; i < graph.size(); ++i) {
+    const std::uint32_t l = labelOf[i];
+    if (l == 0) continue;
+    for (std::uint32_t j : graph.neighbours(i)) {
+      if (j <= i || labelOf[j] != l) continue;
+      const double kij = edgeCurvature(graph, static_cast<std::uint32_t>(i), j);
+      if (std::isnan(kij)) continue;
+      const double w = double(std::min(graph.pointCount(i), graph.pointCount(j)));
+      curvSum[l] += w * kij;
+      curvWeight[l] += w;
+    }
+  }
+
+  if (!cloud.organized()) {
+    const std::vector<double> svArea = supervoxelAreas(cloud, graph, kAreaCell);
+    for (std::size_t sv = 0; sv < graph.size(); ++sv) area[refined.labelOf[sv]] += svArea[sv];
+  }
+
+  for (std::size_t k = 0; k < m; ++k) {
+    const RefinedSurface& r = refined.surfaces[k];
+    core::Surface& s = out.surfaces[k];
+    // A plane that lost or gained points: the plane of those it has (its supervoxels' moments, less and plus).
+    if (!lost[k + 1].empty() || !gained[k + 1].empty()) {
+      core::Moments kept;
+      for (std::uint32_t sv : r.supervoxels) kept.merge(graph.moments[sv]);
+      kept.remove(lost[k + 1]);
+      kept.merge(gained[k + 1]);
+      const core::PcaFit fit = kept.empty() ? core::PcaFit{} : kept.pca();
+      s.pointCount = static_cast<std::uint32_t>(fit.count);
+      s.centroid = fit.centroid;
+      s.normal = facedNormal(fit.normal, fit.centroid, facing, up);
+      s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
+      s.rms = fit.rms();
+    }
+    s.supervoxelCount = static_cast<std::uint32_t>(
+        std::count(labelOf.begin(), labelOf.end(), std::uint32_t(k + 1)));
+    s.curvature = curvWeight[k + 1] > 0.0 ? static_cast<float>(std::abs(curvSum[k + 1] / curvWeight[k + 1]))
+                                   : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
+    s.area = static_cast<float>(area[k + 1]);
+    s.orientation = orientationOf(s.normal, up, params.orientationToleranceDeg);
+  }
+
   std::vector<PointSpan> spans(m);
   for (std::size_t k = 0; k < m; ++k) {
     if (out.surfaces[k].pointCount > 0) out.surfaces[k].extent = hi[k + 1] - lo[k + 1];
-    spans[k] = {refined.surfaces[k].fit.axes, lo[k + 1], hi[k + 1]};
+    spans[k] = {origin[k + 1], refined.surfaces[k].fit.axes, lo[k + 1], hi[k + 1]};
   }
   setPlaneFrames(spans, out);
   const auto t0 = std::chrono::steady_clock::now();
@@ -555,7 +678,7 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
   std::vector<PointSpan> spans(m);
   for (std::size_t l = 1; l <= m; ++l) {
     if (out.surfaces[l - 1].pointCount > 0) out.surfaces[l - 1].extent = hi[l] - lo[l];
-    spans[l - 1] = {fits[l].axes, lo[l], hi[l]};
+    spans[l - 1] = {fits[l].centroid, fits[l].axes, lo[l], hi[l]};
   }
   setPlaneFrames(spans, out);
   const auto kindsStart = std::chrono::steady_clock::now();

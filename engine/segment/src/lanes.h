@@ -28,6 +28,14 @@ inline float horizontalMin(V4 v) { return std::min(std::min(v[0], v[1]), std::mi
 inline float horizontalMax(V4 v) { return std::max(std::max(v[0], v[1]), std::max(v[2], v[3])); }
 inline float horizontalSum(V4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 inline V4 lanesAbs(V4 v) { return v < 0.0f ? -v : v; }
+// A mask's lanes as bits 0-3 (one instruction on SSE: extracting the lanes one by one costs several).
+inline unsigned laneBits(M4 m) {
+#if defined(__SSE__)
+  return unsigned(_mm_movemask_ps(__m128(m)));
+#else
+  return unsigned(m[0] & 1) | unsigned(m[1] & 2) | unsigned(m[2] & 4) | unsigned(m[3] & 8);
+#endif
+}
 inline V4 lanesSqrt(V4 v) {
 #if defined(__SSE__)
   return V4(_mm_sqrt_ps(__m128(v)));

@@ -599,6 +599,8 @@ RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph&
   for (std::size_t k = 0; k < merged.size(); ++k)
     for (std::uint32_t sv : merged[k].supervoxels) out.labelOf[sv] = static_cast<std::uint32_t>(k + 1);
   out.surfaces = std::move(merged);
+  out.sigmaOf.resize(graph.size());
+  for (std::size_t i = 0; i < graph.size(); ++i) out.sigmaOf[i] = float(noise.sigma(i));
   return out;
 }
 

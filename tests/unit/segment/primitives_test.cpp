@@ -218,11 +218,13 @@ TEST(Boundaries, APlanesPolygonHoldsItsPointsAndItsArea) {
   // Every plane of 2000 points or more, seeds 1-10: at least 98 % of its points (projected onto its plane) inside
   // its polygon. And the polygon's area within 5 % of the surface's true area (trueAreas: the exact geometry's
   // visible area), for the planes detected whole (90 % of a ground-truth plane's points, 90 % of theirs on it).
-  // The target, every one within 5 %, is not met: 237 of 269 are. The rest are 5-26 % large where the
-  // surface's labelled points reach past its edge: book tops and the plate, whose far edges hold points of the
-  // table 1.5-3 cm below them (the supervoxels straddling the step carry its label); the clutter's floor, whose
-  // far edge 4 m away the depth noise (2.6 cm there) blurs; the pillar's side, seen almost edge-on; box tops.
-  // Held at what it reaches: 85 % within 5 %, none past 30 %.
+  // The target, every one within 5 %, is not met: 258 of 289 are. The rest are 5-18 % large where the
+  // surface's points reach past its edge in the noise: the plate, whose plane the table's points that its
+  // straddling supervoxels carry (up to 7 % of its points) pull to within 9-12 mm of them, about the 3 σ at which a
+  // point goes to its neighbour, though it stands 1.7 cm (5 σ) above the table; the clutter's
+  // floor, whose far edge 4 m away the depth noise (2.6 cm there) blurs; the pillar's side, seen almost edge-on;
+  // box tops, 5-6 %. (Before a plane's points off it went to the neighbouring plane that holds them, the book tops
+  // were 20-26 % large: 237 of 269.) Held at what it reaches: 88 % within 5 %, none past 20 %.
   int planes = 0, covered = 0, compared = 0, sized = 0;
   double worstInside = 1.0, worstArea = 0.0;
   for (const std::string name : {"room", "clutter", "shapes", "twins", "occluded"}) {
@@ -265,8 +267,8 @@ TEST(Boundaries, APlanesPolygonHoldsItsPointsAndItsArea) {
               "(worst %.1f %%)\n", planes, covered, 100.0 * worstInside, compared, sized, 100.0 * worstArea);
   EXPECT_EQ(covered, planes);
   EXPECT_GE(compared, 250);
-  EXPECT_GE(sized * 100, compared * 85);
-  EXPECT_LE(worstArea, 0.30);
+  EXPECT_GE(sized * 100, compared * 88);
+  EXPECT_LE(worstArea, 0.20);
 }
 
 TEST(Placement, SnapAxisStandsAModelOnACylindersTopWithinTwoCentimetresOfItsAxis) {

@@ -59,6 +59,8 @@ class Moments {
     ss_ += weight * q * q.transpose();
   }
   void merge(const Moments& o);
+  // Takes out points merged or added before (o's sums); empty when none is left.
+  void remove(const Moments& o);
   // Moments given as sums about `ref`: weight n, Σ(p − ref) and Σ(p − ref)(p − ref)ᵀ (from an accumulator of
   // its own, such as a per-cell one in float).
   static Moments fromSums(const Eigen::Vector3d& ref, double n, const Eigen::Vector3d& s, const Eigen::Matrix3d& ss) {

@@ -9,15 +9,16 @@
 
 namespace arsurf::segment {
 
-// Where a surface's points lie: its principal axes (columns: largest, middle, smallest spread) about its
-// centroid, and its points' least and greatest coordinates along them (the description's extents).
+// Where a surface's points lie: principal axes (columns: largest, middle, smallest spread) about a point near
+// their centroid, and the points' least and greatest coordinates along them (the description's extents).
 struct PointSpan {
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();
   Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();
   Eigen::Vector3f lo = Eigen::Vector3f::Zero(), hi = Eigen::Vector3f::Zero();
 };
 
 // Sets the frame and span of every plane's boundary (spans: one per surface, by id − 1), without its polygons:
-// the origin at the centroid, x along the longest principal axis, z = x × normal (± the middle axis).
+// the origin at the span's, x along the longest principal axis, z = x × normal (± the middle axis).
 void setPlaneFrames(const std::vector<PointSpan>& spans, core::Segmentation& seg);
 
 // Traces the polygons of every plane of `seg` whose boundary is not traced yet, from its points (seg.labels).

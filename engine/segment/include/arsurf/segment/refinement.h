@@ -29,6 +29,7 @@ struct RefinementResult {
   std::uint32_t noiseCandidates = 0;
   std::uint32_t recombined = 0;           // planes merged into another plane
   core::NoiseStats noise;                 // the noise it measured against
+  std::vector<float> sigmaOf;             // per supervoxel: the noise σ along the view ray at it (m)
 };
 
 RefinementResult refineSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const GrowingResult& grown,
