@@ -179,16 +179,9 @@ void simplifyChain(const std::vector<Eigen::Vector2f>& pts, std::size_t a, std::
   simplifyChain(pts, at, b, eps, keep);
 }
 
-// A closed ring simplified: its straight runs to their ends, then Douglas–Peucker between the first vertex and the
+// A closed ring of corners (as traceRings gives them) simplified by Douglas–Peucker between its first vertex and the
 // one farthest from it.
-core::Ring simplifyRing(const std::vector<Eigen::Vector2f>& in, float eps) {
-  std::vector<Eigen::Vector2f> pts;
-  const std::size_t n = in.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector2f a = in[(k + n - 1) % n], b = in[k], c = in[(k + 1) % n];
-    const Eigen::Vector2f u = b - a, v = c - b;
-    if (std::abs(u.x() * v.y() - u.y() * v.x()) > 1e-9f) pts.push_back(b);  // a corner
-  }
+core::Ring simplifyRing(const std::vector<Eigen::Vector2f>& pts, float eps) {
   if (pts.size() < 4) return pts;
   std::size_t far = 0;
   for (std::size_t k = 1; k < pts.size(); ++k)
