@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <bit>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "lanes.h"
 
@@ -28,9 +31,28 @@ struct Grid {
   float cell = 0.0f, x0 = 0.0f, z0 = 0.0f;
   int w = 0, h = 0, words = 0;
   std::vector<std::uint64_t> bits;
+  std::vector<std::uint8_t> cells;  // the pass's marks, a byte a cell (0xff: marked), packed into bits after
   void resize(int width, int height) {
     w = width, h = height, words = (w + 63) / 64;
     bits.assign(std::size_t(words) * std::size_t(h), 0);
+    cells.assign(std::size_t(w) * std::size_t(h), 0);
+  }
+  // The marks into bits, 16 cells at a time.
+  void pack() {
+    for (int j = 0; j < h; ++j) {
+      const std::uint8_t* c = cells.data() + std::size_t(j) * std::size_t(w);
+      std::uint64_t* r = row(j);
+      int i = 0;
+#if defined(__SSE2__)
+      for (; i + 16 <= w; i += 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(c + i));
+        r[i >> 6] |= std::uint64_t(unsigned(_mm_movemask_epi8(v))) << (i & 63);
+      }
+#endif
+      for (; i < w; ++i)
+        if (c[i]) r[i >> 6] |= std::uint64_t(1) << (i & 63);
+    }
+    cells = {};
   }
   bool empty() const { return bits.empty(); }
   std::uint64_t* row(int j) { return bits.data() + std::size_t(j) * std::size_t(words); }
@@ -84,45 +106,55 @@ void close(Grid& g) {
 
 // The outlines of the occupied cells along their edges, each a closed ring of grid vertices (i, j) — its corners
 // only — the occupied side on its left: outer rings counter-clockwise, holes clockwise. Where two cells meet at a
-// corner only, the walk turns left, so that each 4-connected group has rings of its own. The walk reads the grid
-// itself: at each vertex, of the edges leaving it (an edge exists where the cell on its left is occupied and the one
-// on its right is not) the leftmost not yet walked; each edge walked is marked in one of four bitmaps, one per
-// direction. A ring starts at the first cell, in row order, with an edge not yet walked; the cells with an empty
-// side are found a word at a time, so that interior cells are skipped 64 at a time.
+// corner only, the walk turns left, so that each 4-connected group has rings of its own. The edges are found first, a
+// word at a time: one bitmap per direction, a bit per cell for its side that is an edge (the cell occupied, its
+// neighbour across that side not). The walk takes at each vertex the leftmost edge leaving it that is still in its
+// bitmap, and clears it. A ring starts at the first cell, in row order, with an edge left.
 std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
   // Directions: 0 = +x, 1 = +y, 2 = −x, 3 = −y; turning left (occupied side on the left, y down) is d − 1.
   static constexpr int kDx[4] = {1, 0, -1, 0}, kDy[4] = {0, 1, 0, -1};
   // The edge leaving vertex (x, y) in direction d is a side of one cell: (x, y)'s top, (x − 1, y)'s right,
-  // (x − 1, y − 1)'s bottom, (x, y − 1)'s left; it exists when that cell is occupied and its neighbour across the
-  // edge is not.
+  // (x − 1, y − 1)'s bottom, (x, y − 1)'s left.
   static constexpr int kCellDx[4] = {0, -1, -1, 0}, kCellDy[4] = {0, 0, -1, -1};
-  static constexpr int kAcrossDx[4] = {0, 1, 0, -1}, kAcrossDy[4] = {-1, 0, 1, 0};
-  const auto exists = [&](int x, int y, int d) {
-    const int cx = x + kCellDx[d], cy = y + kCellDy[d];
-    return g.at(cx, cy) && !g.at(cx + kAcrossDx[d], cy + kAcrossDy[d]);
-  };
   const std::size_t words = std::size_t(g.words);
-  std::vector<Bits> walked(4, Bits(g.bits.size(), 0));  // by direction, at the edge's cell
-  const auto mark = [&](int x, int y, int d) {
+  std::vector<Bits> edges(4, Bits(g.bits.size(), 0));  // by direction, at the side's cell: top, right, bottom, left
+  for (int j = 0; j < g.h; ++j) {
+    const std::uint64_t* r = g.row(j);
+    const std::uint64_t* above = j > 0 ? g.row(j - 1) : nullptr;
+    const std::uint64_t* below = j + 1 < g.h ? g.row(j + 1) : nullptr;
+    const std::size_t at = std::size_t(j) * words;
+    for (std::size_t k = 0; k < words; ++k) {
+      const std::uint64_t c = r[k];
+      if (!c) continue;
+      const std::uint64_t left = (c << 1) | (k > 0 ? r[k - 1] >> 63 : 0);            // cell i − 1 at bit i
+      const std::uint64_t right = (c >> 1) | (k + 1 < words ? r[k + 1] << 63 : 0);  // cell i + 1 at bit i
+      edges[0][at + k] = c & ~(above ? above[k] : 0);
+      edges[1][at + k] = c & ~right;
+      edges[2][at + k] = c & ~(below ? below[k] : 0);
+      edges[3][at + k] = c & ~left;
+    }
+  }
+  // Takes the edge leaving vertex (x, y) in direction d out of its bitmap; false when there is none left.
+  const auto take = [&](int x, int y, int d) {
     const int cx = x + kCellDx[d], cy = y + kCellDy[d];
-    walked[std::size_t(d)][std::size_t(cy) * words + std::size_t(cx >> 6)] |= std::uint64_t(1) << (cx & 63);
-  };
-  const auto isWalked = [&](int x, int y, int d) {
-    const int cx = x + kCellDx[d], cy = y + kCellDy[d];
-    return (walked[std::size_t(d)][std::size_t(cy) * words + std::size_t(cx >> 6)] >> (cx & 63)) & 1;
+    if (unsigned(cx) >= unsigned(g.w) || unsigned(cy) >= unsigned(g.h)) return false;
+    std::uint64_t& word = edges[std::size_t(d)][std::size_t(cy) * words + std::size_t(cx >> 6)];
+    const std::uint64_t bit = std::uint64_t(1) << (cx & 63);
+    if (!(word & bit)) return false;
+    word &= ~bit;
+    return true;
   };
   std::vector<std::vector<Eigen::Vector2i>> rings;
   const auto walk = [&](int x0, int y0, int d0) {
     std::vector<Eigen::Vector2i> ring;
     int x = x0, y = y0, d = d0;
-    mark(x, y, d);
     ring.emplace_back(x, y);
     for (;;) {
       x += kDx[d], y += kDy[d];
       int next = -1;
       for (const int turn : {3, 0, 1}) {  // left, straight, right
         const int e = (d + turn) & 3;
-        if (exists(x, y, e) && !isWalked(x, y, e)) {
+        if (take(x, y, e)) {
           next = e;
           break;
         }
@@ -130,30 +162,22 @@ std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
       if (next < 0) break;  // back at the start
       if (next != d) ring.emplace_back(x, y);
       d = next;
-      mark(x, y, d);
     }
     // The start is a corner only if the last edge turns into the first.
     if (d == d0 && ring.size() > 1) ring.erase(ring.begin());
     rings.push_back(std::move(ring));
   };
   for (int j = 0; j < g.h; ++j) {
-    const std::uint64_t* r = g.row(j);
-    const std::uint64_t* above = j > 0 ? g.row(j - 1) : nullptr;
-    const std::uint64_t* below = j + 1 < g.h ? g.row(j + 1) : nullptr;
-    for (int k = 0; k < g.words; ++k) {
-      const std::uint64_t c = r[k];
-      if (!c) continue;
-      const std::uint64_t left = (c << 1) | (k > 0 ? r[k - 1] >> 63 : 0);            // cell i − 1 at bit i
-      const std::uint64_t right = (c >> 1) | (k + 1 < g.words ? r[k + 1] << 63 : 0);  // cell i + 1 at bit i
-      for (std::uint64_t cells = (c & ~(above ? above[k] : 0)) | (c & ~(below ? below[k] : 0)) | (c & ~right) |
-                                 (c & ~left);
-           cells; cells &= cells - 1) {
-        const int i = 64 * k + std::countr_zero(cells);
+    const std::size_t at = std::size_t(j) * words;
+    for (std::size_t k = 0; k < words; ++k) {
+      for (std::uint64_t cells = edges[0][at + k] | edges[1][at + k] | edges[2][at + k] | edges[3][at + k]; cells;
+           cells &= cells - 1) {
+        const int i = 64 * int(k) + std::countr_zero(cells);
         // The cell's four sides as edges leaving a vertex: top from (i, j) along +x, right from (i + 1, j) along
         // +y, bottom from (i + 1, j + 1) along −x, left from (i, j + 1) along −y.
         const int sx[4] = {i, i + 1, i + 1, i}, sy[4] = {j, j, j + 1, j + 1};
         for (int d = 0; d < 4; ++d)
-          if (exists(sx[d], sy[d], d) && !isWalked(sx[d], sy[d], d)) walk(sx[d], sy[d], d);
+          if (take(sx[d], sy[d], d)) walk(sx[d], sy[d], d);
       }
     }
   }
@@ -166,14 +190,15 @@ void simplifyChain(const std::vector<Eigen::Vector2f>& pts, std::size_t a, std::
   if (b <= a + 1) return;
   const Eigen::Vector2f p = pts[a], d = pts[b % pts.size()] - p;
   const float len = d.norm();
+  // The farthest from the chord: the largest |d × q| (the distance times |d|), or for a closed chain, |q|.
   float worst = -1.0f;
   std::size_t at = a;
   for (std::size_t k = a + 1; k < b; ++k) {
     const Eigen::Vector2f q = pts[k] - p;
-    const float dist = len > 0.0f ? std::abs(d.x() * q.y() - d.y() * q.x()) / len : q.norm();
-    if (dist > worst) worst = dist, at = k;
+    const float far = len > 0.0f ? std::abs(d.x() * q.y() - d.y() * q.x()) : q.norm();
+    if (far > worst) worst = far, at = k;
   }
-  if (worst <= eps) return;
+  if (worst <= (len > 0.0f ? eps * len : eps)) return;
   keep[at] = 1;
   simplifyChain(pts, a, at, eps, keep);
   simplifyChain(pts, at, b, eps, keep);
@@ -300,12 +325,12 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
       const M4 ci = __builtin_convertvector(q.x * x.x() + q.y * x.y() + q.z * x.z() - ox, M4);
       const M4 cj = __builtin_convertvector(q.x * z.x() + q.y * z.y() + q.z * z.z() - oz, M4);
       for (int e = 0; e < 4; ++e)
-        if (unsigned(ci[e]) < w && unsigned(cj[e]) < h) g.set(ci[e], cj[e]);
+        if (unsigned(ci[e]) < w && unsigned(cj[e]) < h) g.cells[std::size_t(cj[e]) * w + unsigned(ci[e])] = 0xff;
     }
     for (; k < n && label[k] == l; ++k) {
       const Eigen::Vector3f& p = pos[k];
       const int ci = int(x.dot(p) - ox), cj = int(z.dot(p) - oz);
-      if (unsigned(ci) < w && unsigned(cj) < h) g.set(ci, cj);
+      if (unsigned(ci) < w && unsigned(cj) < h) g.cells[std::size_t(cj) * w + unsigned(ci)] = 0xff;
     }
     i = k;
   }
@@ -313,6 +338,7 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
   for (std::size_t k = 0; k < m; ++k) {
     Grid& g = grids[k + 1];
     if (g.empty()) continue;
+    g.pack();
     core::Surface& s = seg.surfaces[k];
     close(g);
     const std::size_t minHoleCells = std::max(kMinHoleCells, std::size_t(kMinHole / (double(g.cell) * double(g.cell))));
