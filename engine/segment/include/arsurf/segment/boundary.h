@@ -26,9 +26,8 @@ void setPlaneFrames(const std::vector<PointSpan>& spans, core::Segmentation& seg
 // spacing, sqrt(area / points)); a closing of two cells fills the gaps of the sensor's dropouts and of oblique
 // views; each group of cells' outline is traced along the cells' edges, its holes of less than 5 × 5 cm (and 25
 // cells) left out, and simplified (Douglas–Peucker) to within half a cell, or the surface's noise σ if that is
-// less. Parts of fewer than 4 cells (stray points) are left out. One pass over the points, 0.5-1.0 ms a 640 × 480
-// frame:
-// the commands and the viewer ask for it where the polygons are used (JSON, .glb, the outlines layer).
+// less. Parts of fewer than 4 cells (stray points) are left out. One pass over the points; 0.35-0.6 ms a 640 × 480
+// frame in all: the commands and the viewer ask for it where the polygons are used (JSON, .glb, the outlines layer).
 void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg);
 
 // Whether every plane of `seg` with points has its polygons traced.
