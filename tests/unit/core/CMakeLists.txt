@@ -1,3 +1,3 @@
 arsurf_test(core_tests
-  SOURCES parse_test.cpp memory_test.cpp surface_test.cpp
+  SOURCES parse_test.cpp memory_test.cpp surface_test.cpp moments_test.cpp
   LIBS arsurf::core)
