@@ -57,10 +57,6 @@ struct Grid {
   bool empty() const { return bits.empty(); }
   std::uint64_t* row(int j) { return bits.data() + std::size_t(j) * std::size_t(words); }
   const std::uint64_t* row(int j) const { return bits.data() + std::size_t(j) * std::size_t(words); }
-  void set(int i, int j) { row(j)[i >> 6] |= std::uint64_t(1) << (i & 63); }
-  bool at(int i, int j) const {
-    return i >= 0 && j >= 0 && i < w && j < h && (row(j)[i >> 6] >> (i & 63) & 1);
-  }
   // The bits of row j's word k that are cells of the grid (the last word's tail is not).
   std::uint64_t valid(int k) const {
     const int tail = w - 64 * k;
@@ -70,15 +66,24 @@ struct Grid {
 
 using Bits = std::vector<std::uint64_t>;
 
+// In word k of a row of `words` words (r), each cell's left neighbour (cell i − 1 at bit i), and its right one
+// (cell i + 1 at bit i); beyond the row is empty.
+std::uint64_t leftNeighbours(const std::uint64_t* r, std::size_t k) {
+  return (r[k] << 1) | (k > 0 ? r[k - 1] >> 63 : 0);
+}
+std::uint64_t rightNeighbours(const std::uint64_t* r, std::size_t k, std::size_t words) {
+  return (r[k] >> 1) | (k + 1 < words ? r[k + 1] << 63 : 0);
+}
+
 // Each cell OR (grow) or AND (shrink) its left and right neighbours, within rows; beyond the grid is empty.
 void alongRows(const Grid& g, const Bits& in, Bits& out, bool grow) {
   for (int j = 0; j < g.h; ++j) {
     const std::uint64_t* r = in.data() + std::size_t(j) * std::size_t(g.words);
     std::uint64_t* o = out.data() + std::size_t(j) * std::size_t(g.words);
-    for (int k = 0; k < g.words; ++k) {
-      const std::uint64_t left = (r[k] << 1) | (k > 0 ? r[k - 1] >> 63 : 0);            // cell i − 1 at bit i
-      const std::uint64_t right = (r[k] >> 1) | (k + 1 < g.words ? r[k + 1] << 63 : 0);  // cell i + 1 at bit i
-      o[k] = (grow ? (r[k] | left | right) : (r[k] & left & right)) & g.valid(k);
+    const std::size_t words = std::size_t(g.words);
+    for (std::size_t k = 0; k < words; ++k) {
+      const std::uint64_t left = leftNeighbours(r, k), right = rightNeighbours(r, k, words);
+      o[k] = (grow ? (r[k] | left | right) : (r[k] & left & right)) & g.valid(int(k));
     }
   }
 }
@@ -126,12 +131,10 @@ std::vector<std::vector<Eigen::Vector2i>> traceRings(const Grid& g) {
     for (std::size_t k = 0; k < words; ++k) {
       const std::uint64_t c = r[k];
       if (!c) continue;
-      const std::uint64_t left = (c << 1) | (k > 0 ? r[k - 1] >> 63 : 0);            // cell i − 1 at bit i
-      const std::uint64_t right = (c >> 1) | (k + 1 < words ? r[k + 1] << 63 : 0);  // cell i + 1 at bit i
       edges[0][at + k] = c & ~(above ? above[k] : 0);
-      edges[1][at + k] = c & ~right;
+      edges[1][at + k] = c & ~rightNeighbours(r, k, words);
       edges[2][at + k] = c & ~(below ? below[k] : 0);
-      edges[3][at + k] = c & ~left;
+      edges[3][at + k] = c & ~leftNeighbours(r, k);
     }
   }
   // Takes the edge leaving vertex (x, y) in direction d out of its bitmap; false when there is none left.
@@ -304,6 +307,7 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
   // plane's frame is looked up once a run, and the run's end found as its points are marked.
   const std::size_t n = std::min(labels.size(), cloud.size());
   const std::uint32_t* label = labels.data();
+  const Eigen::Vector3f* pos = cloud.positions.data();
   for (std::size_t i = 0; i < n;) {
     const std::uint32_t l = label[i];
     std::size_t k = i + 1;
@@ -317,7 +321,6 @@ void outlinePlanes(const core::Cloud& cloud, core::Segmentation& seg) {
     const Eigen::Vector3f x = b.xAxis / g.cell, z = b.zAxis / g.cell;
     const float ox = x.dot(b.origin) + g.x0 / g.cell, oz = z.dot(b.origin) + g.z0 / g.cell;
     const unsigned w = unsigned(g.w), h = unsigned(g.h);
-    const Eigen::Vector3f* pos = cloud.positions.data();
     // Four points at a time in float lanes while the run lasts four more, then one at a time to its end.
     for (k = i; k + 4 <= n && ((label[k] ^ l) | (label[k + 1] ^ l) | (label[k + 2] ^ l) | (label[k + 3] ^ l)) == 0;
          k += 4) {

@@ -95,7 +95,7 @@ class PixelFootprint {
   // Four pixels' footprints over 1/(fx·fy) (scale() is that factor), in float lanes, 0 where `counted` is false.
   V4 unscaled(const Points4& p, const Eigen::Vector3f& n, M4 counted) const {
     V4 np = n.x() * p.x + n.y() * p.y + n.z() * p.z;
-    np = np < 0.0f ? -np : np;
+    np = lanesAbs(np);
     const V4 range2 = p.x * p.x + p.y * p.y + p.z * p.z, z3 = p.z * p.z * p.z;
     const M4 seen = np * np >= float(kMinCosine * kMinCosine) * range2;
     V4 f = z3 / (seen ? np : lanes(1.0f));
@@ -273,6 +273,21 @@ void settleUpAndKinds(const core::Cloud& cloud, const core::DescribeParams& para
   assignKinds(cloud, out);
 }
 
+// The label most of supervoxel sv's points carry, ties to the lower one (a label past m counts as none, 0).
+// `count` is scratch of m + 1 zeros, left so.
+std::uint32_t majorityLabel(const SupervoxelGraph& graph, std::size_t sv, const std::vector<std::uint32_t>& labels,
+                            std::size_t m, std::vector<std::uint32_t>& count) {
+  const auto label = [&](std::uint32_t p) { return labels[p] <= m ? labels[p] : 0u; };
+  for (std::uint32_t p : graph.points(sv)) ++count[label(p)];
+  std::uint32_t best = 0, most = 0;
+  for (std::uint32_t p : graph.points(sv)) {
+    const std::uint32_t l = label(p);
+    if (count[l] > most || (count[l] == most && l < best)) best = l, most = count[l];
+  }
+  for (std::uint32_t p : graph.points(sv)) count[label(p)] = 0;
+  return best;
+}
+
 }  // namespace
 
 void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, const RefinementResult& refined,
@@ -327,7 +342,6 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     std::vector<double> area;
     std::vector<core::Moments> lost, gained;  // per surface: the points moved to another plane, and from one
     std::vector<std::uint32_t> movedOf;       // per supervoxel: how many of its points moved
-    std::uint32_t moved = 0;                  // in the run being measured
   };
   const bool organized = cloud.organized();
   const PixelFootprint footprint(cloud);
@@ -366,7 +380,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   // A run of `count` points of supervoxel sv in surface l, from point `first`: their extent along the surface's axes
   // about its centroid, and for organized clouds the sum of their pixels' footprints (on the supervoxel's plane),
   // added to r's; on a plane, a point farther than `off` from it that a neighbouring plane holds is labelled, and
-  // measured, as that plane's instead (its moments kept in r.lost and r.gained). Returns how many moved. Four
+  // measured, as that plane's instead (its moments kept in r.lost and r.gained, counted in r.movedOf). Four
   // points at a time; the last group is padded with the run's last point, which cannot move a minimum or a
   // maximum, and whose footprint is masked off.
   auto measureRun = [&](std::size_t first, std::size_t count, std::size_t sv, Range& r, std::uint32_t l, float off) {
@@ -375,7 +389,6 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     const Eigen::Vector3f& nrm = graph.normals[sv];
     const float offPlane2 = off * off;
     const Eigen::Vector3f* p = cloud.positions.data() + first;
-    r.moved = 0;
     const float big = std::numeric_limits<float>::max();
     V4 lo0 = lanes(big), lo1 = lo0, lo2 = lo0, hi0 = lanes(-big), hi1 = hi0, hi2 = hi0, area = lanes(0.0f);
     // The lanes of points `at`.. that are off the plane (away): each one a neighbouring plane holds goes to it;
@@ -387,10 +400,10 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
         const std::uint32_t to = otherPlane(sv, l, pe, off);
         if (to == 0) continue;
         out.labels[first + at + std::size_t(e)] = to;
-        r.lost[l].add(pe), r.gained[to].add(pe), ++r.moved;
+        r.lost[l].add(pe), r.gained[to].add(pe), ++r.movedOf[sv];
         const Eigen::Vector3f along = axesT[to] * (pe - origin[to]);
         r.lo[to] = r.lo[to].cwiseMin(along), r.hi[to] = r.hi[to].cwiseMax(along);
-        if (organized) r.area[to] += footprint(pe, graph.normals[sv]);  // on its supervoxel's plane, as every point
+        if (organized) r.area[to] += footprint(pe, nrm);  // on its supervoxel's plane, as every point
         counted[e] = 0;
       }
       return counted;
@@ -423,7 +436,6 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
     r.lo[l] = r.lo[l].cwiseMin(Eigen::Vector3f(horizontalMin(lo0), horizontalMin(lo1), horizontalMin(lo2)));
     r.hi[l] = r.hi[l].cwiseMax(Eigen::Vector3f(horizontalMax(hi0), horizontalMax(hi1), horizontalMax(hi2)));
     if (organized) r.area[l] += footprint.scale() * double(horizontalSum(area));
-    return r.moved;
   };
   auto pass = [&](std::size_t begin, std::size_t end, Range& r) {
     r.lo.assign(m + 1, Eigen::Vector3f::Constant(std::numeric_limits<float>::max()));
@@ -455,7 +467,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
       if (l != 0) {
         const float off = testOffPlane[l] ? kOffPlane * refined.sigmaOf[std::size_t(sv)]
                                           : std::numeric_limits<float>::infinity();
-        r.movedOf[std::size_t(sv)] += measureRun(i, j - i, std::size_t(sv), r, l, off);
+        measureRun(i, j - i, std::size_t(sv), r, l, off);
       }
       i = j;
     }
@@ -490,21 +502,12 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
   // describeLabelledPoints judges it: one that lost points is counted again.
   std::vector<std::uint32_t> labelOf = refined.labelOf;
   {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> counts;  // (label, points)
-    for (std::size_t sv = 0; sv < graph.size(); ++sv) {
-      if (movedOf[sv] == 0) continue;
-      counts.clear();
-      for (std::uint32_t p : graph.points(sv)) {
-        auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == out.labels[p]; });
-        if (it == counts.end()) counts.emplace_back(out.labels[p], 1);
-        else ++it->second;
-      }
-      const auto most = std::min_element(counts.begin(), counts.end(), [](const auto& a, const auto& b) {
-        return a.second != b.second ? a.second > b.second : a.first < b.first;
-      });
-      labelOf[sv] = most->first;
-    }
+    std::vector<std::uint32_t> count(m + 1, 0);
+    for (std::size_t sv = 0; sv < graph.size(); ++sv)
+      if (movedOf[sv] != 0) labelOf[sv] = majorityLabel(graph, sv, out.labels, m, count);
   }
+  std::vector<std::uint32_t> supervoxelsOf(m + 1, 0);
+  for (const std::uint32_t l : labelOf) ++supervoxelsOf[l];
 
   // Surface curvature: |mean edge curvature| over the adjacency edges inside the surface (each edge once), each
   // edge weighted by the smaller of its two supervoxels' points. Every edge of a sphere reads 1/r, so the weights
@@ -546,8 +549,7 @@ void describeSurfaces(const core::Cloud& cloud, const SupervoxelGraph& graph, co
       s.plane = core::Plane{s.normal, -s.normal.dot(s.centroid)}.coefficients();
       s.rms = fit.rms();
     }
-    s.supervoxelCount = static_cast<std::uint32_t>(
-        std::count(labelOf.begin(), labelOf.end(), std::uint32_t(k + 1)));
+    s.supervoxelCount = supervoxelsOf[k + 1];
     s.curvature = curvWeight[k + 1] > 0.0 ? static_cast<float>(std::abs(curvSum[k + 1] / curvWeight[k + 1]))
                                    : (r.supervoxels.empty() ? 0.0f : svCurv[r.supervoxels.front()]);
     s.area = static_cast<float>(area[k + 1]);
@@ -579,16 +581,10 @@ void describeLabelledPoints(const core::Cloud& cloud, const SupervoxelGraph& gra
     if (out.labels[i] != 0 && out.labels[i] <= m && cloud.isValid(i)) moments[out.labels[i]].add(cloud.positions[i]);
 
   // Each supervoxel belongs to the label most of its points carry (0 when most carry none).
-  std::vector<std::uint32_t> majority(graph.size(), 0), majorityCount(graph.size(), 0);
-  std::vector<std::uint32_t> count(m + 1, 0);
-  for (std::size_t sv = 0; sv < graph.size(); ++sv) {
-    for (std::uint32_t p : graph.points(sv)) ++count[out.labels[p] <= m ? out.labels[p] : 0];
-    for (std::uint32_t p : graph.points(sv)) {
-      const std::uint32_t l = out.labels[p] <= m ? out.labels[p] : 0;
-      if (count[l] > majorityCount[sv] || (count[l] == majorityCount[sv] && l < majority[sv]))
-        majority[sv] = l, majorityCount[sv] = count[l];
-    }
-    for (std::uint32_t p : graph.points(sv)) count[out.labels[p] <= m ? out.labels[p] : 0] = 0;
+  std::vector<std::uint32_t> majority(graph.size(), 0);
+  {
+    std::vector<std::uint32_t> count(m + 1, 0);
+    for (std::size_t sv = 0; sv < graph.size(); ++sv) majority[sv] = majorityLabel(graph, sv, out.labels, m, count);
   }
 
   std::vector<double> curvSum(m + 1, 0.0), curvWeight(m + 1, 0.0), area(m + 1, 0.0);  // curvature as above

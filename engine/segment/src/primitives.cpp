@@ -395,7 +395,6 @@ std::optional<Axial<Cone>> startAxial(const Patches& p) {
 // A plane through the points' centroid along their least variance.
 struct Flat {
   Vec3 c = Vec3::Zero(), n = Vec3::UnitZ();
-  double residual(const Vec3& p) const { return n.dot(p - c); }
   struct Lanes {  // as Sphere::Lanes
     float nx, ny, nz, d;
     Lanes(const Flat& m, const Vec3& origin)
@@ -510,9 +509,9 @@ core::Primitive fitPrimitive(const core::Cloud& cloud, const SupervoxelGraph& gr
   none.shape = core::Shape::FreeForm;
   Sample sample;
   sample.p = samplePoints(cloud, graph, points, kFitSamples, &sample.from);
-  sample.lanes = lanesOf(sample.p);
   const std::vector<Vec3>& pts = sample.p;
   if (pts.size() < 16 || points.supervoxels.size() < 3) return none;
+  sample.lanes = lanesOf(pts);
   const double sigma = std::max(1e-4, double(sigmaIn));
   const Patches patches = patchesOf(graph, points.supervoxels);
 
